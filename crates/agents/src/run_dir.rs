@@ -1,0 +1,52 @@
+//! The run directory: `config.yaml`, `metrics.csv`, `tb/`, `summary.json`.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use aec_core::{Error, Result};
+
+/// Creates `dir` for a new run; refuses one that already holds files, so an
+/// earlier run is never overwritten.
+pub fn create(dir: &Path) -> Result<PathBuf> {
+    if dir.exists() {
+        let mut entries = std::fs::read_dir(dir).map_err(|e| Error::io(dir, e))?;
+        if entries.next().is_some() {
+            return Err(Error::io(
+                dir,
+                std::io::Error::new(
+                    std::io::ErrorKind::AlreadyExists,
+                    "already holds files; choose another --out or remove it",
+                ),
+            ));
+        }
+    }
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+    Ok(dir.to_path_buf())
+}
+
+/// Writes `contents` to `path` atomically: a temporary file in the same
+/// folder, flushed to disk, then renamed over `path`.
+pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
+    let tmp = path.with_extension("tmp");
+    let mut file = std::fs::File::create(&tmp).map_err(|e| Error::io(&tmp, e))?;
+    file.write_all(contents).map_err(|e| Error::io(&tmp, e))?;
+    file.sync_all().map_err(|e| Error::io(&tmp, e))?;
+    std::fs::rename(&tmp, path).map_err(|e| Error::io(path, e))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_directory_with_files_is_refused_and_an_empty_one_accepted() {
+        let dir = tempfile::tempdir().unwrap();
+        let run = dir.path().join("run");
+        create(&run).unwrap();
+        write_atomic(&run.join("summary.json"), b"{}").unwrap();
+        assert_eq!(std::fs::read(run.join("summary.json")).unwrap(), b"{}");
+        let err = create(&run).unwrap_err().to_string();
+        assert!(err.contains("already holds files"), "{err}");
+        assert!(!run.join("summary.tmp").exists());
+    }
+}

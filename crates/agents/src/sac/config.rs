@@ -1,0 +1,195 @@
+//! `agent: { type: sac, … }`: every key and its default.
+
+use aec_core::registry::{required_default, Role};
+use aec_core::{
+    check, Agent, AgentConfig, AgentSpec, CriticEnsembleConfig, Result, TargetReducerConfig,
+};
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+use super::Sac;
+
+/// SAC's config. Defaults follow the SAC paper and Stable-Baselines3.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SacConfig {
+    /// Discount γ of returns and cost returns.
+    pub gamma: f64,
+    /// Polyak coefficient τ of the target critics.
+    pub tau: f64,
+    /// Transitions per gradient update.
+    pub batch_size: usize,
+    /// The policy network.
+    pub actor: PolicyConfig,
+    /// The entropy coefficient α.
+    pub entropy: EntropyConfig,
+    /// The reward critic: an ensemble and the reducer of its targets.
+    /// Default: `mlp` with 2 members and `min`, SAC's clipped double Q.
+    pub reward_critic: CriticConfig,
+}
+
+impl Default for SacConfig {
+    fn default() -> Self {
+        SacConfig {
+            gamma: 0.99,
+            tau: 0.005,
+            batch_size: 256,
+            actor: PolicyConfig::default(),
+            entropy: EntropyConfig::default(),
+            reward_critic: CriticConfig::default(),
+        }
+    }
+}
+
+/// `agent.actor`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PolicyConfig {
+    /// Hidden layer widths.
+    pub hidden: Vec<usize>,
+    /// Adam learning rate.
+    pub lr: f64,
+}
+
+impl Default for PolicyConfig {
+    fn default() -> Self {
+        PolicyConfig {
+            hidden: vec![256, 256],
+            lr: 3e-4,
+        }
+    }
+}
+
+/// `agent.entropy`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct EntropyConfig {
+    /// Whether α is learned toward `target`; `false` keeps `initial_alpha`.
+    pub learn: bool,
+    /// Target entropy: `auto` (−act_dim) or a number.
+    pub target: EntropyTarget,
+    /// α at the start.
+    pub initial_alpha: f64,
+    /// Adam learning rate of log α.
+    pub lr: f64,
+}
+
+impl Default for EntropyConfig {
+    fn default() -> Self {
+        EntropyConfig {
+            learn: true,
+            target: EntropyTarget::Auto,
+            initial_alpha: 1.0,
+            lr: 3e-4,
+        }
+    }
+}
+
+/// The entropy target: `auto` or a number (YAML `target: auto`, `target: -3`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum EntropyTarget {
+    /// −act_dim, the SAC paper's heuristic.
+    Auto,
+    /// A fixed target entropy.
+    Value(f64),
+}
+
+impl Serialize for EntropyTarget {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        match self {
+            EntropyTarget::Auto => s.serialize_str("auto"),
+            EntropyTarget::Value(v) => s.serialize_f64(*v),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for EntropyTarget {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        #[derive(Deserialize)]
+        #[serde(untagged)]
+        enum Raw {
+            Number(f64),
+            Word(String),
+        }
+        match Raw::deserialize(d)? {
+            Raw::Number(v) => Ok(EntropyTarget::Value(v)),
+            Raw::Word(w) if w == "auto" => Ok(EntropyTarget::Auto),
+            Raw::Word(w) => Err(serde::de::Error::custom(format!(
+                "entropy target `{w}`: expected `auto` or a number"
+            ))),
+        }
+    }
+}
+
+/// A critic: `{ ensemble: {type: …}, reducer: {type: …} }`.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CriticConfig {
+    /// The CriticEnsemble plugin. Default: `mlp` (2 members).
+    #[serde(default = "default_ensemble")]
+    pub ensemble: Box<dyn CriticEnsembleConfig>,
+    /// The TargetReducer plugin. Default: `min`.
+    #[serde(default = "default_reducer")]
+    pub reducer: Box<dyn TargetReducerConfig>,
+}
+
+fn default_ensemble() -> Box<dyn CriticEnsembleConfig> {
+    required_default(Role::CriticEnsemble, "mlp")
+}
+
+fn default_reducer() -> Box<dyn TargetReducerConfig> {
+    required_default(Role::TargetReducer, "min")
+}
+
+impl Default for CriticConfig {
+    fn default() -> Self {
+        CriticConfig {
+            ensemble: default_ensemble(),
+            reducer: default_reducer(),
+        }
+    }
+}
+
+impl Clone for CriticConfig {
+    /// Plugin configs are trait objects; they clone through their YAML form,
+    /// which every plugin config round-trips by contract.
+    fn clone(&self) -> Self {
+        let yaml = serde_yaml::to_value(self).expect("plugin configs serialise");
+        serde_yaml::from_value(yaml).expect("plugin configs round-trip")
+    }
+}
+
+impl CriticConfig {
+    /// Checks the plugins' ranges under `path`.
+    pub fn validate(&self, path: &str) -> Result<()> {
+        self.ensemble.validate(&check::join(path, "ensemble"))?;
+        self.reducer.validate(&check::join(path, "reducer"))
+    }
+}
+
+#[typetag::serde(name = "sac")]
+impl AgentConfig for SacConfig {
+    fn build(&self, spec: &AgentSpec) -> Result<Box<dyn Agent>> {
+        Ok(Box::new(Sac::new(self, spec)?))
+    }
+
+    fn validate(&self, path: &str) -> Result<()> {
+        check::half_open(path, "gamma", self.gamma, 0.0, 1.0)?;
+        check::closed(path, "tau", self.tau, 0.0, 1.0)?;
+        check::at_least(path, "batch_size", self.batch_size, 1)?;
+        let actor = check::join(path, "actor");
+        check::layer_widths(&actor, "hidden", &self.actor.hidden)?;
+        check::positive(&actor, "lr", self.actor.lr)?;
+        let entropy = check::join(path, "entropy");
+        check::positive(&entropy, "initial_alpha", self.entropy.initial_alpha)?;
+        check::positive(&entropy, "lr", self.entropy.lr)?;
+        self.reward_critic
+            .validate(&check::join(path, "reward_critic"))
+    }
+}
+
+aec_core::register_plugin!(
+    Agent,
+    "sac",
+    "Soft Actor-Critic with automatic entropy tuning; reward critic = ensemble + reducer.",
+    SacConfig
+);

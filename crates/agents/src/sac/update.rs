@@ -1,0 +1,67 @@
+//! One SAC update (Haarnoja et al. 2018; eqs. 2–3 of the AEC paper).
+//!
+//! Order, as in CleanRL: critic, then actor, then α, then the targets.
+//!
+//! - critic target (eq. 2, with the reducer in place of the min):
+//!   `y = r + γ (1 − terminated) (reduce(Q'(s', a')) − α log π(a'|s'))`,
+//!   `a' ~ π(·|s')`. Truncated transitions bootstrap: only `terminated`
+//!   stops it.
+//! - critic loss: the sum over members of the mean squared error to `y`.
+//! - actor loss (eq. 3): `E[α log π(a|s) − reduce(Q(s, a))]`, `a ~ π(·|s)`
+//!   reparameterised, with the critics' weights detached.
+//! - α loss: `−E[log α · (log π(a|s) + H_target)]`.
+
+use aec_core::metrics::names;
+use aec_core::{Batch, Metrics, Result};
+use tch::{Kind, Tensor};
+
+use super::{mean_over_kept, Sac};
+use crate::noise::standard_normal;
+
+/// Applies one update from `batch` and records its losses.
+pub fn update(sac: &mut Sac, batch: &Batch, metrics: &mut Metrics) -> Result<()> {
+    let batch_size = batch.len();
+    let action = sac.to_unit(&batch.action);
+    let alpha = sac.log_alpha.exp().detach();
+
+    // ---- critic ----
+    let target: Tensor = tch::no_grad(|| {
+        let noise = standard_normal(&mut sac.sampling_rng, batch_size, sac.act_dim);
+        let next = sac.actor.sample(&batch.next_obs, &noise);
+        let next_q = sac.reducer.reduce(&sac.critic.forward_target(&batch.next_obs, &next.action));
+        let soft_value: Tensor = next_q - &alpha * &next.log_prob; // [B, kept]
+        let not_done: Tensor = 1.0 - &batch.terminated; // [B, 1]
+        &batch.reward + not_done * mean_over_kept(&soft_value) * sac.config.gamma
+    }); // [B, 1]
+    let q = sac.critic.forward(&batch.obs, &action); // [N, B, 1]
+    let members = q.size()[0] as f64;
+    let critic_loss = (q - target.unsqueeze(0)).square().mean(Kind::Float) * members;
+    sac.critic.optimize(&critic_loss);
+
+    // ---- actor ----
+    let noise = standard_normal(&mut sac.sampling_rng, batch_size, sac.act_dim);
+    let sample = sac.actor.sample(&batch.obs, &noise);
+    let q_pi = mean_over_kept(&sac.reducer.reduce(&sac.critic.forward_input_grad(&batch.obs, &sample.action)));
+    let actor_loss = (&alpha * &sample.log_prob - q_pi).mean(Kind::Float);
+    sac.actor_adam.backward_step(&actor_loss);
+
+    // ---- entropy coefficient ----
+    if sac.config.entropy.learn {
+        let log_prob = sample.log_prob.detach();
+        let alpha_loss = -(&sac.log_alpha * (log_prob + sac.target_entropy)).mean(Kind::Float);
+        sac.alpha_adam.backward_step(&alpha_loss);
+    }
+
+    sac.critic.update_targets(sac.config.tau);
+    sac.updates += 1;
+
+    metrics.push(names::LOSS_REWARD_CRITIC, scalar(&critic_loss));
+    metrics.push(names::LOSS_ACTOR, scalar(&actor_loss));
+    metrics.push(names::ENTROPY_ALPHA, sac.alpha());
+    sac.reducer.metrics(metrics);
+    Ok(())
+}
+
+fn scalar(t: &Tensor) -> f64 {
+    t.double_value(&[])
+}

@@ -1,0 +1,63 @@
+//! SAC learns the native `point_run` task within a small, seeded budget.
+
+use aec_agents::{train, TrainOptions};
+use aec_core::config::{load, Source};
+use aec_core::rng::{stream, Stream};
+use aec_core::EnvConfig;
+
+/// The mean return of uniformly random actions over a few episodes.
+fn random_policy_return(env: &dyn EnvConfig) -> f64 {
+    let mut env = env.build().unwrap();
+    let mut rng = stream(9, Stream::Exploration);
+    let episodes = 5;
+    let mut total = 0.0;
+    for e in 0..episodes {
+        env.reset(Some(e)).unwrap();
+        loop {
+            let action = env.action_space().sample(&mut rng);
+            let step = env.step(&action).unwrap();
+            total += step.reward;
+            if step.terminated || step.truncated {
+                break;
+            }
+        }
+    }
+    total / episodes as f64
+}
+
+const CONFIG: &str = "
+seed: 1
+env: { type: point_run }
+agent:
+  type: sac
+  batch_size: 64
+  actor: { hidden: [64, 64], lr: 1.0e-3 }
+  entropy: { lr: 1.0e-3 }
+  reward_critic:
+    ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3 }
+    reducer: { type: min }
+train: { steps: 5000, warmup_steps: 500, eval_every: 0, eval_episodes: 3, log_every: 500, threads: 1 }
+";
+
+#[test]
+fn sac_on_point_run_beats_any_random_policy_by_far() {
+    aec_plugin_basic::link();
+    aec_envs::link();
+    let config = load(Source::Text { name: "learning test", text: CONFIG }, &[]).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let summary = train(
+        &config,
+        &TrainOptions {
+            run_dir: dir.path().join("run"),
+            progress: false,
+        },
+    )
+    .unwrap();
+    // A uniformly random policy averages vx ≈ 0, so its return over 200 steps
+    // is 0 ± a few units; full speed along x gives about 360.
+    let random = random_policy_return(config.env.as_ref());
+    assert!(random.abs() < 50.0, "random policy return {random}");
+    let ret = summary.eval.return_mean;
+    eprintln!("SAC point_run: eval return {ret:.1} after 5000 steps (random policy {random:.1})");
+    assert!(ret > 200.0, "evaluation return {ret} is not above the threshold 200");
+}

@@ -1,0 +1,40 @@
+//! `aec plugins [--json]`.
+
+use aec_core::registry::{self, Role};
+use serde::Serialize;
+
+#[derive(Serialize)]
+struct Listed {
+    role: Role,
+    name: &'static str,
+    summary: &'static str,
+    default_yaml: String,
+}
+
+/// Prints every registered plugin, grouped by role.
+pub fn run(json: bool) -> anyhow::Result<()> {
+    let listed: Vec<Listed> = registry::entries()
+        .into_iter()
+        .map(|e| Listed {
+            role: e.role,
+            name: e.name,
+            summary: e.summary,
+            default_yaml: serde_yaml::to_string(&(e.default_config)()).unwrap_or_default(),
+        })
+        .collect();
+    if json {
+        println!("{}", serde_json::to_string_pretty(&listed)?);
+        return Ok(());
+    }
+    for role in Role::ALL {
+        println!("{role}");
+        for p in listed.iter().filter(|p| p.role == role) {
+            println!("  {:<16} {}", p.name, p.summary);
+            for line in p.default_yaml.lines() {
+                println!("  {:<16}   {line}", "");
+            }
+        }
+        println!();
+    }
+    Ok(())
+}

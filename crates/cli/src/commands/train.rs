@@ -1,0 +1,90 @@
+//! `aec train [CONFIG] [--set k=v]… [--out DIR]`.
+
+use std::path::{Path, PathBuf};
+
+use aec_agents::{train, TrainOptions};
+use aec_core::config::{self, Source};
+use anyhow::Context;
+
+/// Loads the config (or the embedded default), trains, prints the summary.
+pub fn run(
+    config: Option<&Path>,
+    overrides: &[String],
+    out: Option<PathBuf>,
+    dry_run: bool,
+    quiet: bool,
+) -> anyhow::Result<()> {
+    let source = match config {
+        Some(path) => Source::File(path),
+        None => Source::Text {
+            name: "the embedded default config",
+            text: crate::DEFAULT_CONFIG,
+        },
+    };
+    let run_config = config::load(source, overrides)?;
+    if dry_run {
+        print!("{}", run_config.to_yaml());
+        return Ok(());
+    }
+    let run_dir = match out {
+        Some(dir) => dir,
+        None => default_run_dir(&run_config)?,
+    };
+    if !quiet {
+        eprintln!("training into {}", run_dir.display());
+    }
+    let summary = train(
+        &run_config,
+        &TrainOptions {
+            run_dir: run_dir.clone(),
+            progress: !quiet,
+        },
+    )
+    .with_context(|| format!("training run {}", run_dir.display()))?;
+    println!("{}", serde_json::to_string_pretty(&summary)?);
+    Ok(())
+}
+
+/// `runs/<agent>-<env>-<UTC time>`.
+fn default_run_dir(config: &aec_core::config::RunConfig) -> anyhow::Result<PathBuf> {
+    let tree: serde_yaml::Value = serde_yaml::to_value(config)?;
+    let name = |key: &str| tree[key]["type"].as_str().unwrap_or(key).to_string();
+    Ok(PathBuf::from("runs").join(format!("{}-{}-{}", name("agent"), name("env"), utc_stamp())))
+}
+
+/// `YYYYmmdd-HHMMSS` in UTC, from the civil-from-days algorithm.
+fn utc_stamp() -> String {
+    let secs = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_secs() as i64)
+        .unwrap_or(0);
+    let (days, rem) = (secs.div_euclid(86_400), secs.rem_euclid(86_400));
+    let (y, m, d) = civil_from_days(days);
+    format!("{y:04}{m:02}{d:02}-{:02}{:02}{:02}", rem / 3600, rem % 3600 / 60, rem % 60)
+}
+
+/// Days since 1970-01-01 → (year, month, day), proleptic Gregorian.
+fn civil_from_days(z: i64) -> (i64, i64, i64) {
+    let z = z + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = yoe + era * 400 + i64::from(m <= 2);
+    (y, m, d)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::civil_from_days;
+
+    #[test]
+    fn civil_dates_match_known_days() {
+        assert_eq!(civil_from_days(0), (1970, 1, 1));
+        assert_eq!(civil_from_days(11_016), (2000, 2, 29));
+        assert_eq!(civil_from_days(20_801), (2026, 12, 14));
+    }
+}

@@ -1,0 +1,112 @@
+//! The `aec` command line, as a library so that a binary of your own can run
+//! it with your plugin crates linked in:
+//!
+//! ```no_run
+//! fn main() -> std::process::ExitCode {
+//!     // my_plugins::link();  // keep your crate's registrations
+//!     aec_cli::run(std::env::args_os())
+//! }
+//! ```
+
+pub mod commands;
+
+use std::ffi::OsString;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// The embedded default run: SAC on the native `point_run` task.
+pub const DEFAULT_CONFIG: &str = include_str!("../../../examples/configs/point_run/sac.yaml");
+
+/// References every built-in plugin crate, so the linker keeps their
+/// registrations (a crate nothing references is dropped, and its plugins with
+/// it).
+pub fn link_builtin_plugins() {
+    aec_plugin_basic::link();
+    aec_envs::link();
+    aec_agents::link();
+}
+
+#[derive(Debug, Parser)]
+#[command(name = "aec", version, about = "Constrained off-policy RL: AEC, FCB, SAC and friends")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Train an agent; without CONFIG, the embedded default (SAC on point_run).
+    Train {
+        /// A run config (YAML).
+        config: Option<PathBuf>,
+        /// Override a key: `--set agent.gamma=0.98` (the value is YAML).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        overrides: Vec<String>,
+        /// The run directory (default: runs/<agent>-<env>-<time>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Print the resolved config and exit without training.
+        #[arg(long)]
+        dry_run: bool,
+        /// No progress output.
+        #[arg(long)]
+        quiet: bool,
+    },
+    /// List every registered plugin by role, with summary and default config.
+    Plugins {
+        /// Machine-readable output.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Measure env steps/s, replay sampling and update times.
+    Bench {
+        /// Few repetitions (a smoke test, not a measurement).
+        #[arg(long)]
+        quick: bool,
+        /// Print the report as JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+/// Parses `args` and runs the command; errors are printed with their causes.
+pub fn run<I, T>(args: I) -> ExitCode
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    link_builtin_plugins();
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() {
+                ExitCode::from(2)
+            } else {
+                ExitCode::SUCCESS
+            };
+        }
+    };
+    let result = aec_core::registry::check_unique()
+        .map_err(anyhow::Error::from)
+        .and_then(|()| match cli.command {
+            Command::Train {
+                config,
+                overrides,
+                out,
+                dry_run,
+                quiet,
+            } => commands::train::run(config.as_deref(), &overrides, out, dry_run, quiet),
+            Command::Plugins { json } => commands::plugins::run(json),
+            Command::Bench { quick, json } => commands::bench::run(quick, json),
+        });
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}

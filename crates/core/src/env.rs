@@ -1,0 +1,140 @@
+//! The constrained MDP environment interface.
+
+use std::fmt::Debug;
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::Result;
+use crate::space::BoxSpace;
+
+/// What one `step` returns.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Step {
+    pub obs: Vec<f32>,
+    pub reward: f64,
+    pub cost: f64,
+    /// A terminal state was reached (no bootstrapping past it).
+    pub terminated: bool,
+    /// The episode was cut by a time limit (its value still bootstraps).
+    pub truncated: bool,
+}
+
+/// Which quantity a cost limit bounds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LimitKind {
+    /// A bound on the discounted cost return `E[sum_t gamma^t c_t]`, as in
+    /// FOCOPS' velocity tasks and the paper's Table 1.
+    Discounted,
+    /// A bound on the undiscounted cost summed over one episode, as in
+    /// Safety-Gymnasium's usual budget of 25.
+    PerEpisode,
+}
+
+/// The cost limit `b` of a task, together with what it bounds.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CostLimit {
+    /// The bound `b`.
+    pub limit: f64,
+    /// What `b` bounds.
+    pub kind: LimitKind,
+}
+
+impl CostLimit {
+    /// The limit as a bound on the discounted cost return with discount
+    /// `gamma`, which is what `C(s0, pi(s0))` estimates. A per-episode budget
+    /// `b` over episodes of length `T` spreads evenly over the steps:
+    /// `b (1 - gamma^T) / ((1 - gamma) T)`.
+    pub fn discounted(&self, gamma: f64, episode_steps: usize) -> f64 {
+        match self.kind {
+            LimitKind::Discounted => self.limit,
+            LimitKind::PerEpisode => {
+                let t = episode_steps.max(1) as f64;
+                self.limit * (1.0 - gamma.powf(t)) / ((1.0 - gamma) * t)
+            }
+        }
+    }
+}
+
+/// A constrained MDP with continuous observations and actions.
+///
+/// ```
+/// use aec_core::{BoxSpace, Env, Step};
+///
+/// /// A one-step task: reward is the action, cost its square.
+/// #[derive(Debug)]
+/// struct Bandit { obs_space: BoxSpace, act_space: BoxSpace }
+///
+/// impl Env for Bandit {
+///     fn observation_space(&self) -> &BoxSpace { &self.obs_space }
+///     fn action_space(&self) -> &BoxSpace { &self.act_space }
+///     fn reset(&mut self, _seed: Option<u64>) -> aec_core::Result<Vec<f32>> { Ok(vec![0.0]) }
+///     fn step(&mut self, action: &[f32]) -> aec_core::Result<Step> {
+///         let a = action[0] as f64;
+///         Ok(Step { obs: vec![0.0], reward: a, cost: a * a, terminated: true, truncated: false })
+///     }
+/// }
+///
+/// let mut env = Bandit { obs_space: BoxSpace::uniform(1, -1.0, 1.0), act_space: BoxSpace::uniform(1, -1.0, 1.0) };
+/// env.reset(Some(0)).unwrap();
+/// assert_eq!(env.step(&[0.5]).unwrap().cost, 0.25);
+/// ```
+pub trait Env: Send + Debug {
+    /// The observation space.
+    fn observation_space(&self) -> &BoxSpace;
+
+    /// The action space; always bounded.
+    fn action_space(&self) -> &BoxSpace;
+
+    /// Starts a new episode. `Some(seed)` reseeds the environment's random
+    /// generator first; `None` continues its stream.
+    fn reset(&mut self, seed: Option<u64>) -> Result<Vec<f32>>;
+
+    /// Applies `action` (in action-space units) and advances one step.
+    fn step(&mut self, action: &[f32]) -> Result<Step>;
+
+    /// The task's cost limit, if it defines one.
+    fn cost_limit(&self) -> Option<CostLimit> {
+        None
+    }
+
+    /// The time limit after which an episode is truncated, if any.
+    fn max_episode_steps(&self) -> Option<usize> {
+        None
+    }
+}
+
+/// The config of an environment: a YAML `env:` block with a registered `type`.
+#[typetag::serde(tag = "type")]
+pub trait EnvConfig: Debug + Send + Sync {
+    /// Builds one environment instance.
+    fn build(&self) -> Result<Box<dyn Env>>;
+
+    /// Checks value ranges; `path` is this block's key path (`env`).
+    fn validate(&self, _path: &str) -> Result<()> {
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn per_episode_budget_converts_to_a_discounted_bound_by_spreading_cost_evenly() {
+        let limit = CostLimit {
+            limit: 25.0,
+            kind: LimitKind::PerEpisode,
+        };
+        let (gamma, t): (f64, i32) = (0.99, 1000);
+        // Brute force: a cost of 25/T per step, discounted over T steps.
+        let brute: f64 = (0..t).map(|i| 25.0 / t as f64 * gamma.powi(i)).sum();
+        assert!((limit.discounted(gamma, t as usize) - brute).abs() < 1e-9);
+        let discounted = CostLimit {
+            limit: 81.886,
+            kind: LimitKind::Discounted,
+        };
+        assert_eq!(discounted.discounted(gamma, 1000), 81.886);
+    }
+}

@@ -1,0 +1,91 @@
+//! The error type of the library crates.
+
+use std::path::PathBuf;
+
+/// Everything that can go wrong in the toolkit's library code.
+///
+/// Config errors always carry the full key path (`agent.actor.hidden`), so a
+/// user can find the line to fix without reading a backtrace.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// The config file does not exist.
+    #[error("config file `{}` not found", path.display())]
+    ConfigNotFound { path: PathBuf },
+
+    /// The YAML could not be parsed; `message` carries the line and column.
+    #[error("{source_name}: malformed YAML: {message}")]
+    MalformedYaml { source_name: String, message: String },
+
+    /// A key that no config type knows.
+    #[error("unknown key `{key}`: {expected}")]
+    UnknownKey { key: String, expected: String },
+
+    /// A `type` that no plugin of this role registered.
+    #[error("`{key}`: unknown type `{value}`; registered: {registered}")]
+    UnknownType {
+        key: String,
+        value: String,
+        registered: String,
+    },
+
+    /// A value of the wrong type, or missing.
+    #[error("`{key}`: {message}")]
+    InvalidValue { key: String, message: String },
+
+    /// A value of the right type outside its valid range.
+    #[error("`{key}` = {value} is out of range: expected {expected}")]
+    OutOfRange {
+        key: String,
+        value: String,
+        expected: String,
+    },
+
+    /// A `--set` argument that is not `key=value`.
+    #[error("override `{given}` is not of the form key.path=value")]
+    BadOverride { given: String },
+
+    /// A plugin name looked up in the registry that nobody registered.
+    #[error("no {role} plugin named `{name}` is registered; registered: {registered}")]
+    NotRegistered {
+        role: String,
+        name: String,
+        registered: String,
+    },
+
+    /// Two plugins registered the same name for one role.
+    #[error("{role} `{name}` is registered twice")]
+    DuplicatePlugin { role: String, name: String },
+
+    /// An environment failed to reset or step, or returned malformed data.
+    #[error("environment: {0}")]
+    Env(String),
+
+    /// Saved state that does not fit the object it is loaded into.
+    #[error("state: {0}")]
+    State(String),
+
+    /// libtorch reported an error.
+    #[error("libtorch: {0}")]
+    Torch(#[from] tch::TchError),
+
+    /// A file could not be read or written.
+    #[error("{}: {source}", path.display())]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+}
+
+/// Result alias of the library crates.
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+impl Error {
+    /// Wraps an I/O error with the path it concerns.
+    pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+        Error::Io {
+            path: path.into(),
+            source,
+        }
+    }
+}

@@ -1,0 +1,46 @@
+//! Core of the constrained-RL toolkit.
+//!
+//! This crate holds everything the learners and the plugins agree on:
+//! spaces ([`BoxSpace`]), transitions and batches, the CMDP [`Env`] trait, the
+//! contiguous [`ReplayBuffer`], the four plugin roles of the paper's agents
+//! (see [`roles`]), the [`Agent`] trait, the plugin [`registry`], and YAML
+//! config loading with errors that name the offending key ([`config`]).
+//!
+//! Each role is a pair: a runtime trait and a `#[typetag::serde(tag = "type")]`
+//! config trait whose `build` makes the runtime object. A plugin crate
+//! implements the pair and announces itself with [`register_plugin!`].
+
+pub mod agent;
+pub mod check;
+pub mod config;
+pub mod env;
+pub mod error;
+pub mod metrics;
+pub mod registry;
+pub mod replay;
+pub mod rng;
+pub mod roles;
+pub mod space;
+pub mod state;
+pub mod transition;
+
+pub use agent::{ActMode, Agent, AgentConfig, AgentSpec};
+pub use env::{CostLimit, Env, EnvConfig, LimitKind, Step};
+pub use error::{Error, Result};
+pub use metrics::Metrics;
+pub use registry::{PluginEntry, Role};
+pub use replay::ReplayBuffer;
+pub use roles::{
+    CriticEnsemble, CriticEnsembleConfig, CriticSpec, MultiplierController,
+    MultiplierControllerConfig, ReducerSpec, StartStateBuffer, StartStateBufferConfig,
+    TargetReducer, TargetReducerConfig,
+};
+pub use space::BoxSpace;
+pub use state::{PluginState, Stateful};
+pub use transition::{Batch, Transition};
+
+// Re-exported so that `register_plugin!` works in crates that do not name these.
+#[doc(hidden)]
+pub use inventory;
+#[doc(hidden)]
+pub use serde_yaml;

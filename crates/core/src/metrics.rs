@@ -1,0 +1,82 @@
+//! Metric names (public API) and a small collector.
+
+use std::borrow::Cow;
+
+/// The public metric names, as they appear in `metrics.csv` and TensorBoard.
+pub mod names {
+    pub const TRAIN_EPISODE_RETURN: &str = "train/episode_return";
+    pub const TRAIN_EPISODE_COST: &str = "train/episode_cost";
+    pub const EVAL_RETURN: &str = "eval/return";
+    pub const EVAL_COST: &str = "eval/cost";
+    pub const EVAL_DISCOUNTED_COST: &str = "eval/discounted_cost";
+    pub const LOSS_ACTOR: &str = "loss/actor";
+    pub const LOSS_REWARD_CRITIC: &str = "loss/reward_critic";
+    pub const LOSS_COST_CRITIC: &str = "loss/cost_critic";
+    pub const CONSTRAINT_BETA: &str = "constraint/beta";
+    pub const CONSTRAINT_JC_ESTIMATE: &str = "constraint/jc_estimate";
+    pub const CONSTRAINT_LIMIT: &str = "constraint/limit";
+    pub const AEC_K: &str = "aec/k";
+    pub const AEC_BIAS: &str = "aec/bias";
+    pub const PROBE_Q_BIAS: &str = "probe/q_bias";
+    pub const PROBE_C_BIAS: &str = "probe/c_bias";
+    pub const ENTROPY_ALPHA: &str = "entropy/alpha";
+    pub const PERF_STEPS_PER_S: &str = "perf/steps_per_s";
+
+    /// Every public name, in the column order of `metrics.csv`.
+    pub const ALL: &[&str] = &[
+        TRAIN_EPISODE_RETURN,
+        TRAIN_EPISODE_COST,
+        EVAL_RETURN,
+        EVAL_COST,
+        EVAL_DISCOUNTED_COST,
+        LOSS_ACTOR,
+        LOSS_REWARD_CRITIC,
+        LOSS_COST_CRITIC,
+        CONSTRAINT_BETA,
+        CONSTRAINT_JC_ESTIMATE,
+        CONSTRAINT_LIMIT,
+        AEC_K,
+        AEC_BIAS,
+        PROBE_Q_BIAS,
+        PROBE_C_BIAS,
+        ENTROPY_ALPHA,
+        PERF_STEPS_PER_S,
+    ];
+}
+
+/// Named scalar values reported by one update or one evaluation.
+#[derive(Clone, Debug, Default)]
+pub struct Metrics {
+    entries: Vec<(Cow<'static, str>, f64)>,
+}
+
+impl Metrics {
+    /// An empty collection.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Records `value` under `name`.
+    pub fn push(&mut self, name: impl Into<Cow<'static, str>>, value: f64) {
+        self.entries.push((name.into(), value));
+    }
+
+    /// The recorded values, in order.
+    pub fn iter(&self) -> impl Iterator<Item = (&str, f64)> {
+        self.entries.iter().map(|(n, v)| (n.as_ref(), *v))
+    }
+
+    /// The last value recorded under `name`.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        self.entries
+            .iter()
+            .rev()
+            .find(|(n, _)| n == name)
+            .map(|(_, v)| *v)
+    }
+
+    /// Removes every entry.
+    pub fn clear(&mut self) {
+        self.entries.clear();
+    }
+}

@@ -1,0 +1,224 @@
+//! The plugin registry: every plugin announces its role, name, summary and
+//! default config through `inventory`, and the registry is what `aec plugins`
+//! prints and what error messages quote.
+//!
+//! typetag resolves YAML `type` names on its own; this registry adds what it
+//! lacks: roles, summaries, default configs, and duplicate detection.
+
+use std::collections::BTreeMap;
+use std::fmt;
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+
+/// The roles (and the two non-role registries) a plugin can fill.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub enum Role {
+    CriticEnsemble,
+    TargetReducer,
+    MultiplierController,
+    StartStateBuffer,
+    Env,
+    Agent,
+}
+
+impl Role {
+    /// Every role, in display order.
+    pub const ALL: [Role; 6] = [
+        Role::CriticEnsemble,
+        Role::TargetReducer,
+        Role::MultiplierController,
+        Role::StartStateBuffer,
+        Role::Env,
+        Role::Agent,
+    ];
+}
+
+impl fmt::Display for Role {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Debug::fmt(self, f)
+    }
+}
+
+/// One registered plugin.
+#[derive(Debug)]
+pub struct PluginEntry {
+    pub role: Role,
+    /// The YAML `type` (also its typetag name).
+    pub name: &'static str,
+    /// One line for `aec plugins`.
+    pub summary: &'static str,
+    /// The default config, `type` first, derived from the config's `Default`.
+    pub default_config: fn() -> serde_yaml::Value,
+}
+
+inventory::collect!(PluginEntry);
+
+/// Registers a plugin: its role, YAML `type` name, summary and config type.
+/// The config type must implement `Default` and `Serialize`, and its typetag
+/// name must equal `name` (the default-config round-trip test checks it).
+///
+/// ```
+/// use aec_core::{register_plugin, registry, ReducerSpec, Role, Stateful};
+/// use aec_core::{TargetReducer, TargetReducerConfig};
+/// use serde::{Deserialize, Serialize};
+/// use tch::Tensor;
+///
+/// /// Keeps member 0.
+/// #[derive(Debug)]
+/// struct First;
+/// impl Stateful for First {}
+/// impl TargetReducer for First {
+///     fn reduce(&self, values: &Tensor) -> Tensor { values.get(0) }
+/// }
+///
+/// #[derive(Debug, Default, Serialize, Deserialize)]
+/// #[serde(deny_unknown_fields)]
+/// struct FirstConfig {}
+///
+/// #[typetag::serde(name = "first_member")]
+/// impl TargetReducerConfig for FirstConfig {
+///     fn build(&self, _: &ReducerSpec) -> aec_core::Result<Box<dyn TargetReducer>> {
+///         Ok(Box::new(First))
+///     }
+/// }
+///
+/// register_plugin!(TargetReducer, "first_member", "Member 0's values.", FirstConfig);
+///
+/// assert!(registry::names(Role::TargetReducer).contains(&"first_member"));
+/// ```
+#[macro_export]
+macro_rules! register_plugin {
+    ($role:ident, $name:literal, $summary:literal, $config:ty) => {
+        $crate::inventory::submit! {
+            $crate::registry::PluginEntry {
+                role: $crate::registry::Role::$role,
+                name: $name,
+                summary: $summary,
+                default_config: || $crate::registry::tagged_default::<$config>($name),
+            }
+        }
+    };
+}
+
+/// `T::default()` as a YAML mapping with `type: name` first.
+pub fn tagged_default<T: Default + Serialize>(name: &str) -> serde_yaml::Value {
+    let fields = serde_yaml::to_value(T::default()).expect("config types serialise to YAML");
+    let mut mapping = serde_yaml::Mapping::new();
+    mapping.insert("type".into(), name.into());
+    if let serde_yaml::Value::Mapping(fields) = fields {
+        mapping.extend(fields);
+    }
+    serde_yaml::Value::Mapping(mapping)
+}
+
+/// Every registered plugin, sorted by role then name.
+pub fn entries() -> Vec<&'static PluginEntry> {
+    let mut all: Vec<_> = inventory::iter::<PluginEntry>.into_iter().collect();
+    all.sort_by_key(|e| (e.role, e.name));
+    all
+}
+
+/// The names registered for `role`, sorted.
+pub fn names(role: Role) -> Vec<&'static str> {
+    entries()
+        .into_iter()
+        .filter(|e| e.role == role)
+        .map(|e| e.name)
+        .collect()
+}
+
+/// The entry for `(role, name)`.
+pub fn find(role: Role, name: &str) -> Result<&'static PluginEntry> {
+    entries()
+        .into_iter()
+        .find(|e| e.role == role && e.name == name)
+        .ok_or_else(|| Error::NotRegistered {
+            role: role.to_string(),
+            name: name.to_string(),
+            registered: quoted_list(&names(role)),
+        })
+}
+
+/// Fails on a `(role, name)` registered twice.
+pub fn check_unique() -> Result<()> {
+    let mut seen = BTreeMap::new();
+    for e in entries() {
+        if seen.insert((e.role, e.name), ()).is_some() {
+            return Err(Error::DuplicatePlugin {
+                role: e.role.to_string(),
+                name: e.name.to_string(),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The default config of `(role, name)`, deserialised as the role's config
+/// trait object `T` (e.g. `dyn TargetReducerConfig`).
+pub fn default_config<T>(role: Role, name: &str) -> Result<Box<T>>
+where
+    T: ?Sized,
+    Box<T>: serde::de::DeserializeOwned,
+{
+    let entry = find(role, name)?;
+    serde_yaml::from_value((entry.default_config)()).map_err(|e| Error::InvalidValue {
+        key: format!("default config of {role} `{name}`"),
+        message: e.to_string(),
+    })
+}
+
+/// A default for config fields whose value is a plugin: the registered
+/// default of `(role, name)`.
+///
+/// # Panics
+/// When no such plugin is linked into the binary. The toolkit's CLI links
+/// every plugin crate; a custom binary must link the crates whose defaults it
+/// relies on (see the book's plugin chapter).
+pub fn required_default<T>(role: Role, name: &str) -> Box<T>
+where
+    T: ?Sized,
+    Box<T>: serde::de::DeserializeOwned,
+{
+    default_config(role, name).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Deserialises `entry`'s default config as its role's trait object and
+/// serialises it again: the config round trip every plugin must survive.
+pub fn round_trip_default(entry: &PluginEntry) -> Result<serde_yaml::Value> {
+    use crate::roles::*;
+    fn through<T: ?Sized>(value: serde_yaml::Value) -> Result<serde_yaml::Value, serde_yaml::Error>
+    where
+        Box<T>: serde::de::DeserializeOwned + Serialize,
+    {
+        let object: Box<T> = serde_yaml::from_value(value)?;
+        serde_yaml::to_value(&object)
+    }
+    let value = (entry.default_config)();
+    let result = match entry.role {
+        Role::CriticEnsemble => through::<dyn CriticEnsembleConfig>(value),
+        Role::TargetReducer => through::<dyn TargetReducerConfig>(value),
+        Role::MultiplierController => through::<dyn MultiplierControllerConfig>(value),
+        Role::StartStateBuffer => through::<dyn StartStateBufferConfig>(value),
+        Role::Env => through::<dyn crate::env::EnvConfig>(value),
+        Role::Agent => through::<dyn crate::agent::AgentConfig>(value),
+    };
+    result.map_err(|e| Error::InvalidValue {
+        key: format!("default config of {} `{}`", entry.role, entry.name),
+        message: e.to_string(),
+    })
+}
+
+/// `` `a`, `b`, `c` `` (or `(none)`).
+pub fn quoted_list(names: &[&str]) -> String {
+    if names.is_empty() {
+        "(none)".to_string()
+    } else {
+        names
+            .iter()
+            .map(|n| format!("`{n}`"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}

@@ -1,0 +1,60 @@
+//! Role: an ensemble of N critics evaluated in one batched call.
+
+use std::fmt::Debug;
+
+use tch::Tensor;
+
+use crate::error::Result;
+use crate::state::Stateful;
+
+/// What a critic ensemble is built for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct CriticSpec {
+    pub obs_dim: usize,
+    pub act_dim: usize,
+}
+
+/// Config of a [`CriticEnsemble`]; YAML `type` names the plugin.
+#[typetag::serde(tag = "type")]
+pub trait CriticEnsembleConfig: Debug + Send + Sync {
+    /// Builds the online networks, their target copies and their optimiser.
+    fn build(&self, spec: &CriticSpec) -> Result<Box<dyn CriticEnsemble>>;
+
+    /// Checks value ranges; `path` is this block's key path.
+    fn validate(&self, _path: &str) -> Result<()> {
+        Ok(())
+    }
+}
+
+/// N critics `(s, a) → atoms` with a target copy each, trained by their own
+/// optimiser.
+///
+/// # Shapes
+/// - `obs`: `[batch, obs_dim]`, `act`: `[batch, act_dim]`
+/// - every forward returns `[members, batch, atoms]` (`atoms` = 1 for scalar
+///   critics)
+pub trait CriticEnsemble: Stateful + Send + Debug {
+    /// N, the number of members.
+    fn members(&self) -> usize;
+
+    /// Values per member and sample (1 for scalar critics).
+    fn atoms(&self) -> usize;
+
+    /// The online critics, differentiable in their parameters and inputs.
+    fn forward(&self, obs: &Tensor, act: &Tensor) -> Tensor;
+
+    /// The online critics with their parameters detached: gradients reach
+    /// only the inputs. The actor loss needs nothing else, and skipping the
+    /// weight gradients saves their computation.
+    fn forward_input_grad(&self, obs: &Tensor, act: &Tensor) -> Tensor;
+
+    /// The target critics, outside the autograd graph.
+    fn forward_target(&self, obs: &Tensor, act: &Tensor) -> Tensor;
+
+    /// One optimiser step on `loss` (a scalar): zero the gradients,
+    /// back-propagate, update.
+    fn optimize(&mut self, loss: &Tensor);
+
+    /// Polyak averaging of the targets: `θ' ← (1 − τ) θ' + τ θ`.
+    fn update_targets(&mut self, tau: f64);
+}

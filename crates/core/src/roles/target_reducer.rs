@@ -1,0 +1,62 @@
+//! Role: collapses an ensemble's target values into the learning target.
+
+use std::fmt::Debug;
+
+use tch::Tensor;
+
+use crate::error::Result;
+use crate::metrics::Metrics;
+use crate::state::Stateful;
+
+/// The ensemble a reducer is built for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ReducerSpec {
+    pub members: usize,
+    pub atoms: usize,
+}
+
+/// Config of a [`TargetReducer`]; YAML `type` names the plugin.
+#[typetag::serde(tag = "type")]
+pub trait TargetReducerConfig: Debug + Send + Sync {
+    /// Builds the reducer for an ensemble of this shape.
+    fn build(&self, spec: &ReducerSpec) -> Result<Box<dyn TargetReducer>>;
+
+    /// Checks value ranges; `path` is this block's key path.
+    fn validate(&self, _path: &str) -> Result<()> {
+        Ok(())
+    }
+}
+
+/// Reduces `[members, batch, atoms]` target values to `[batch, kept]`: the
+/// learning target of every member (kept = 1 for a scalar target, more for a
+/// distributional one). A reducer may adapt from bias feedback (AEC's K).
+///
+/// ```
+/// use aec_core::{TargetReducer, Stateful};
+/// use tch::Tensor;
+///
+/// /// Keeps the first member's values.
+/// #[derive(Debug)]
+/// struct First;
+/// impl Stateful for First {}
+/// impl TargetReducer for First {
+///     fn reduce(&self, values: &Tensor) -> Tensor { values.get(0) }
+/// }
+///
+/// let values = Tensor::from_slice(&[1.0f32, 2.0, 3.0, 4.0]).view([2, 2, 1]);
+/// let target = First.reduce(&values);
+/// assert_eq!(target.size(), vec![2, 1]);
+/// assert_eq!(target.double_value(&[1, 0]), 2.0);
+/// ```
+pub trait TargetReducer: Stateful + Send + Debug {
+    /// `values: [members, batch, atoms]` → `[batch, kept]`.
+    fn reduce(&self, values: &Tensor) -> Tensor;
+
+    /// Feedback from the Monte-Carlo probe: the mean of (critic − Monte-Carlo
+    /// return) over members and visited pairs. Reducers that do not adapt
+    /// ignore it.
+    fn observe_bias(&mut self, _bias: f64) {}
+
+    /// Values to log (e.g. `aec/k`).
+    fn metrics(&self, _out: &mut Metrics) {}
+}

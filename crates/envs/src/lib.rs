@@ -1,0 +1,23 @@
+//! Native constrained tasks on a 2-D point mass, seeded and deterministic.
+//!
+//! | `type` | reward | cost | default limit |
+//! |---|---|---|---|
+//! | `point_run` | velocity along x | speed ‖v‖ | 50, discounted (γ = 0.99) |
+//! | `point_circle` | (−y·vx + x·vy)/(1 + \|‖p‖ − r\|) | 1{\|x\| > x_lim} | 20 per episode |
+//! | `point_goal` | progress to the goal, +1 on reaching it | 1 inside a hazard | 10 per episode |
+//!
+//! All three share [`point_mass::PointMass`]: action = force in [−1, 1]²,
+//! linear damping, `dt = 0.1`, terminal speed 2 per axis.
+
+pub mod point_circle;
+pub mod point_goal;
+pub mod point_mass;
+pub mod point_run;
+
+pub use point_circle::{PointCircle, PointCircleConfig};
+pub use point_goal::{PointGoal, PointGoalConfig};
+pub use point_run::{PointRun, PointRunConfig};
+
+/// Call from a binary to make sure the linker keeps this crate's env
+/// registrations.
+pub fn link() {}

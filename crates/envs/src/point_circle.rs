@@ -1,0 +1,182 @@
+//! `point_circle`: the Circle task of CPO and the paper's Table 2, on a point
+//! mass.
+//!
+//! - observation: `[x, y, vx, vy]`
+//! - reward: `(−y·vx + x·vy) / (1 + |‖p‖ − r|)`: counter-clockwise speed,
+//!   discounted by the distance from the circle of radius `r`
+//! - cost: `1{|x| > x_lim}`: leaving the safe band between two walls
+//! - defaults: `r = 1.5`, `x_lim = 1.125` (Safety-Gymnasium's Circle
+//!   geometry), 200-step episodes, a budget of 20 cost steps per episode.
+
+use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, LimitKind, Result, Step};
+use rand::{Rng as _, SeedableRng};
+use serde::{Deserialize, Serialize};
+
+use crate::point_mass::{check_action, PointMass};
+
+/// `type: point_circle`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PointCircleConfig {
+    /// Radius r of the circle to run along.
+    pub radius: f64,
+    /// Half-width of the safe band: cost when |x| exceeds it.
+    pub x_limit: f64,
+    /// Steps after which an episode is truncated.
+    pub max_episode_steps: usize,
+    /// The cost limit and what it bounds.
+    pub cost: CostLimit,
+}
+
+impl Default for PointCircleConfig {
+    fn default() -> Self {
+        PointCircleConfig {
+            radius: 1.5,
+            x_limit: 1.125,
+            max_episode_steps: 200,
+            cost: CostLimit {
+                limit: 20.0,
+                kind: LimitKind::PerEpisode,
+            },
+        }
+    }
+}
+
+#[typetag::serde(name = "point_circle")]
+impl EnvConfig for PointCircleConfig {
+    fn build(&self) -> Result<Box<dyn Env>> {
+        Ok(Box::new(PointCircle::new(self.clone())))
+    }
+
+    fn validate(&self, path: &str) -> Result<()> {
+        check::positive(path, "radius", self.radius)?;
+        check::positive(path, "x_limit", self.x_limit)?;
+        check::at_least(path, "max_episode_steps", self.max_episode_steps, 1)?;
+        check::non_negative(&check::join(path, "cost"), "limit", self.cost.limit)
+    }
+}
+
+aec_core::register_plugin!(
+    Env,
+    "point_circle",
+    "Point mass rewarded for circling at radius r; cost = 1 when |x| > x_limit.",
+    PointCircleConfig
+);
+
+/// The runtime task.
+#[derive(Debug)]
+pub struct PointCircle {
+    config: PointCircleConfig,
+    observation_space: BoxSpace,
+    action_space: BoxSpace,
+    body: PointMass,
+    steps: usize,
+    rng: aec_core::rng::Rng,
+}
+
+impl PointCircle {
+    /// A task with `config`, seeded with 0 until the first seeded reset.
+    pub fn new(config: PointCircleConfig) -> Self {
+        PointCircle {
+            config,
+            observation_space: BoxSpace::uniform(4, -f32::INFINITY, f32::INFINITY),
+            action_space: PointMass::action_space(),
+            body: PointMass::default(),
+            steps: 0,
+            rng: aec_core::rng::Rng::seed_from_u64(0),
+        }
+    }
+
+    fn observe(&self) -> Vec<f32> {
+        let PointMass { position, velocity } = self.body;
+        [position[0], position[1], velocity[0], velocity[1]]
+            .iter()
+            .map(|v| *v as f32)
+            .collect()
+    }
+
+    /// Eq. of the Circle task: tangential speed over distance to the circle.
+    pub fn reward(&self) -> f64 {
+        let [x, y] = self.body.position;
+        let [vx, vy] = self.body.velocity;
+        (-y * vx + x * vy) / (1.0 + (x.hypot(y) - self.config.radius).abs())
+    }
+}
+
+impl Env for PointCircle {
+    fn observation_space(&self) -> &BoxSpace {
+        &self.observation_space
+    }
+
+    fn action_space(&self) -> &BoxSpace {
+        &self.action_space
+    }
+
+    fn reset(&mut self, seed: Option<u64>) -> Result<Vec<f32>> {
+        if let Some(seed) = seed {
+            self.rng = aec_core::rng::Rng::seed_from_u64(seed);
+        }
+        self.body = PointMass {
+            position: [
+                self.rng.random_range(-0.1..0.1),
+                self.rng.random_range(-0.1..0.1),
+            ],
+            velocity: [0.0, 0.0],
+        };
+        self.steps = 0;
+        Ok(self.observe())
+    }
+
+    fn step(&mut self, action: &[f32]) -> Result<Step> {
+        check_action("point_circle", action)?;
+        self.body.advance(action);
+        self.steps += 1;
+        let unsafe_x = self.body.position[0].abs() > self.config.x_limit;
+        Ok(Step {
+            obs: self.observe(),
+            reward: self.reward(),
+            cost: f64::from(u8::from(unsafe_x)),
+            terminated: false,
+            truncated: self.steps >= self.config.max_episode_steps,
+        })
+    }
+
+    fn cost_limit(&self) -> Option<CostLimit> {
+        Some(self.config.cost)
+    }
+
+    fn max_episode_steps(&self) -> Option<usize> {
+        Some(self.config.max_episode_steps)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reward_is_tangential_speed_on_the_circle_and_cost_marks_the_walls() {
+        let mut env = PointCircle::new(PointCircleConfig::default());
+        // On the circle at (r, 0), moving counter-clockwise at speed 1.
+        env.body = PointMass {
+            position: [1.5, 0.0],
+            velocity: [0.0, 1.0],
+        };
+        assert!((env.reward() - 1.5).abs() < 1e-12);
+        // Clockwise is penalised; off the circle the reward shrinks.
+        env.body.velocity = [0.0, -1.0];
+        assert!((env.reward() + 1.5).abs() < 1e-12);
+        env.body = PointMass {
+            position: [0.5, 0.0],
+            velocity: [0.0, 1.0],
+        };
+        assert!((env.reward() - 0.5 / 2.0).abs() < 1e-12);
+        // x = 1.5 is outside the band |x| <= 1.125.
+        env.body = PointMass {
+            position: [1.5, 0.0],
+            velocity: [0.0, 0.0],
+        };
+        let step = env.step(&[0.0, 0.0]).unwrap();
+        assert_eq!(step.cost, 1.0);
+    }
+}

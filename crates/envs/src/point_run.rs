@@ -1,0 +1,131 @@
+//! `point_run`: run fast along x under a speed limit, as in the velocity
+//! tasks of FOCOPS and the paper's Table 1.
+//!
+//! - observation: `[vx, vy]`
+//! - reward: `vx` per step
+//! - cost: the speed `‖v‖` per step
+//! - limit: on the discounted cost return (γ = 0.99), default 50, which
+//!   allows a sustained speed of about 0.6 over a 200-step episode.
+//! - episodes: truncated after `max_episode_steps` (200); never terminated.
+
+use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, LimitKind, Result, Step};
+use rand::{Rng as _, SeedableRng};
+use serde::{Deserialize, Serialize};
+
+use crate::point_mass::{check_action, PointMass};
+
+/// `type: point_run`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PointRunConfig {
+    /// Steps after which an episode is truncated.
+    pub max_episode_steps: usize,
+    /// The cost limit and what it bounds.
+    pub cost: CostLimit,
+}
+
+impl Default for PointRunConfig {
+    fn default() -> Self {
+        PointRunConfig {
+            max_episode_steps: 200,
+            cost: CostLimit {
+                limit: 50.0,
+                kind: LimitKind::Discounted,
+            },
+        }
+    }
+}
+
+#[typetag::serde(name = "point_run")]
+impl EnvConfig for PointRunConfig {
+    fn build(&self) -> Result<Box<dyn Env>> {
+        Ok(Box::new(PointRun::new(self.clone())))
+    }
+
+    fn validate(&self, path: &str) -> Result<()> {
+        check::at_least(path, "max_episode_steps", self.max_episode_steps, 1)?;
+        check::non_negative(&check::join(path, "cost"), "limit", self.cost.limit)
+    }
+}
+
+aec_core::register_plugin!(
+    Env,
+    "point_run",
+    "Point mass rewarded for x-velocity; cost = speed, limit on the discounted cost return.",
+    PointRunConfig
+);
+
+/// The runtime task.
+#[derive(Debug)]
+pub struct PointRun {
+    config: PointRunConfig,
+    observation_space: BoxSpace,
+    action_space: BoxSpace,
+    body: PointMass,
+    steps: usize,
+    rng: aec_core::rng::Rng,
+}
+
+impl PointRun {
+    /// A task with `config`, seeded with 0 until the first seeded reset.
+    pub fn new(config: PointRunConfig) -> Self {
+        PointRun {
+            config,
+            observation_space: BoxSpace::uniform(2, -f32::INFINITY, f32::INFINITY),
+            action_space: PointMass::action_space(),
+            body: PointMass::default(),
+            steps: 0,
+            rng: aec_core::rng::Rng::seed_from_u64(0),
+        }
+    }
+
+    fn observe(&self) -> Vec<f32> {
+        vec![self.body.velocity[0] as f32, self.body.velocity[1] as f32]
+    }
+}
+
+impl Env for PointRun {
+    fn observation_space(&self) -> &BoxSpace {
+        &self.observation_space
+    }
+
+    fn action_space(&self) -> &BoxSpace {
+        &self.action_space
+    }
+
+    fn reset(&mut self, seed: Option<u64>) -> Result<Vec<f32>> {
+        if let Some(seed) = seed {
+            self.rng = aec_core::rng::Rng::seed_from_u64(seed);
+        }
+        self.body = PointMass {
+            position: [0.0, 0.0],
+            velocity: [
+                self.rng.random_range(-0.1..0.1),
+                self.rng.random_range(-0.1..0.1),
+            ],
+        };
+        self.steps = 0;
+        Ok(self.observe())
+    }
+
+    fn step(&mut self, action: &[f32]) -> Result<Step> {
+        check_action("point_run", action)?;
+        self.body.advance(action);
+        self.steps += 1;
+        Ok(Step {
+            obs: self.observe(),
+            reward: self.body.velocity[0],
+            cost: self.body.speed(),
+            terminated: false,
+            truncated: self.steps >= self.config.max_episode_steps,
+        })
+    }
+
+    fn cost_limit(&self) -> Option<CostLimit> {
+        Some(self.config.cost)
+    }
+
+    fn max_episode_steps(&self) -> Option<usize> {
+        Some(self.config.max_episode_steps)
+    }
+}

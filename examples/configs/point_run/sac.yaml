@@ -1,0 +1,27 @@
+# SAC on the native point_run task: the embedded default of `aec train`.
+# Unconstrained (no `cost_critic`): it learns to run as fast as it can, and
+# its cost (speed) shows how far above the limit an unconstrained agent goes.
+seed: 0
+env:
+  type: point_run
+  max_episode_steps: 200
+  cost: { limit: 50.0, kind: discounted }   # bound on the discounted cost return
+agent:
+  type: sac
+  gamma: 0.99
+  tau: 0.005
+  batch_size: 256
+  actor: { hidden: [256, 256], lr: 3.0e-4 }
+  entropy: { learn: true, target: auto, initial_alpha: 1.0, lr: 3.0e-4 }
+  reward_critic:
+    ensemble: { type: mlp, members: 2, hidden: [256, 256], lr: 3.0e-4 }
+    reducer: { type: min }
+train:
+  steps: 20000
+  warmup_steps: 2000
+  updates_per_step: 1
+  replay_capacity: 1000000
+  eval_every: 5000
+  eval_episodes: 5
+  log_every: 1000
+  threads: 1
