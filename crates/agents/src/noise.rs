@@ -28,6 +28,9 @@ mod tests {
         assert!((var - 1.0).abs() < 0.05, "variance {var}");
         let a = standard_normal(&mut stream(5, Stream::Exploration), 3, 2);
         let b = standard_normal(&mut stream(5, Stream::Exploration), 3, 2);
-        assert_eq!(Vec::<f32>::try_from(a.flatten(0, -1)).unwrap(), Vec::<f32>::try_from(b.flatten(0, -1)).unwrap());
+        assert_eq!(
+            Vec::<f32>::try_from(a.flatten(0, -1)).unwrap(),
+            Vec::<f32>::try_from(b.flatten(0, -1)).unwrap()
+        );
     }
 }

@@ -44,7 +44,11 @@ impl EventWriter {
     }
 
     /// Writes `values` as scalars at `step`, in one event.
-    pub fn scalars<'a>(&mut self, step: u64, values: impl IntoIterator<Item = (&'a str, f64)>) -> Result<()> {
+    pub fn scalars<'a>(
+        &mut self,
+        step: u64,
+        values: impl IntoIterator<Item = (&'a str, f64)>,
+    ) -> Result<()> {
         let mut summary = Vec::new();
         for (tag, value) in values {
             let mut v = Vec::new();
@@ -71,7 +75,9 @@ impl EventWriter {
         frame.extend_from_slice(&masked_crc32c(&len).to_le_bytes());
         frame.extend_from_slice(data);
         frame.extend_from_slice(&masked_crc32c(data).to_le_bytes());
-        self.out.write_all(&frame).map_err(|e| Error::io(&self.path, e))
+        self.out
+            .write_all(&frame)
+            .map_err(|e| Error::io(&self.path, e))
     }
 }
 
@@ -160,7 +166,8 @@ mod tests {
             let len_crc = u32::from_le_bytes(bytes[at + 8..at + 12].try_into().unwrap());
             assert_eq!(len_crc, masked_crc32c(&bytes[at..at + 8]));
             let data = &bytes[at + 12..at + 12 + len];
-            let data_crc = u32::from_le_bytes(bytes[at + 12 + len..at + 16 + len].try_into().unwrap());
+            let data_crc =
+                u32::from_le_bytes(bytes[at + 12 + len..at + 16 + len].try_into().unwrap());
             assert_eq!(data_crc, masked_crc32c(data));
             records.push(data.to_vec());
             at += 16 + len;

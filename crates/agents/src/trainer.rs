@@ -168,13 +168,23 @@ pub fn train(config: &RunConfig, options: &TrainOptions) -> Result<Summary> {
         }
 
         let done = t + 1;
-        if train.eval_every > 0 && done % train.eval_every as u64 == 0 && done < train.steps as u64 {
-            let e = evaluate(agent.as_mut(), eval_env.as_mut(), train.eval_episodes, eval_seed, eval_steps)?;
+        if train.eval_every > 0 && done % train.eval_every as u64 == 0 && done < train.steps as u64
+        {
+            let e = evaluate(
+                agent.as_mut(),
+                eval_env.as_mut(),
+                train.eval_episodes,
+                eval_seed,
+                eval_steps,
+            )?;
             record_evaluation(&mut log, &e);
         }
         if done % train.log_every as u64 == 0 || done == train.steps as u64 {
             let elapsed = interval_start.0.elapsed().as_secs_f64().max(1e-9);
-            log.record(names::PERF_STEPS_PER_S, (done - interval_start.1) as f64 / elapsed);
+            log.record(
+                names::PERF_STEPS_PER_S,
+                (done - interval_start.1) as f64 / elapsed,
+            );
             if let Some(l) = &limit {
                 log.record(names::CONSTRAINT_LIMIT, l.discounted);
             }
@@ -186,7 +196,13 @@ pub fn train(config: &RunConfig, options: &TrainOptions) -> Result<Summary> {
         }
     }
 
-    let final_eval = evaluate(agent.as_mut(), eval_env.as_mut(), train.eval_episodes, eval_seed, eval_steps)?;
+    let final_eval = evaluate(
+        agent.as_mut(),
+        eval_env.as_mut(),
+        train.eval_episodes,
+        eval_seed,
+        eval_steps,
+    )?;
     record_evaluation(&mut log, &final_eval);
     log.write_row(train.steps as u64)?;
     log.flush()?;
@@ -206,7 +222,8 @@ pub fn train(config: &RunConfig, options: &TrainOptions) -> Result<Summary> {
 }
 
 fn check_finite(t: u64, step: &aec_core::Step) -> Result<()> {
-    if !step.reward.is_finite() || !step.cost.is_finite() || step.obs.iter().any(|v| !v.is_finite()) {
+    if !step.reward.is_finite() || !step.cost.is_finite() || step.obs.iter().any(|v| !v.is_finite())
+    {
         return Err(Error::Env(format!(
             "step {t}: non-finite output (reward {}, cost {}, observation {:?})",
             step.reward, step.cost, step.obs
@@ -249,7 +266,8 @@ impl RowSummary {
         let show = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.1}"));
         format!(
             "{} steps/s | return {} | cost {} | eval return {} cost {}",
-            self.steps_per_s.map_or("-".to_string(), |v| format!("{v:.0}")),
+            self.steps_per_s
+                .map_or("-".to_string(), |v| format!("{v:.0}")),
             show(self.episode_return),
             show(self.episode_cost),
             show(self.eval_return),
@@ -274,8 +292,10 @@ impl Progress {
         if std::io::stderr().is_terminal() {
             let bar = ProgressBar::new(total);
             bar.set_style(
-                ProgressStyle::with_template("{bar:30} {pos}/{len} [{elapsed_precise}<{eta}] {msg}")
-                    .expect("valid template"),
+                ProgressStyle::with_template(
+                    "{bar:30} {pos}/{len} [{elapsed_precise}<{eta}] {msg}",
+                )
+                .expect("valid template"),
             );
             Progress::Bar(bar)
         } else {

@@ -43,7 +43,14 @@ train: { steps: 5000, warmup_steps: 500, eval_every: 0, eval_episodes: 3, log_ev
 fn sac_on_point_run_beats_any_random_policy_by_far() {
     aec_plugin_basic::link();
     aec_envs::link();
-    let config = load(Source::Text { name: "learning test", text: CONFIG }, &[]).unwrap();
+    let config = load(
+        Source::Text {
+            name: "learning test",
+            text: CONFIG,
+        },
+        &[],
+    )
+    .unwrap();
     let dir = tempfile::tempdir().unwrap();
     let summary = train(
         &config,
@@ -59,5 +66,8 @@ fn sac_on_point_run_beats_any_random_policy_by_far() {
     assert!(random.abs() < 50.0, "random policy return {random}");
     let ret = summary.eval.return_mean;
     eprintln!("SAC point_run: eval return {ret:.1} after 5000 steps (random policy {random:.1})");
-    assert!(ret > 200.0, "evaluation return {ret} is not above the threshold 200");
+    assert!(
+        ret > 200.0,
+        "evaluation return {ret} is not above the threshold 200"
+    );
 }

@@ -29,7 +29,11 @@ pub fn link_builtin_plugins() {
 }
 
 #[derive(Debug, Parser)]
-#[command(name = "aec", version, about = "Constrained off-policy RL: AEC, FCB, SAC and friends")]
+#[command(
+    name = "aec",
+    version,
+    about = "Constrained off-policy RL: AEC, FCB, SAC and friends"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -28,7 +28,11 @@ pub fn positive(path: &str, field: &str, value: f64) -> Result<()> {
     if value > 0.0 && value.is_finite() {
         Ok(())
     } else {
-        Err(out_of_range(join(path, field), value, "a finite value > 0".into()))
+        Err(out_of_range(
+            join(path, field),
+            value,
+            "a finite value > 0".into(),
+        ))
     }
 }
 
@@ -37,7 +41,11 @@ pub fn non_negative(path: &str, field: &str, value: f64) -> Result<()> {
     if value >= 0.0 && value.is_finite() {
         Ok(())
     } else {
-        Err(out_of_range(join(path, field), value, "a finite value >= 0".into()))
+        Err(out_of_range(
+            join(path, field),
+            value,
+            "a finite value >= 0".into(),
+        ))
     }
 }
 
@@ -72,7 +80,11 @@ pub fn at_least(path: &str, field: &str, value: usize, min: usize) -> Result<()>
     if value >= min {
         Ok(())
     } else {
-        Err(out_of_range(join(path, field), value, format!("an integer >= {min}")))
+        Err(out_of_range(
+            join(path, field),
+            value,
+            format!("an integer >= {min}"),
+        ))
     }
 }
 

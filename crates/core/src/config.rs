@@ -320,7 +320,10 @@ mod tests {
             &["agent.actor.hidden=[8, 8]", "agent.gamma=0.9", "seed=3"],
         )
         .unwrap();
-        assert_eq!(t["agent"]["actor"]["hidden"], serde_yaml::from_str::<serde_yaml::Value>("[8, 8]").unwrap());
+        assert_eq!(
+            t["agent"]["actor"]["hidden"],
+            serde_yaml::from_str::<serde_yaml::Value>("[8, 8]").unwrap()
+        );
         assert_eq!(t["agent"]["gamma"].as_f64(), Some(0.9));
         assert_eq!(t["seed"].as_i64(), Some(3));
     }

@@ -14,7 +14,10 @@ pub enum Error {
 
     /// The YAML could not be parsed; `message` carries the line and column.
     #[error("{source_name}: malformed YAML: {message}")]
-    MalformedYaml { source_name: String, message: String },
+    MalformedYaml {
+        source_name: String,
+        message: String,
+    },
 
     /// A key that no config type knows.
     #[error("unknown key `{key}`: {expected}")]

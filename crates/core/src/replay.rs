@@ -256,7 +256,10 @@ mod tests {
         for row in 0..64 {
             let k = rew[row];
             // Only the 8 newest transitions (3..=10) survive.
-            assert!((3.0..=10.0).contains(&k), "sampled an overwritten transition {k}");
+            assert!(
+                (3.0..=10.0).contains(&k),
+                "sampled an overwritten transition {k}"
+            );
             seen.insert(k as i64);
             assert_eq!(obs[2 * row], k);
             assert_eq!(obs[2 * row + 1], -k);
@@ -265,7 +268,10 @@ mod tests {
             assert_eq!(next[2 * row], k + 1.0);
             assert_eq!(term[row], if k as usize % 5 == 4 { 1.0 } else { 0.0 });
         }
-        assert!(seen.len() >= 6, "64 uniform draws over 8 slots hit only {seen:?}");
+        assert!(
+            seen.len() >= 6,
+            "64 uniform draws over 8 slots hit only {seen:?}"
+        );
     }
 
     #[test]

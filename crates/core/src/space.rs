@@ -23,7 +23,9 @@ impl BoxSpace {
                 high.len()
             )));
         }
-        if let Some(i) = (0..low.len()).find(|&i| !(low[i] <= high[i])) {
+        if let Some(i) =
+            (0..low.len()).find(|&i| low[i].partial_cmp(&high[i]).is_none_or(|o| o.is_gt()))
+        {
             return Err(Error::Env(format!(
                 "box bound {i}: low {} is not <= high {}",
                 low[i], high[i]
@@ -64,7 +66,13 @@ impl BoxSpace {
         self.low
             .iter()
             .zip(&self.high)
-            .map(|(lo, hi)| if lo == hi { *lo } else { rng.random_range(*lo..*hi) })
+            .map(|(lo, hi)| {
+                if lo == hi {
+                    *lo
+                } else {
+                    rng.random_range(*lo..*hi)
+                }
+            })
             .collect()
     }
 

@@ -26,8 +26,8 @@ impl PointMass {
     /// Semi-implicit Euler: `v ← v (1 − damping·dt) + a·dt`, then `p ← p + v·dt`.
     /// Actions are clipped to the action space.
     pub fn advance(&mut self, action: &[f32]) {
-        for axis in 0..2 {
-            let force = f64::from(action[axis]).clamp(-1.0, 1.0);
+        for (axis, &force) in action.iter().enumerate().take(2) {
+            let force = f64::from(force).clamp(-1.0, 1.0);
             self.velocity[axis] =
                 self.velocity[axis] * (1.0 - DAMPING * DT) + force * ACCELERATION * DT;
             self.position[axis] += self.velocity[axis] * DT;

@@ -21,8 +21,18 @@ fn rollout(env: &mut dyn Env, seed: u64) -> Vec<(Vec<f32>, f64, f64, bool, bool)
         let angle = t as f32 * 0.37;
         let step = env.step(&[angle.cos(), angle.sin() * 0.8]).unwrap();
         let done = step.terminated || step.truncated;
-        trace.push((step.obs.clone(), step.reward, step.cost, step.terminated, step.truncated));
-        obs = if done { env.reset(None).unwrap() } else { step.obs };
+        trace.push((
+            step.obs.clone(),
+            step.reward,
+            step.cost,
+            step.terminated,
+            step.truncated,
+        ));
+        obs = if done {
+            env.reset(None).unwrap()
+        } else {
+            step.obs
+        };
         trace.push((obs.clone(), 0.0, 0.0, false, false));
     }
     trace

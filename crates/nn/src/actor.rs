@@ -113,8 +113,12 @@ mod tests {
         let joint = squashed_log_prob(&mean, &log_std, &u).double_value(&[0, 0]);
         let separate: f64 = (0..2)
             .map(|i| {
-                squashed_log_prob(&mean.narrow(1, i, 1), &log_std.narrow(1, i, 1), &u.narrow(1, i, 1))
-                    .double_value(&[0, 0])
+                squashed_log_prob(
+                    &mean.narrow(1, i, 1),
+                    &log_std.narrow(1, i, 1),
+                    &u.narrow(1, i, 1),
+                )
+                .double_value(&[0, 0])
             })
             .sum();
         assert!((joint - separate).abs() < 1e-5);
@@ -133,7 +137,10 @@ mod tests {
         assert_eq!(s.log_prob.size(), vec![32, 1]);
         assert!(s.action.abs().max().double_value(&[]) <= 1.0);
         assert!(bool::try_from(s.log_prob.isfinite().all()).unwrap());
-        let diff = (actor.mode(&obs) - actor.mode(&obs)).abs().max().double_value(&[]);
+        let diff = (actor.mode(&obs) - actor.mode(&obs))
+            .abs()
+            .max()
+            .double_value(&[]);
         assert_eq!(diff, 0.0);
     }
 }

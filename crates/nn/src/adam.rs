@@ -114,7 +114,12 @@ impl Adam {
 impl Stateful for Adam {
     fn state(&self) -> Result<PluginState> {
         let mut tensors = Vec::new();
-        for (i, (m, v)) in self.first_moments.iter().zip(&self.second_moments).enumerate() {
+        for (i, (m, v)) in self
+            .first_moments
+            .iter()
+            .zip(&self.second_moments)
+            .enumerate()
+        {
             tensors.push((format!("m.{i}"), m.shallow_clone()));
             tensors.push((format!("v.{i}"), v.shallow_clone()));
         }

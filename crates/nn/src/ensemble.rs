@@ -118,7 +118,10 @@ mod tests {
             let mlp = crate::Mlp::new(&member_vs.root(), input, &hidden, output);
             tch::no_grad(|| {
                 for (linear, (w, b)) in mlp.layers().iter().zip(ensemble.layers()) {
-                    linear.ws.shallow_clone().copy_(&w.get(member).transpose(0, 1));
+                    linear
+                        .ws
+                        .shallow_clone()
+                        .copy_(&w.get(member).transpose(0, 1));
                     linear
                         .bs
                         .as_ref()

@@ -1,4 +1,5 @@
 # SAC on the native point_run task: the embedded default of `aec train`.
+# Small networks suit the 2-D task and keep the run to about a minute.
 # Unconstrained (no `cost_critic`): it learns to run as fast as it can, and
 # its cost (speed) shows how far above the limit an unconstrained agent goes.
 seed: 0
@@ -10,11 +11,11 @@ agent:
   type: sac
   gamma: 0.99
   tau: 0.005
-  batch_size: 256
-  actor: { hidden: [256, 256], lr: 3.0e-4 }
+  batch_size: 128
+  actor: { hidden: [64, 64], lr: 3.0e-4 }
   entropy: { learn: true, target: auto, initial_alpha: 1.0, lr: 3.0e-4 }
   reward_critic:
-    ensemble: { type: mlp, members: 2, hidden: [256, 256], lr: 3.0e-4 }
+    ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 3.0e-4 }
     reducer: { type: min }
 train:
   steps: 20000

@@ -156,7 +156,10 @@ impl Stateful for MlpEnsemble {
     fn state(&self) -> Result<PluginState> {
         let adam = self.adam.state()?;
         let mut tensors = Vec::new();
-        for (prefix, store) in [("online", &self.online_store), ("target", &self.target_store)] {
+        for (prefix, store) in [
+            ("online", &self.online_store),
+            ("target", &self.target_store),
+        ] {
             for (name, t) in sorted_variables(store) {
                 tensors.push((format!("{prefix}.{name}"), t));
             }
@@ -172,7 +175,10 @@ impl Stateful for MlpEnsemble {
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
         tch::no_grad(|| -> Result<()> {
-            for (prefix, store) in [("online", &self.online_store), ("target", &self.target_store)] {
+            for (prefix, store) in [
+                ("online", &self.online_store),
+                ("target", &self.target_store),
+            ] {
                 for (name, mut t) in sorted_variables(store) {
                     t.copy_(state.tensor(&format!("{prefix}.{name}"))?);
                 }
@@ -220,7 +226,10 @@ mod tests {
         let act = Tensor::randn([5, 2], (Kind::Float, Device::Cpu));
         let q = ensemble.forward(&obs, &act);
         assert_eq!(q.size(), vec![4, 5, 1]);
-        let gap = (q - ensemble.forward_target(&obs, &act)).abs().max().double_value(&[]);
+        let gap = (q - ensemble.forward_target(&obs, &act))
+            .abs()
+            .max()
+            .double_value(&[]);
         assert!(gap < 1e-7);
     }
 
@@ -274,14 +283,21 @@ mod tests {
         let saved = a.state().unwrap();
         let copied = PluginState {
             values: saved.values.clone(),
-            tensors: saved.tensors.iter().map(|(n, t)| (n.clone(), t.copy())).collect(),
+            tensors: saved
+                .tensors
+                .iter()
+                .map(|(n, t)| (n.clone(), t.copy()))
+                .collect(),
         };
         tch::manual_seed(99);
         let mut b = MlpEnsemble::new(&config, &spec());
         b.load_state(&copied).unwrap();
         step(&mut a);
         step(&mut b);
-        let gap = (a.forward(&obs, &act) - b.forward(&obs, &act)).abs().max().double_value(&[]);
+        let gap = (a.forward(&obs, &act) - b.forward(&obs, &act))
+            .abs()
+            .max()
+            .double_value(&[]);
         assert!(gap < 1e-7, "restored ensemble diverged by {gap}");
         let gap = (a.forward_target(&obs, &act) - b.forward_target(&obs, &act))
             .abs()

@@ -89,7 +89,9 @@ mod tests {
     fn each_reducer_equals_a_brute_force_loop_on_random_values() {
         let mut rng = rand::rngs::StdRng::seed_from_u64(4);
         for &(n, b, atoms) in &[(2, 7, 1), (10, 5, 1), (5, 3, 25), (1, 4, 2)] {
-            let values: Vec<f32> = (0..n * b * atoms).map(|_| rng.random_range(-5.0..5.0)).collect();
+            let values: Vec<f32> = (0..n * b * atoms)
+                .map(|_| rng.random_range(-5.0..5.0))
+                .collect();
             let tensor = Tensor::from_slice(&values).view([n as i64, b as i64, atoms as i64]);
             for how in [Reduction::Min, Reduction::Max, Reduction::Mean] {
                 let got = Vec::<f32>::try_from(how.reduce(&tensor).flatten(0, -1)).unwrap();

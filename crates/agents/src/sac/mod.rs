@@ -65,13 +65,16 @@ impl Sac {
             actor_store.trainable_variables(),
             AdamConfig::with_lr(config.actor.lr),
         );
-        let critic = config.reward_critic.ensemble.build(&CriticSpec { obs_dim, act_dim })?;
+        let critic = config
+            .reward_critic
+            .ensemble
+            .build(&CriticSpec { obs_dim, act_dim })?;
         let reducer = config.reward_critic.reducer.build(&ReducerSpec {
             members: critic.members(),
             atoms: critic.atoms(),
         })?;
-        let log_alpha = Tensor::from_slice(&[config.entropy.initial_alpha.ln() as f32])
-            .set_requires_grad(true);
+        let log_alpha =
+            Tensor::from_slice(&[config.entropy.initial_alpha.ln() as f32]).set_requires_grad(true);
         let alpha_adam = Adam::new(
             vec![log_alpha.shallow_clone()],
             AdamConfig::with_lr(config.entropy.lr),
@@ -119,7 +122,8 @@ impl Agent for Sac {
         let unit = tch::no_grad(|| match mode {
             ActMode::Deterministic => self.actor.mode(&obs),
             ActMode::Explore => {
-                let noise = crate::noise::standard_normal(&mut self.exploration_rng, 1, self.act_dim);
+                let noise =
+                    crate::noise::standard_normal(&mut self.exploration_rng, 1, self.act_dim);
                 self.actor.sample(&obs, &noise).action
             }
         });
@@ -190,7 +194,9 @@ impl Stateful for Sac {
             for (name, mut t) in self.actor_store.variables() {
                 t.copy_(state.tensor(&format!("actor.{name}"))?);
             }
-            self.log_alpha.shallow_clone().copy_(state.tensor("log_alpha")?);
+            self.log_alpha
+                .shallow_clone()
+                .copy_(state.tensor("log_alpha")?);
             Ok(())
         })?;
         self.actor_adam.load_state(&part("actor_adam"))?;

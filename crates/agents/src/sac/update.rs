@@ -28,7 +28,9 @@ pub fn update(sac: &mut Sac, batch: &Batch, metrics: &mut Metrics) -> Result<()>
     let target: Tensor = tch::no_grad(|| {
         let noise = standard_normal(&mut sac.sampling_rng, batch_size, sac.act_dim);
         let next = sac.actor.sample(&batch.next_obs, &noise);
-        let next_q = sac.reducer.reduce(&sac.critic.forward_target(&batch.next_obs, &next.action));
+        let next_q = sac
+            .reducer
+            .reduce(&sac.critic.forward_target(&batch.next_obs, &next.action));
         let soft_value: Tensor = next_q - &alpha * &next.log_prob; // [B, kept]
         let not_done: Tensor = 1.0 - &batch.terminated; // [B, 1]
         &batch.reward + not_done * mean_over_kept(&soft_value) * sac.config.gamma
@@ -41,7 +43,10 @@ pub fn update(sac: &mut Sac, batch: &Batch, metrics: &mut Metrics) -> Result<()>
     // ---- actor ----
     let noise = standard_normal(&mut sac.sampling_rng, batch_size, sac.act_dim);
     let sample = sac.actor.sample(&batch.obs, &noise);
-    let q_pi = mean_over_kept(&sac.reducer.reduce(&sac.critic.forward_input_grad(&batch.obs, &sample.action)));
+    let q_pi = mean_over_kept(
+        &sac.reducer
+            .reduce(&sac.critic.forward_input_grad(&batch.obs, &sample.action)),
+    );
     let actor_loss = (&alpha * &sample.log_prob - q_pi).mean(Kind::Float);
     sac.actor_adam.backward_step(&actor_loss);
 

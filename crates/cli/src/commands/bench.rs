@@ -7,7 +7,9 @@ use std::time::Instant;
 
 use aec_agents::SacConfig;
 use aec_core::rng::{stream, Stream};
-use aec_core::{Agent, AgentConfig, AgentSpec, BoxSpace, EnvConfig, Metrics, ReplayBuffer, Transition};
+use aec_core::{
+    Agent, AgentConfig, AgentSpec, BoxSpace, EnvConfig, Metrics, ReplayBuffer, Transition,
+};
 use aec_envs::{PointCircleConfig, PointGoalConfig, PointRunConfig};
 use rand::Rng as _;
 use serde::Serialize;
@@ -74,9 +76,15 @@ pub fn run(quick: bool, json: bool) -> anyhow::Result<()> {
     tch::set_num_threads(1);
 
     if json {
-        println!("{}", serde_json::to_string_pretty(&serde_json::json!({ "figures": figures }))?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&serde_json::json!({ "figures": figures }))?
+        );
     } else {
-        println!("{:<64} {:>8} {:>12} {:>12} {:>12} {:>8}", "figure", "threads", "median", "min", "max", "unit");
+        println!(
+            "{:<64} {:>8} {:>12} {:>12} {:>12} {:>8}",
+            "figure", "threads", "median", "min", "max", "unit"
+        );
         for f in &figures {
             println!(
                 "{:<64} {:>8} {:>12.2} {:>12.2} {:>12.2} {:>8}",
@@ -92,7 +100,9 @@ pub fn run(quick: bool, json: bool) -> anyhow::Result<()> {
 fn env_steps_per_second(config: &dyn EnvConfig, steps: usize) -> anyhow::Result<f64> {
     let mut env = config.build()?;
     let mut rng = stream(0, Stream::Exploration);
-    let actions: Vec<Vec<f32>> = (0..1024).map(|_| env.action_space().sample(&mut rng)).collect();
+    let actions: Vec<Vec<f32>> = (0..1024)
+        .map(|_| env.action_space().sample(&mut rng))
+        .collect();
     env.reset(Some(0))?;
     let started = Instant::now();
     for t in 0..steps {

@@ -53,10 +53,5 @@ pub trait StartStateBuffer: Stateful + Send + Debug {
     fn observe_episode_start(&mut self, _obs: &[f32]) {}
 
     /// `batch` states, `[batch, obs_dim]`, or `None` while there are none.
-    fn sample(
-        &mut self,
-        batch: usize,
-        replay: &mut ReplayBuffer,
-        rng: &mut Rng,
-    ) -> Option<Tensor>;
+    fn sample(&mut self, batch: usize, replay: &mut ReplayBuffer, rng: &mut Rng) -> Option<Tensor>;
 }
