@@ -3,8 +3,7 @@
 use aec_agents::SacConfig;
 use aec_core::rng::{stream, Stream};
 use aec_core::{
-    ActMode, Agent, AgentConfig, AgentSpec, BoxSpace, Metrics, PluginState, ReplayBuffer,
-    Transition,
+    ActMode, AgentConfig, AgentSpec, BoxSpace, Metrics, PluginState, ReplayBuffer, Transition,
 };
 use rand::Rng as _;
 
@@ -54,8 +53,10 @@ fn deep_copy(state: &PluginState) -> PluginState {
 fn a_restored_sac_agent_continues_bit_for_bit() {
     tch::set_num_threads(1);
     aec_plugin_basic::link();
-    let mut config = SacConfig::default();
-    config.batch_size = 32;
+    let mut config = SacConfig {
+        batch_size: 32,
+        ..SacConfig::default()
+    };
     config.actor.hidden = vec![16];
     let mut replay_a = filled_replay();
     let mut replay_b = filled_replay();

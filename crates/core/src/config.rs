@@ -48,6 +48,7 @@ fn default_agent() -> Box<dyn AgentConfig> {
     registry::required_default(Role::Agent, "sac")
 }
 
+// ANCHOR: train_config
 /// The training loop's settings (`train:`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -85,6 +86,7 @@ impl Default for TrainConfig {
         }
     }
 }
+// ANCHOR_END: train_config
 
 impl TrainConfig {
     /// Checks value ranges under `path` (`train`).

@@ -8,6 +8,7 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use super::Sac;
 
+// ANCHOR: sac_config
 /// SAC's config. Defaults follow the SAC paper and Stable-Baselines3.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -39,6 +40,7 @@ impl Default for SacConfig {
         }
     }
 }
+// ANCHOR_END: sac_config
 
 /// `agent.actor`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
