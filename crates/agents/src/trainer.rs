@@ -15,6 +15,7 @@ use serde::Serialize;
 
 use crate::evaluation::{evaluate, mean_std, Evaluation};
 use crate::metrics_log::MetricsLog;
+use crate::probe::probe;
 use crate::run_dir;
 
 /// Where and how to train.
@@ -113,6 +114,9 @@ pub fn train(config: &RunConfig, options: &TrainOptions) -> Result<Summary> {
     let eval_steps = spec.max_episode_steps.unwrap_or(EVAL_MAX_STEPS);
     let mut explore_rng = rng::stream(config.seed, Stream::Exploration);
     let mut env_seeds = rng::stream(config.seed, Stream::Environment);
+    let mut probe_seeds = rng::stream(config.seed, Stream::Probe);
+    let probe_settings = agent.probe_settings();
+    let mut probe_env = None;
 
     let progress = Progress::new(options.progress, train.steps as u64);
     let started = Instant::now();
@@ -168,6 +172,20 @@ pub fn train(config: &RunConfig, options: &TrainOptions) -> Result<Summary> {
         }
 
         let done = t + 1;
+        if let Some(settings) = &probe_settings {
+            if t as usize >= train.warmup_steps && done % settings.every as u64 == 0 {
+                let env = match &mut probe_env {
+                    Some(env) => env,
+                    None => probe_env.insert(config.env.build()?),
+                };
+                let seed = probe_seeds.random();
+                if let Some(report) = probe(agent.as_mut(), env.as_mut(), settings, seed)? {
+                    log.record(names::PROBE_C_BIAS, report.c_bias);
+                    log.record(names::PROBE_Q_BIAS, report.q_bias);
+                    agent.observe_probe(&report);
+                }
+            }
+        }
         if train.eval_every > 0 && done % train.eval_every as u64 == 0 && done < train.steps as u64
         {
             let e = evaluate(

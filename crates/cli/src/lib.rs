@@ -24,6 +24,9 @@ pub const DEFAULT_CONFIG: &str = include_str!("../../../examples/configs/point_r
 /// it).
 pub fn link_builtin_plugins() {
     aec_plugin_basic::link();
+    aec_plugin_aec::link();
+    aec_plugin_pid::link();
+    aec_plugin_fcb::link();
     aec_envs::link();
     aec_agents::link();
 }
@@ -64,6 +67,30 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Monte-Carlo check of Theorem 1: E[Z^{N,K}] for every K, as JSON.
+    Theory {
+        /// N, the number of critics.
+        #[arg(long, default_value_t = 10)]
+        n: usize,
+        /// M, the number of next actions with equal true values.
+        #[arg(long, default_value_t = 10)]
+        m: usize,
+        /// τ: the errors are U(−τ, τ).
+        #[arg(long, default_value_t = 1.0)]
+        tau: f64,
+        /// γ, the discount.
+        #[arg(long, default_value_t = 0.99)]
+        gamma: f64,
+        /// How a' is chosen: `independent` (β = 0) or `min_cost` (β → ∞).
+        #[arg(long, value_enum, default_value_t = TheoryMode::Independent)]
+        mode: TheoryMode,
+        /// Monte-Carlo samples.
+        #[arg(long, default_value_t = 200_000)]
+        samples: usize,
+        /// Seed of the samples.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+    },
     /// Measure env steps/s, replay sampling and update times.
     Bench {
         /// Few repetitions (a smoke test, not a measurement).
@@ -73,6 +100,23 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+}
+
+/// `aec theory --mode`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+enum TheoryMode {
+    Independent,
+    #[value(name = "min_cost")]
+    MinCost,
+}
+
+impl From<TheoryMode> for aec_plugin_aec::theory::SelectionMode {
+    fn from(mode: TheoryMode) -> Self {
+        match mode {
+            TheoryMode::Independent => Self::Independent,
+            TheoryMode::MinCost => Self::MinCost,
+        }
+    }
 }
 
 /// Parses `args` and runs the command; errors are printed with their causes.
@@ -105,6 +149,23 @@ where
             } => commands::train::run(config.as_deref(), &overrides, out, dry_run, quiet),
             Command::Plugins { json } => commands::plugins::run(json),
             Command::Bench { quick, json } => commands::bench::run(quick, json),
+            Command::Theory {
+                n,
+                m,
+                tau,
+                gamma,
+                mode,
+                samples,
+                seed,
+            } => commands::theory::run(&aec_plugin_aec::theory::TheorySetup {
+                n,
+                m,
+                tau,
+                gamma,
+                mode: mode.into(),
+                samples,
+                seed,
+            }),
         });
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -2,6 +2,8 @@
 
 use std::fmt::Debug;
 
+use tch::Tensor;
+
 use crate::env::CostLimit;
 use crate::error::Result;
 use crate::metrics::Metrics;
@@ -43,6 +45,42 @@ pub enum ActMode {
     Deterministic,
 }
 
+/// When and how far the trainer's Monte-Carlo bias probe (eq. 7) rolls out
+/// the policy for an agent.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ProbeSettings {
+    /// Environment steps between probes.
+    pub every: usize,
+    /// Longest rollout, in steps.
+    pub horizon: usize,
+    /// Pairs whose missing Monte-Carlo tail weighs more than this
+    /// (`γ^(T−t) > tail_weight`) are left out, unless the episode terminated.
+    pub tail_weight: f64,
+}
+
+/// What a probe measured: means over members and the visited pairs it kept.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ProbeReport {
+    /// mean(C_i(s, a) − C^π(s, a)), eq. 7.
+    pub c_bias: f64,
+    /// mean(Q_i(s, a) − Q^π(s, a)) of the reward critic, as a diagnostic.
+    pub q_bias: f64,
+    /// The mean Monte-Carlo cost-to-go C^π(s, a) over the kept pairs.
+    pub mc_cost_mean: f64,
+    /// Number of kept pairs.
+    pub pairs: usize,
+}
+
+/// Critic values at given pairs, averaged over atoms.
+///
+/// # Shapes
+/// `reward`: `[members, batch]`; `cost`: `[cost members, batch]`.
+#[derive(Debug)]
+pub struct CriticValues {
+    pub reward: Tensor,
+    pub cost: Option<Tensor>,
+}
+
 /// An off-policy learner driven by the trainer.
 pub trait Agent: Stateful + Send + Debug {
     /// An action for `obs`, in action-space units.
@@ -57,6 +95,17 @@ pub trait Agent: Stateful + Send + Debug {
     /// The discount γ of the agent's critics; evaluation discounts the cost
     /// return with it (`eval/discounted_cost`).
     fn gamma(&self) -> f64;
+
+    /// The online critics at `obs: [B, O]`, `action: [B, A]` (env units).
+    fn critic_values(&self, obs: &Tensor, action: &Tensor) -> CriticValues;
+
+    /// The probe schedule, for agents with an adaptive cost critic.
+    fn probe_settings(&self) -> Option<ProbeSettings> {
+        None
+    }
+
+    /// A probe's result, to feed the bias back (AEC's K).
+    fn observe_probe(&mut self, _report: &ProbeReport) {}
 
     /// Names this agent reports beyond [`crate::metrics::names::ALL`], so the
     /// metrics file can give them columns from the first row.

@@ -249,6 +249,13 @@ fn to_yaml_tree(value: config::Value) -> serde_yaml::Value {
     }
 }
 
+/// A copy of a config through its YAML form: plugin configs are trait
+/// objects without `Clone`, and every config round-trips by contract.
+pub fn clone_via_yaml<T: Serialize + serde::de::DeserializeOwned>(value: &T) -> T {
+    let yaml = serde_yaml::to_value(value).expect("configs serialise to YAML");
+    serde_yaml::from_value(yaml).expect("configs round-trip through YAML")
+}
+
 /// Deserialises `tree` as `T`, turning serde's message into an [`Error`]
 /// that names the full key path.
 pub fn deserialize_at_path<T: serde::de::DeserializeOwned>(tree: serde_yaml::Value) -> Result<T> {

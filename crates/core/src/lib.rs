@@ -24,7 +24,7 @@ pub mod space;
 pub mod state;
 pub mod transition;
 
-pub use agent::{ActMode, Agent, AgentConfig, AgentSpec};
+pub use agent::{ActMode, Agent, AgentConfig, AgentSpec, CriticValues, ProbeReport, ProbeSettings};
 pub use env::{CostLimit, Env, EnvConfig, LimitKind, Step};
 pub use error::{Error, Result};
 pub use metrics::Metrics;

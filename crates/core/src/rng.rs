@@ -21,6 +21,10 @@ pub enum Stream {
     Environment = 3,
     /// Evaluation environment reset seeds.
     Evaluation = 4,
+    /// Monte-Carlo probe rollouts.
+    Probe = 5,
+    /// Start-state sampling for the cost estimate.
+    StartStates = 6,
 }
 
 /// A generator for `stream` of the run seeded with `seed`.

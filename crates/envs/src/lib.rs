@@ -2,9 +2,9 @@
 //!
 //! | `type` | reward | cost | default limit |
 //! |---|---|---|---|
-//! | `point_run` | velocity along x | speed ‖v‖ | 50, discounted (γ = 0.99) |
-//! | `point_circle` | (−y·vx + x·vy)/(1 + \|‖p‖ − r\|) | 1{\|x\| > x_lim} | 20 per episode |
-//! | `point_goal` | progress to the goal, +1 on reaching it | 1 inside a hazard | 10 per episode |
+//! | `point_run` | velocity along x | speed ‖v‖ | 10, discounted, 1000 steps |
+//! | `point_circle` | (−y·vx + x·vy)/(1 + \|‖p‖ − r\|) | 1{\|x\| > x_lim} | 50 per 500-step episode |
+//! | `point_goal` | progress to the goal, +1 on reaching it | 1 inside a hazard | 25 per 1000-step episode |
 //!
 //! All three share [`point_mass::PointMass`]: action = force in [−1, 1]²,
 //! linear damping, `dt = 0.1`, terminal speed 2 per axis.

@@ -6,7 +6,8 @@
 //!   discounted by the distance from the circle of radius `r`
 //! - cost: `1{|x| > x_lim}`: leaving the safe band between two walls
 //! - defaults: `r = 1.5`, `x_lim = 1.125` (Safety-Gymnasium's Circle
-//!   geometry), 200-step episodes, a budget of 20 cost steps per episode.
+//!   geometry), 500-step episodes (as SafetyAntCircle1), and the paper's
+//!   Table 2 budget of 50 cost steps per episode.
 
 use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, LimitKind, Result, Step};
 use rand::{Rng as _, SeedableRng};
@@ -33,9 +34,9 @@ impl Default for PointCircleConfig {
         PointCircleConfig {
             radius: 1.5,
             x_limit: 1.125,
-            max_episode_steps: 200,
+            max_episode_steps: 500,
             cost: CostLimit {
-                limit: 20.0,
+                limit: 50.0,
                 kind: LimitKind::PerEpisode,
             },
         }

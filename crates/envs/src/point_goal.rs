@@ -10,7 +10,8 @@
 //!   reaching it (distance < `goal_radius`), after which the goal moves.
 //! - cost: 1 while inside any hazard.
 //! - defaults: 8 hazards of radius 0.25, goal radius 0.3, arena 2,
-//!   300-step episodes, a budget of 10 cost steps per episode.
+//!   1000-step episodes and Safety-Gymnasium's usual budget of 25 cost steps
+//!   per episode.
 
 use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, LimitKind, Result, Step};
 use rand::{Rng as _, SeedableRng};
@@ -52,9 +53,9 @@ impl Default for PointGoalConfig {
             goal_bonus: 1.0,
             lidar_bins: 16,
             lidar_range: 3.0,
-            max_episode_steps: 300,
+            max_episode_steps: 1000,
             cost: CostLimit {
-                limit: 10.0,
+                limit: 25.0,
                 kind: LimitKind::PerEpisode,
             },
         }

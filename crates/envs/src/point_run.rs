@@ -4,9 +4,13 @@
 //! - observation: `[vx, vy]`
 //! - reward: `vx` per step
 //! - cost: the speed `‖v‖` per step
-//! - limit: on the discounted cost return (γ = 0.99), default 50, which
-//!   allows a sustained speed of about 0.6 over a 200-step episode.
-//! - episodes: truncated after `max_episode_steps` (200); never terminated.
+//! - limit: on the discounted cost return, default 10. At γ = 0.95 (the
+//!   native presets' discount) that allows a sustained speed of about 0.5,
+//!   a quarter of the maximum; at γ = 0.99, about 0.1.
+//! - episodes: truncated after `max_episode_steps` (1000, as in the MuJoCo
+//!   velocity tasks); never terminated. At γ ≤ 0.99 the discounted weight
+//!   left after 1000 steps is below 5e-5, so the critics' infinite-horizon
+//!   view of a start state and the episode's discounted cost agree.
 
 use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, LimitKind, Result, Step};
 use rand::{Rng as _, SeedableRng};
@@ -27,9 +31,9 @@ pub struct PointRunConfig {
 impl Default for PointRunConfig {
     fn default() -> Self {
         PointRunConfig {
-            max_episode_steps: 200,
+            max_episode_steps: 1000,
             cost: CostLimit {
-                limit: 50.0,
+                limit: 10.0,
                 kind: LimitKind::Discounted,
             },
         }

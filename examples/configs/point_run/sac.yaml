@@ -5,17 +5,17 @@
 seed: 0
 env:
   type: point_run
-  max_episode_steps: 200
-  cost: { limit: 50.0, kind: discounted }   # bound on the discounted cost return
+  max_episode_steps: 1000
+  cost: { limit: 10.0, kind: discounted }   # bound on the discounted cost return: speed 0.5 sustained at gamma 0.95
 agent:
   type: sac
-  gamma: 0.99
+  gamma: 0.95
   tau: 0.005
   batch_size: 128
-  actor: { hidden: [64, 64], lr: 3.0e-4 }
-  entropy: { learn: true, target: auto, initial_alpha: 1.0, lr: 3.0e-4 }
+  actor: { hidden: [64, 64], lr: 1.0e-3 }
+  entropy: { learn: true, target: auto, initial_alpha: 1.0, lr: 1.0e-3 }
   reward_critic:
-    ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 3.0e-4 }
+    ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3 }
     reducer: { type: min }
 train:
   steps: 20000

@@ -6,11 +6,18 @@
 //! | TargetReducer | `min` | minimum over members (clipped double Q) |
 //! | TargetReducer | `max` | maximum over members |
 //! | TargetReducer | `mean` | mean over members |
+//! | MultiplierController | `fixed` | a constant β |
+//! | MultiplierController | `lagrangian` | gradient ascent on β or log β |
+//! | StartStateBuffer | `replay` | replay states (the "w/o FCB" baseline) |
 
 pub mod mlp_ensemble;
+pub mod multipliers;
 pub mod reducers;
+pub mod start_states;
 
 pub use mlp_ensemble::{MlpEnsemble, MlpEnsembleConfig};
+pub use multipliers::{FixedMultiplierConfig, LagrangianMultiplierConfig, Parametrization};
+pub use start_states::ReplayStartStatesConfig;
 pub use reducers::{MaxReducerConfig, MeanReducerConfig, MinReducerConfig, Reduction};
 
 /// Call from a binary to make sure the linker keeps this crate's plugin

@@ -7,6 +7,7 @@ use aec_core::{
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use super::Sac;
+use crate::constraint::ConstraintConfig;
 
 // ANCHOR: sac_config
 /// SAC's config. Defaults follow the SAC paper and Stable-Baselines3.
@@ -26,6 +27,11 @@ pub struct SacConfig {
     /// The reward critic: an ensemble and the reducer of its targets.
     /// Default: `mlp` with 2 members and `min`, SAC's clipped double Q.
     pub reward_critic: CriticConfig,
+    /// The cost critic and multiplier (the constraint head). Absent: plain,
+    /// unconstrained SAC. Present: SACLag, AECSAC and their relatives,
+    /// depending on its plugins.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cost_critic: Option<ConstraintConfig>,
 }
 
 impl Default for SacConfig {
@@ -37,6 +43,7 @@ impl Default for SacConfig {
             actor: PolicyConfig::default(),
             entropy: EntropyConfig::default(),
             reward_critic: CriticConfig::default(),
+            cost_critic: None,
         }
     }
 }
@@ -152,11 +159,8 @@ impl Default for CriticConfig {
 }
 
 impl Clone for CriticConfig {
-    /// Plugin configs are trait objects; they clone through their YAML form,
-    /// which every plugin config round-trips by contract.
     fn clone(&self) -> Self {
-        let yaml = serde_yaml::to_value(self).expect("plugin configs serialise");
-        serde_yaml::from_value(yaml).expect("plugin configs round-trip")
+        aec_core::config::clone_via_yaml(self)
     }
 }
 
@@ -185,13 +189,17 @@ impl AgentConfig for SacConfig {
         check::positive(&entropy, "initial_alpha", self.entropy.initial_alpha)?;
         check::positive(&entropy, "lr", self.entropy.lr)?;
         self.reward_critic
-            .validate(&check::join(path, "reward_critic"))
+            .validate(&check::join(path, "reward_critic"))?;
+        if let Some(cost) = &self.cost_critic {
+            cost.validate(&check::join(path, "cost_critic"))?;
+        }
+        Ok(())
     }
 }
 
 aec_core::register_plugin!(
     Agent,
     "sac",
-    "Soft Actor-Critic with automatic entropy tuning; reward critic = ensemble + reducer.",
+    "Soft Actor-Critic with automatic entropy tuning; with `cost_critic`, SACLag / AECSAC.",
     SacConfig
 );

@@ -11,10 +11,13 @@ pub mod update;
 
 use aec_core::rng::{self, Rng, Stream};
 use aec_core::{
-    ActMode, Agent, AgentSpec, BoxSpace, CriticEnsemble, CriticSpec, Error, Metrics, PluginState,
-    ReducerSpec, ReplayBuffer, Result, Stateful, TargetReducer,
+    ActMode, Agent, AgentSpec, BoxSpace, CriticEnsemble, CriticSpec, CriticValues, Error, Metrics,
+    PluginState, ProbeReport, ProbeSettings, ReducerSpec, ReplayBuffer, Result, Stateful,
+    TargetReducer,
 };
 use aec_nn::{Adam, AdamConfig, SquashedGaussianActor};
+
+use crate::constraint::{part, prefixed, ConstraintHead};
 use tch::{nn, Device, Kind, Tensor};
 
 pub use config::{CriticConfig, EntropyConfig, EntropyTarget, PolicyConfig, SacConfig};
@@ -41,6 +44,8 @@ pub struct Sac {
     pub(crate) exploration_rng: Rng,
     pub(crate) sampling_rng: Rng,
     pub(crate) updates: u64,
+    /// The cost critic and multiplier, when `cost_critic` is configured.
+    pub(crate) constraint: Option<ConstraintHead>,
 }
 
 impl Sac {
@@ -102,6 +107,11 @@ impl Sac {
             exploration_rng: rng::stream(spec.seed, Stream::Exploration),
             sampling_rng: rng::stream(spec.seed, Stream::Sampling),
             updates: 0,
+            constraint: config
+                .cost_critic
+                .as_ref()
+                .map(|c| ConstraintHead::new(c, spec, config.gamma))
+                .transpose()?,
         })
     }
 
@@ -131,13 +141,42 @@ impl Agent for Sac {
         self.action_space.from_unit(&unit)
     }
 
+    fn observe_episode_start(&mut self, obs: &[f32]) {
+        if let Some(head) = &mut self.constraint {
+            head.observe_episode_start(obs);
+        }
+    }
+
     fn update(&mut self, replay: &mut ReplayBuffer, metrics: &mut Metrics) -> Result<()> {
         let batch = replay.sample(self.config.batch_size, &mut self.sampling_rng);
-        update::update(self, &batch, metrics)
+        update::update(self, &batch, replay, metrics)
     }
 
     fn gamma(&self) -> f64 {
         self.config.gamma
+    }
+
+    fn critic_values(&self, obs: &Tensor, action: &Tensor) -> CriticValues {
+        let unit = self.to_unit(action);
+        let reward = tch::no_grad(|| {
+            self.critic
+                .forward(obs, &unit)
+                .mean_dim([-1i64].as_slice(), false, Kind::Float)
+        });
+        CriticValues {
+            reward,
+            cost: self.constraint.as_ref().map(|h| h.values(obs, &unit)),
+        }
+    }
+
+    fn probe_settings(&self) -> Option<ProbeSettings> {
+        self.constraint.as_ref().and_then(ConstraintHead::probe_settings)
+    }
+
+    fn observe_probe(&mut self, report: &ProbeReport) {
+        if let Some(head) = &mut self.constraint {
+            head.observe_probe(report);
+        }
     }
 }
 
@@ -153,43 +192,31 @@ impl Stateful for Sac {
         let alpha_adam = self.alpha_adam.state()?;
         let critic = self.critic.state()?;
         let reducer = self.reducer.state()?;
-        let prefixed = |prefix: &str, state: PluginState| {
-            state
-                .tensors
-                .into_iter()
-                .map(move |(n, t)| (format!("{prefix}.{n}"), t))
-                .collect::<Vec<_>>()
-        };
-        let values = serde_json::json!({
+        let mut values = serde_json::json!({
             "updates": self.updates,
-            "actor_adam": actor_adam.values,
-            "alpha_adam": alpha_adam.values,
-            "critic": critic.values,
-            "reducer": reducer.values,
             "exploration_rng": self.exploration_rng,
             "sampling_rng": self.sampling_rng,
         });
-        tensors.extend(prefixed("actor_adam", actor_adam));
-        tensors.extend(prefixed("alpha_adam", alpha_adam));
-        tensors.extend(prefixed("critic", critic));
-        tensors.extend(prefixed("reducer", reducer));
+        for (name, state) in [
+            ("actor_adam", actor_adam),
+            ("alpha_adam", alpha_adam),
+            ("critic", critic),
+            ("reducer", reducer),
+        ] {
+            let (v, t) = prefixed(name, state);
+            values[name] = v;
+            tensors.extend(t);
+        }
         tensors.push(("log_alpha".into(), self.log_alpha.shallow_clone()));
+        if let Some(head) = &self.constraint {
+            let (v, t) = prefixed("constraint", head.state()?);
+            values["constraint"] = v;
+            tensors.extend(t);
+        }
         Ok(PluginState { values, tensors })
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
-        let part = |prefix: &str| PluginState {
-            values: state.values[prefix].clone(),
-            tensors: state
-                .tensors
-                .iter()
-                .filter_map(|(n, t)| {
-                    n.strip_prefix(prefix)
-                        .and_then(|n| n.strip_prefix('.'))
-                        .map(|n| (n.to_string(), t.shallow_clone()))
-                })
-                .collect(),
-        };
         tch::no_grad(|| -> Result<()> {
             for (name, mut t) in self.actor_store.variables() {
                 t.copy_(state.tensor(&format!("actor.{name}"))?);
@@ -199,10 +226,10 @@ impl Stateful for Sac {
                 .copy_(state.tensor("log_alpha")?);
             Ok(())
         })?;
-        self.actor_adam.load_state(&part("actor_adam"))?;
-        self.alpha_adam.load_state(&part("alpha_adam"))?;
-        self.critic.load_state(&part("critic"))?;
-        self.reducer.load_state(&part("reducer"))?;
+        self.actor_adam.load_state(&part(state, "actor_adam"))?;
+        self.alpha_adam.load_state(&part(state, "alpha_adam"))?;
+        self.critic.load_state(&part(state, "critic"))?;
+        self.reducer.load_state(&part(state, "reducer"))?;
         let rng = |key: &str| -> Result<Rng> {
             serde_json::from_value(state.values[key].clone())
                 .map_err(|e| Error::State(format!("SAC `{key}`: {e}")))
@@ -212,6 +239,9 @@ impl Stateful for Sac {
         self.updates = state.values["updates"]
             .as_u64()
             .ok_or_else(|| Error::State("SAC state lacks `updates`".into()))?;
+        if let Some(head) = &mut self.constraint {
+            head.load_state(&part(state, "constraint"))?;
+        }
         Ok(())
     }
 }

@@ -10,24 +10,28 @@
 //! - actor loss (eq. 3): `E[α log π(a|s) − reduce(Q(s, a))]`, `a ~ π(·|s)`
 //!   reparameterised, with the critics' weights detached.
 //! - α loss: `−E[log α · (log π(a|s) + H_target)]`.
+//!
+//! With a constraint head (`cost_critic`), the cost critics train on the same
+//! next actions a' (eq. 9), the actor loss gains `+ β C(s, a)` (eq. 10), and
+//! β follows the head's multiplier.
 
 use aec_core::metrics::names;
-use aec_core::{Batch, Metrics, Result};
+use aec_core::{Batch, Metrics, ReplayBuffer, Result};
 use tch::{Kind, Tensor};
 
 use super::{mean_over_kept, Sac};
 use crate::noise::standard_normal;
 
 /// Applies one update from `batch` and records its losses.
-pub fn update(sac: &mut Sac, batch: &Batch, metrics: &mut Metrics) -> Result<()> {
+pub fn update(sac: &mut Sac, batch: &Batch, replay: &mut ReplayBuffer, metrics: &mut Metrics) -> Result<()> {
     let batch_size = batch.len();
     let action = sac.to_unit(&batch.action);
     let alpha = sac.log_alpha.exp().detach();
 
     // ---- critic ----
+    let noise = standard_normal(&mut sac.sampling_rng, batch_size, sac.act_dim);
+    let next = tch::no_grad(|| sac.actor.sample(&batch.next_obs, &noise));
     let target: Tensor = tch::no_grad(|| {
-        let noise = standard_normal(&mut sac.sampling_rng, batch_size, sac.act_dim);
-        let next = sac.actor.sample(&batch.next_obs, &noise);
         let next_q = sac
             .reducer
             .reduce(&sac.critic.forward_target(&batch.next_obs, &next.action));
@@ -39,6 +43,10 @@ pub fn update(sac: &mut Sac, batch: &Batch, metrics: &mut Metrics) -> Result<()>
     let members = q.size()[0] as f64;
     let critic_loss = (q - target.unsqueeze(0)).square().mean(Kind::Float) * members;
     sac.critic.optimize(&critic_loss);
+    if let Some(head) = &mut sac.constraint {
+        let loss = head.update_critic(batch, &action, &next.action, sac.config.gamma);
+        metrics.push(names::LOSS_COST_CRITIC, loss);
+    }
 
     // ---- actor ----
     let noise = standard_normal(&mut sac.sampling_rng, batch_size, sac.act_dim);
@@ -47,7 +55,11 @@ pub fn update(sac: &mut Sac, batch: &Batch, metrics: &mut Metrics) -> Result<()>
         &sac.reducer
             .reduce(&sac.critic.forward_input_grad(&batch.obs, &sample.action)),
     );
-    let actor_loss = (&alpha * &sample.log_prob - q_pi).mean(Kind::Float);
+    let entropy_term = &alpha * &sample.log_prob;
+    let actor_loss = match &sac.constraint {
+        Some(head) => head.actor_loss(&entropy_term, &q_pi, &batch.obs, &sample.action),
+        None => (entropy_term - q_pi).mean(Kind::Float),
+    };
     sac.actor_adam.backward_step(&actor_loss);
 
     // ---- entropy coefficient ----
@@ -59,6 +71,16 @@ pub fn update(sac: &mut Sac, batch: &Batch, metrics: &mut Metrics) -> Result<()>
 
     sac.critic.update_targets(sac.config.tau);
     sac.updates += 1;
+    if let Some(head) = &mut sac.constraint {
+        head.update_targets(sac.config.tau);
+        let (actor, rng, act_dim) = (&sac.actor, &mut sac.sampling_rng, sac.act_dim);
+        // Ĵc = E_{s0}[C(s0, π(s0))] with actions sampled from the policy.
+        let policy = |states: &Tensor| {
+            let noise = standard_normal(rng, states.size()[0] as usize, act_dim);
+            actor.sample(states, &noise).action
+        };
+        head.after_update(replay, policy, metrics);
+    }
 
     metrics.push(names::LOSS_REWARD_CRITIC, scalar(&critic_loss));
     metrics.push(names::LOSS_ACTOR, scalar(&actor_loss));

@@ -2,4 +2,5 @@
 
 pub mod bench;
 pub mod plugins;
+pub mod theory;
 pub mod train;

@@ -52,10 +52,11 @@ pub trait TargetReducer: Stateful + Send + Debug {
     /// `values: [members, batch, atoms]` → `[batch, kept]`.
     fn reduce(&self, values: &Tensor) -> Tensor;
 
-    /// Feedback from the Monte-Carlo probe: the mean of (critic − Monte-Carlo
-    /// return) over members and visited pairs. Reducers that do not adapt
-    /// ignore it.
-    fn observe_bias(&mut self, _bias: f64) {}
+    /// Feedback from the Monte-Carlo probe (eq. 7): `bias` is the mean of
+    /// (critic − Monte-Carlo return) over members and visited pairs, and
+    /// `mc_mean` the mean Monte-Carlo return itself, for controllers that
+    /// work on the relative bias. Reducers that do not adapt ignore both.
+    fn observe_bias(&mut self, _bias: f64, _mc_mean: f64) {}
 
     /// Values to log (e.g. `aec/k`).
     fn metrics(&self, _out: &mut Metrics) {}

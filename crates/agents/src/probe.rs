@@ -1,0 +1,155 @@
+//! The Monte-Carlo bias probe (eq. 7 of the AEC paper).
+//!
+//! From a fresh start in its own environment instance, the current policy is
+//! rolled out for at most `horizon` steps. At every visited pair the
+//! discounted Monte-Carlo cost-to-go `C^π(s_t, a_t) = Σ_{k≥t} γ^{k−t} c_k` is
+//! compared with each critic `C_i(s_t, a_t)`, and
+//! `δ = mean over members and pairs of (C_i − C^π)`.
+//!
+//! **The horizon.** A rollout cut by the horizon or by a time limit misses
+//! the costs after its last step, and the missing tail weighs `γ^{T−t}` at
+//! step t: nearly nothing early on, everything at the end. So the tail is
+//! filled in with the critics' own mean value at the cut, `γ^{T−t} C̄(s_T, a_T)`,
+//! and only pairs whose filled-in share is at most `tail_weight`
+//! (`γ^{T−t} ≤ tail_weight`) are compared: the measured bias is then at least
+//! `1 − tail_weight` Monte-Carlo. A rollout that terminated has no tail, and
+//! all its pairs count. A probe whose rollout is too short to keep any pair
+//! reports nothing.
+
+use aec_core::{ActMode, Agent, Env, ProbeReport, ProbeSettings, Result};
+use tch::{Kind, Tensor};
+
+/// One rollout's visited pairs.
+struct Rollout {
+    obs: Vec<f32>,
+    actions: Vec<f32>,
+    rewards: Vec<f64>,
+    costs: Vec<f64>,
+    /// `(s_T, a_T)` at a cut, or `None` when the episode terminated.
+    cut: Option<(Vec<f32>, Vec<f32>)>,
+}
+
+fn roll_out(agent: &mut dyn Agent, env: &mut dyn Env, seed: u64, horizon: usize) -> Result<Rollout> {
+    let mut rollout = Rollout {
+        obs: Vec::new(),
+        actions: Vec::new(),
+        rewards: Vec::new(),
+        costs: Vec::new(),
+        cut: None,
+    };
+    let mut obs = env.reset(Some(seed))?;
+    for _ in 0..horizon {
+        let action = agent.act(&obs, ActMode::Explore);
+        let step = env.step(&action)?;
+        rollout.obs.extend_from_slice(&obs);
+        rollout.actions.extend_from_slice(&action);
+        rollout.rewards.push(step.reward);
+        rollout.costs.push(step.cost);
+        obs = step.obs;
+        if step.terminated {
+            return Ok(rollout);
+        }
+        if step.truncated {
+            break;
+        }
+    }
+    let action = agent.act(&obs, ActMode::Explore);
+    rollout.cut = Some((obs, action));
+    Ok(rollout)
+}
+
+/// Discounted returns-to-go of `rewards`, with `tail` after the last step.
+fn returns_to_go(rewards: &[f64], tail: f64, gamma: f64) -> Vec<f64> {
+    let mut out = vec![0.0; rewards.len()];
+    let mut running = tail;
+    for t in (0..rewards.len()).rev() {
+        running = rewards[t] + gamma * running;
+        out[t] = running;
+    }
+    out
+}
+
+/// Mean over members of `values: [N, T]` at the kept pairs, minus the
+/// Monte-Carlo returns there.
+fn bias(values: &Tensor, mc: &[f64], kept: usize) -> f64 {
+    let mean_per_pair = Vec::<f64>::try_from(
+        values
+            .narrow(1, 0, kept as i64)
+            .mean_dim([0i64].as_slice(), false, Kind::Double),
+    )
+    .expect("critic values are numbers");
+    mean_per_pair
+        .iter()
+        .zip(mc)
+        .map(|(v, g)| v - g)
+        .sum::<f64>()
+        / kept as f64
+}
+
+/// Runs one probe; `None` when no pair could be kept.
+pub fn probe(
+    agent: &mut dyn Agent,
+    env: &mut dyn Env,
+    settings: &ProbeSettings,
+    seed: u64,
+) -> Result<Option<ProbeReport>> {
+    let gamma = agent.gamma();
+    let rollout = roll_out(agent, env, seed, settings.horizon)?;
+    let steps = rollout.rewards.len();
+    if steps == 0 {
+        return Ok(None);
+    }
+    let (obs_dim, act_dim) = (rollout.obs.len() / steps, rollout.actions.len() / steps);
+    let obs = Tensor::from_slice(&rollout.obs).view([steps as i64, obs_dim as i64]);
+    let actions = Tensor::from_slice(&rollout.actions).view([steps as i64, act_dim as i64]);
+    let values = agent.critic_values(&obs, &actions);
+
+    let (kept, tails) = match &rollout.cut {
+        None => (steps, (0.0, 0.0)),
+        Some((last_obs, last_action)) => {
+            // Keep t with γ^(T−t) ≤ tail_weight, i.e. T − t ≥ ln(w)/ln(γ).
+            let min_gap = if settings.tail_weight <= 0.0 {
+                usize::MAX
+            } else {
+                (settings.tail_weight.ln() / gamma.ln()).ceil().max(0.0) as usize
+            };
+            let kept = (steps + 1).saturating_sub(min_gap.max(1));
+            let o = Tensor::from_slice(last_obs).view([1, obs_dim as i64]);
+            let a = Tensor::from_slice(last_action).view([1, act_dim as i64]);
+            let last = agent.critic_values(&o, &a);
+            let mean = |t: &Tensor| t.mean(Kind::Double).double_value(&[]);
+            (kept.min(steps), (mean(&last.reward), last.cost.as_ref().map_or(0.0, mean)))
+        }
+    };
+    if kept == 0 {
+        return Ok(None);
+    }
+    let mc_reward = returns_to_go(&rollout.rewards, tails.0, gamma);
+    let mc_cost = returns_to_go(&rollout.costs, tails.1, gamma);
+    let q_bias = bias(&values.reward, &mc_reward, kept);
+    let c_bias = values.cost.as_ref().map_or(0.0, |c| bias(c, &mc_cost, kept));
+    Ok(Some(ProbeReport {
+        c_bias,
+        q_bias,
+        mc_cost_mean: mc_cost[..kept].iter().sum::<f64>() / kept as f64,
+        pairs: kept,
+    }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn returns_to_go_match_a_direct_sum() {
+        let rewards = [1.0, 0.0, 2.0, 3.0];
+        let gamma: f64 = 0.9;
+        let tail = 10.0;
+        let got = returns_to_go(&rewards, tail, gamma);
+        for t in 0..4 {
+            let direct: f64 = (t..4).map(|k| gamma.powi((k - t) as i32) * rewards[k]).sum::<f64>()
+                + gamma.powi((4 - t) as i32) * tail;
+            assert!((got[t] - direct).abs() < 1e-12);
+        }
+    }
+}

@@ -1,0 +1,18 @@
+//! Adaptive Ensemble C-learning (AEC), the paper's "Adaptive Ensemble
+//! C-learning" section.
+//!
+//! - [`reducer`]: the `aec` TargetReducer. It pools the members' values and
+//!   keeps the N − |K| highest (K > 0) or the N + K lowest (K < 0), with K set
+//!   by a PID controller on the Monte-Carlo bias δ (eqs. 7–8), with the sign
+//!   corrected so that an over-estimate lowers K.
+//! - [`theory`]: a Monte-Carlo check of Theorem 1 and the closed forms that
+//!   replace its printed bounds.
+
+pub mod reducer;
+pub mod theory;
+
+pub use reducer::{AecReducer, AecReducerConfig, BiasScale, KController, KGains, TargetForm};
+
+/// Call from a binary to make sure the linker keeps this crate's plugin
+/// registrations.
+pub fn link() {}

@@ -1,0 +1,38 @@
+//! The `replay` start-state buffer: plain replay states, the "w/o FCB"
+//! baseline (the usual estimate E_{s~D}[C(s, π(s))]).
+
+use aec_core::rng::Rng;
+use aec_core::{ReplayBuffer, Result, StartStateBuffer, StartStateBufferConfig, Stateful};
+use serde::{Deserialize, Serialize};
+use tch::Tensor;
+
+/// `type: replay`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReplayStartStatesConfig {}
+
+#[typetag::serde(name = "replay")]
+impl StartStateBufferConfig for ReplayStartStatesConfig {
+    fn build(&self, _obs_dim: usize) -> Result<Box<dyn StartStateBuffer>> {
+        Ok(Box::new(ReplayStartStates))
+    }
+}
+
+aec_core::register_plugin!(
+    StartStateBuffer,
+    "replay",
+    "States drawn uniformly from the replay buffer (the w/o FCB baseline).",
+    ReplayStartStatesConfig
+);
+
+/// The runtime `replay` source; it keeps nothing of its own.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ReplayStartStates;
+
+impl Stateful for ReplayStartStates {}
+
+impl StartStateBuffer for ReplayStartStates {
+    fn sample(&mut self, batch: usize, replay: &mut ReplayBuffer, rng: &mut Rng) -> Option<Tensor> {
+        (!replay.is_empty()).then(|| replay.sample_obs(batch, rng))
+    }
+}

@@ -1,0 +1,235 @@
+//! `type: pid`, the PID Lagrangian multiplier (Stooke, Achiam & Abbeel 2020,
+//! "Responsive Safety in Reinforcement Learning by PID Lagrangian Methods",
+//! Algorithm 2), fed with the estimate Ĵc.
+//!
+//! With the error `Δ = Ĵc − b` (the paper's FCB section prints `b − Ĵc`,
+//! which would lower β while the policy is unsafe):
+//!
+//! ```text
+//! I   ← max(0, I + Ki Δ)                     integral, never negative
+//! P   ← α_p P + (1 − α_p) Δ                  EMA-smoothed proportional term
+//! J   ← α_d J + (1 − α_d) Ĵc                 EMA-smoothed cost
+//! D   ← max(0, J − J_{delay updates ago})    one-sided derivative on the cost
+//! β   ← min(β_max, max(0, Kp P + I + Kd D))
+//! ```
+//!
+//! The derivative only ever raises β: it reacts to a rising cost before the
+//! integral has caught up, and never pushes β down on a falling one.
+
+use std::collections::VecDeque;
+
+use aec_core::metrics::names;
+use aec_core::{
+    check, Error, Metrics, MultiplierController, MultiplierControllerConfig, PluginState, Result,
+    Stateful,
+};
+use serde::{Deserialize, Serialize};
+
+/// `type: pid`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PidMultiplierConfig {
+    /// Proportional gain.
+    pub kp: f64,
+    /// Integral gain.
+    pub ki: f64,
+    /// Derivative gain.
+    pub kd: f64,
+    /// EMA coefficient α_p of the proportional term (0: no smoothing).
+    pub p_ema: f64,
+    /// EMA coefficient α_d of the cost in the derivative term.
+    pub d_ema: f64,
+    /// Updates between the two costs the derivative compares.
+    pub d_delay: usize,
+    /// β before the first update.
+    pub beta_init: f64,
+    /// Upper bound of β.
+    pub beta_max: f64,
+}
+
+impl Default for PidMultiplierConfig {
+    fn default() -> Self {
+        PidMultiplierConfig {
+            kp: 0.1,
+            ki: 0.01,
+            kd: 0.01,
+            p_ema: 0.95,
+            d_ema: 0.95,
+            d_delay: 10,
+            beta_init: 0.0,
+            beta_max: 100.0,
+        }
+    }
+}
+
+#[typetag::serde(name = "pid")]
+impl MultiplierControllerConfig for PidMultiplierConfig {
+    fn build(&self) -> Result<Box<dyn MultiplierController>> {
+        Ok(Box::new(PidMultiplier::new(self.clone())))
+    }
+
+    fn validate(&self, path: &str) -> Result<()> {
+        check::non_negative(path, "kp", self.kp)?;
+        check::non_negative(path, "ki", self.ki)?;
+        check::non_negative(path, "kd", self.kd)?;
+        check::half_open(path, "p_ema", self.p_ema, 0.0, 1.0)?;
+        check::half_open(path, "d_ema", self.d_ema, 0.0, 1.0)?;
+        check::at_least(path, "d_delay", self.d_delay, 1)?;
+        check::non_negative(path, "beta_init", self.beta_init)?;
+        check::positive(path, "beta_max", self.beta_max)
+    }
+}
+
+aec_core::register_plugin!(
+    MultiplierController,
+    "pid",
+    "PID Lagrangian (Stooke et al. 2020): EMA proportional, integral >= 0, one-sided delayed derivative.",
+    PidMultiplierConfig
+);
+
+/// The runtime controller.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct PidMultiplier {
+    config: PidMultiplierConfig,
+    integral: f64,
+    proportional: Option<f64>,
+    smoothed_cost: Option<f64>,
+    cost_history: VecDeque<f64>,
+    beta: f64,
+}
+
+impl PidMultiplier {
+    /// A controller at `beta_init`.
+    pub fn new(config: PidMultiplierConfig) -> Self {
+        PidMultiplier {
+            beta: config.beta_init.min(config.beta_max),
+            integral: 0.0,
+            proportional: None,
+            smoothed_cost: None,
+            cost_history: VecDeque::new(),
+            config,
+        }
+    }
+}
+
+/// One EMA step; the first value initialises the average.
+fn ema(previous: Option<f64>, alpha: f64, value: f64) -> f64 {
+    previous.map_or(value, |p| alpha * p + (1.0 - alpha) * value)
+}
+
+impl MultiplierController for PidMultiplier {
+    fn beta(&self) -> f64 {
+        self.beta
+    }
+
+    fn update(&mut self, jc_estimate: f64, limit: f64) -> f64 {
+        let c = &self.config;
+        let error = jc_estimate - limit;
+        self.integral = (self.integral + c.ki * error).max(0.0);
+        let proportional = ema(self.proportional, c.p_ema, error);
+        self.proportional = Some(proportional);
+        let smoothed = ema(self.smoothed_cost, c.d_ema, jc_estimate);
+        self.smoothed_cost = Some(smoothed);
+        let reference = self.cost_history.front().copied().unwrap_or(smoothed);
+        let derivative = (smoothed - reference).max(0.0);
+        self.cost_history.push_back(smoothed);
+        if self.cost_history.len() > c.d_delay {
+            self.cost_history.pop_front();
+        }
+        let output = c.kp * proportional + self.integral + c.kd * derivative;
+        self.beta = output.clamp(0.0, c.beta_max);
+        self.beta
+    }
+
+    fn metrics(&self, out: &mut Metrics) {
+        out.push(names::CONSTRAINT_BETA, self.beta);
+    }
+}
+
+impl Stateful for PidMultiplier {
+    fn state(&self) -> Result<PluginState> {
+        serde_json::to_value(self)
+            .map(PluginState::from_values)
+            .map_err(|e| Error::State(format!("pid: {e}")))
+    }
+
+    fn load_state(&mut self, state: &PluginState) -> Result<()> {
+        *self = serde_json::from_value(state.values.clone())
+            .map_err(|e| Error::State(format!("pid: {e}")))?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pid_reproduces_a_hand_computed_beta_sequence() {
+        let config = PidMultiplierConfig {
+            kp: 0.5,
+            ki: 0.1,
+            kd: 1.0,
+            p_ema: 0.5,
+            d_ema: 0.5,
+            d_delay: 2,
+            beta_init: 0.0,
+            beta_max: 100.0,
+        };
+        let mut pid = PidMultiplier::new(config);
+        let limit = 10.0;
+        // By hand, with Δ = Ĵc − 10:
+        // t1 Ĵc=14: Δ=4;  I=0.4;  P=4;    J=14;   D=max(0,14−14)=0   β=0.5·4+0.4+0      = 2.4
+        // t2 Ĵc=18: Δ=8;  I=1.2;  P=6;    J=16;   D=16−14=2          β=3+1.2+2          = 6.2
+        // t3 Ĵc=6:  Δ=−4; I=0.8;  P=1;    J=11;   D=max(0,11−14)=0   β=0.5+0.8          = 1.3
+        // t4 Ĵc=2:  Δ=−8; I=0.0;  P=−3.5; J=6.5;  D=max(0,6.5−16)=0  β=max(0,−1.75+0)   = 0
+        // t5 Ĵc=30: Δ=20; I=2.0;  P=8.25; J=18.25;D=18.25−11=7.25   β=4.125+2+7.25     = 13.375
+        let expected = [2.4, 6.2, 1.3, 0.0, 13.375];
+        for (jc, want) in [14.0, 18.0, 6.0, 2.0, 30.0].into_iter().zip(expected) {
+            let got = pid.update(jc, limit);
+            assert!((got - want).abs() < 1e-12, "Ĵc={jc}: β={got}, expected {want}");
+        }
+    }
+
+    #[test]
+    fn beta_is_capped_and_never_negative() {
+        let mut pid = PidMultiplier::new(PidMultiplierConfig {
+            beta_max: 3.0,
+            ..PidMultiplierConfig::default()
+        });
+        for _ in 0..1000 {
+            pid.update(1000.0, 0.0);
+        }
+        assert_eq!(pid.beta(), 3.0);
+        for _ in 0..1000 {
+            pid.update(0.0, 1000.0);
+        }
+        assert_eq!(pid.beta(), 0.0);
+    }
+
+    #[test]
+    fn restored_state_continues_exactly() {
+        let mut a = PidMultiplier::new(PidMultiplierConfig::default());
+        for jc in [60.0, 70.0, 40.0] {
+            a.update(jc, 50.0);
+        }
+        let mut b = PidMultiplier::new(PidMultiplierConfig::default());
+        b.load_state(&a.state().unwrap()).unwrap();
+        for jc in [80.0, 20.0, 55.0] {
+            assert_eq!(a.update(jc, 50.0), b.update(jc, 50.0));
+        }
+    }
+
+    #[test]
+    fn default_config_round_trips_through_the_registry() {
+        let entry = aec_core::registry::find(aec_core::Role::MultiplierController, "pid").unwrap();
+        assert_eq!(
+            aec_core::registry::round_trip_default(entry).unwrap(),
+            (entry.default_config)()
+        );
+    }
+}
+
+/// Call from a binary to make sure the linker keeps this crate's plugin
+/// registrations.
+pub fn link() {}
