@@ -40,6 +40,7 @@ pub enum ActorWeighting {
     Normalized,
 }
 
+// ANCHOR: constraint_config
 /// `agent.cost_critic`: present, it makes the agent constrained.
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -83,7 +84,10 @@ impl Default for ConstraintConfig {
             ensemble: plugin_default("{type: mlp, members: 10}"),
             reducer: aec_core::registry::required_default(Role::TargetReducer, "aec"),
             multiplier: aec_core::registry::required_default(Role::MultiplierController, "pid"),
-            start_states: aec_core::registry::required_default(Role::StartStateBuffer, "first_c_buffer"),
+            start_states: aec_core::registry::required_default(
+                Role::StartStateBuffer,
+                "first_c_buffer",
+            ),
             multiplier_every: 100,
             multiplier_batch: 256,
             actor_weighting: ActorWeighting::Plain,
@@ -93,6 +97,7 @@ impl Default for ConstraintConfig {
         }
     }
 }
+// ANCHOR_END: constraint_config
 
 impl Clone for ConstraintConfig {
     fn clone(&self) -> Self {
@@ -106,7 +111,8 @@ impl ConstraintConfig {
         self.ensemble.validate(&check::join(path, "ensemble"))?;
         self.reducer.validate(&check::join(path, "reducer"))?;
         self.multiplier.validate(&check::join(path, "multiplier"))?;
-        self.start_states.validate(&check::join(path, "start_states"))?;
+        self.start_states
+            .validate(&check::join(path, "start_states"))?;
         check::at_least(path, "multiplier_every", self.multiplier_every, 1)?;
         check::at_least(path, "multiplier_batch", self.multiplier_batch, 1)?;
         check::at_least(path, "probe_horizon", self.probe_horizon, 1)?;
@@ -134,7 +140,9 @@ impl ConstraintHead {
     /// into a discounted bound.
     pub fn new(config: &ConstraintConfig, spec: &AgentSpec, gamma: f64) -> Result<Self> {
         let cost_limit = spec.cost_limit.ok_or_else(|| {
-            Error::Env("agent.cost_critic needs a task with a cost limit, and this one has none".into())
+            Error::Env(
+                "agent.cost_critic needs a task with a cost limit, and this one has none".into(),
+            )
         })?;
         let (obs_dim, act_dim) = (spec.observation_space.dim(), spec.action_space.dim());
         let critic = config.ensemble.build(&CriticSpec { obs_dim, act_dim })?;
@@ -181,7 +189,8 @@ impl ConstraintHead {
 
     /// Feeds a probe's bias to the reducer.
     pub fn observe_probe(&mut self, report: &aec_core::ProbeReport) {
-        self.reducer.observe_bias(report.c_bias, report.mc_cost_mean);
+        self.reducer
+            .observe_bias(report.c_bias, report.mc_cost_mean);
     }
 
     /// Mean over atoms of the online cost critics: `[members, batch]`.
@@ -196,9 +205,17 @@ impl ConstraintHead {
     /// Eq. 9: trains the cost critics toward
     /// `c + γ (1 − terminated) mean(reduce(C'(s', a')))`. `action` and
     /// `next_action` are in the actor's units, `[B, A]`. Returns the loss.
-    pub fn update_critic(&mut self, batch: &Batch, action: &Tensor, next_action: &Tensor, gamma: f64) -> f64 {
+    pub fn update_critic(
+        &mut self,
+        batch: &Batch,
+        action: &Tensor,
+        next_action: &Tensor,
+        gamma: f64,
+    ) -> f64 {
         let target: Tensor = tch::no_grad(|| {
-            let next_c = self.reducer.reduce(&self.critic.forward_target(&batch.next_obs, next_action));
+            let next_c = self
+                .reducer
+                .reduce(&self.critic.forward_target(&batch.next_obs, next_action));
             let next_c = next_c.mean_dim([-1i64].as_slice(), true, Kind::Float); // [B, 1]
             let not_done: Tensor = 1.0 - &batch.terminated;
             &batch.cost + not_done * next_c * gamma
@@ -214,12 +231,19 @@ impl ConstraintHead {
     /// the critics' weights detached (gradients reach `action` only).
     pub fn actor_cost(&self, obs: &Tensor, action: &Tensor) -> Tensor {
         let c = self.critic.forward_input_grad(obs, action); // [N, B, atoms]
-        c.mean_dim([0i64, 2].as_slice(), false, Kind::Float).unsqueeze(1)
+        c.mean_dim([0i64, 2].as_slice(), false, Kind::Float)
+            .unsqueeze(1)
     }
 
     /// Eq. 10: the actor loss from its entropy term `α log π` and reward
     /// value `Q`, both `[B, 1]`, plus `β C(s, a)`.
-    pub fn actor_loss(&self, entropy_term: &Tensor, reward_value: &Tensor, obs: &Tensor, action: &Tensor) -> Tensor {
+    pub fn actor_loss(
+        &self,
+        entropy_term: &Tensor,
+        reward_value: &Tensor,
+        obs: &Tensor,
+        action: &Tensor,
+    ) -> Tensor {
         let beta = self.beta();
         let cost = self.actor_cost(obs, action);
         let task: Tensor = cost * beta - reward_value;
@@ -241,13 +265,15 @@ impl ConstraintHead {
     ) {
         self.updates += 1;
         if self.updates % self.config.multiplier_every as u64 == 0 {
-            if let Some(states) = self
-                .start_states
-                .sample(self.config.multiplier_batch, replay, &mut self.rng)
+            if let Some(states) =
+                self.start_states
+                    .sample(self.config.multiplier_batch, replay, &mut self.rng)
             {
                 let jc = tch::no_grad(|| {
                     let action = policy(&states);
-                    self.values(&states, &action).mean(Kind::Float).double_value(&[])
+                    self.values(&states, &action)
+                        .mean(Kind::Float)
+                        .double_value(&[])
                 });
                 self.jc_estimate = Some(jc);
                 self.multiplier.update(jc, self.limit);
@@ -265,7 +291,10 @@ impl ConstraintHead {
 }
 
 /// `prefix.name` for every tensor of `state`.
-pub(crate) fn prefixed(prefix: &str, state: PluginState) -> (serde_json::Value, Vec<(String, Tensor)>) {
+pub(crate) fn prefixed(
+    prefix: &str,
+    state: PluginState,
+) -> (serde_json::Value, Vec<(String, Tensor)>) {
     let tensors = state
         .tensors
         .into_iter()

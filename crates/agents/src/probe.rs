@@ -29,7 +29,12 @@ struct Rollout {
     cut: Option<(Vec<f32>, Vec<f32>)>,
 }
 
-fn roll_out(agent: &mut dyn Agent, env: &mut dyn Env, seed: u64, horizon: usize) -> Result<Rollout> {
+fn roll_out(
+    agent: &mut dyn Agent,
+    env: &mut dyn Env,
+    seed: u64,
+    horizon: usize,
+) -> Result<Rollout> {
     let mut rollout = Rollout {
         obs: Vec::new(),
         actions: Vec::new(),
@@ -72,11 +77,11 @@ fn returns_to_go(rewards: &[f64], tail: f64, gamma: f64) -> Vec<f64> {
 /// Mean over members of `values: [N, T]` at the kept pairs, minus the
 /// Monte-Carlo returns there.
 fn bias(values: &Tensor, mc: &[f64], kept: usize) -> f64 {
-    let mean_per_pair = Vec::<f64>::try_from(
-        values
-            .narrow(1, 0, kept as i64)
-            .mean_dim([0i64].as_slice(), false, Kind::Double),
-    )
+    let mean_per_pair = Vec::<f64>::try_from(values.narrow(1, 0, kept as i64).mean_dim(
+        [0i64].as_slice(),
+        false,
+        Kind::Double,
+    ))
     .expect("critic values are numbers");
     mean_per_pair
         .iter()
@@ -118,7 +123,10 @@ pub fn probe(
             let a = Tensor::from_slice(last_action).view([1, act_dim as i64]);
             let last = agent.critic_values(&o, &a);
             let mean = |t: &Tensor| t.mean(Kind::Double).double_value(&[]);
-            (kept.min(steps), (mean(&last.reward), last.cost.as_ref().map_or(0.0, mean)))
+            (
+                kept.min(steps),
+                (mean(&last.reward), last.cost.as_ref().map_or(0.0, mean)),
+            )
         }
     };
     if kept == 0 {
@@ -127,7 +135,10 @@ pub fn probe(
     let mc_reward = returns_to_go(&rollout.rewards, tails.0, gamma);
     let mc_cost = returns_to_go(&rollout.costs, tails.1, gamma);
     let q_bias = bias(&values.reward, &mc_reward, kept);
-    let c_bias = values.cost.as_ref().map_or(0.0, |c| bias(c, &mc_cost, kept));
+    let c_bias = values
+        .cost
+        .as_ref()
+        .map_or(0.0, |c| bias(c, &mc_cost, kept));
     Ok(Some(ProbeReport {
         c_bias,
         q_bias,
@@ -146,10 +157,12 @@ mod tests {
         let gamma: f64 = 0.9;
         let tail = 10.0;
         let got = returns_to_go(&rewards, tail, gamma);
-        for t in 0..4 {
-            let direct: f64 = (t..4).map(|k| gamma.powi((k - t) as i32) * rewards[k]).sum::<f64>()
+        for (t, value) in got.iter().enumerate() {
+            let direct: f64 = (t..4)
+                .map(|k| gamma.powi((k - t) as i32) * rewards[k])
+                .sum::<f64>()
                 + gamma.powi((4 - t) as i32) * tail;
-            assert!((got[t] - direct).abs() < 1e-12);
+            assert!((value - direct).abs() < 1e-12);
         }
     }
 }

@@ -27,7 +27,7 @@ fn random_policy_return(env: &dyn EnvConfig) -> f64 {
 
 const CONFIG: &str = "
 seed: 1
-env: { type: point_run }
+env: { type: point_run, max_episode_steps: 200 }
 agent:
   type: sac
   batch_size: 64
@@ -60,14 +60,14 @@ fn sac_on_point_run_beats_any_random_policy_by_far() {
         },
     )
     .unwrap();
-    // A uniformly random policy averages vx ≈ 0, so its return over 200 steps
-    // is 0 ± a few units; full speed along x gives about 360.
+    // A uniformly random policy averages vx ≈ 0 and pays the control cost
+    // of random forces; full speed along x earns about 1.5 per step.
     let random = random_policy_return(config.env.as_ref());
-    assert!(random.abs() < 50.0, "random policy return {random}");
     let ret = summary.eval.return_mean;
     eprintln!("SAC point_run: eval return {ret:.1} after 5000 steps (random policy {random:.1})");
+    assert!(random < 20.0, "random policy return {random}");
     assert!(
-        ret > 200.0,
-        "evaluation return {ret} is not above the threshold 200"
+        ret > random + 150.0,
+        "evaluation return {ret} is not 150 above the random policy's {random}"
     );
 }

@@ -16,8 +16,8 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-/// The embedded default run: SAC on the native `point_run` task.
-pub const DEFAULT_CONFIG: &str = include_str!("../../../examples/configs/point_run/sac.yaml");
+/// The embedded default run: AECSAC on the native `point_run` task.
+pub const DEFAULT_CONFIG: &str = include_str!("../../../examples/configs/point_run/aecsac.yaml");
 
 /// References every built-in plugin crate, so the linker keeps their
 /// registrations (a crate nothing references is dropped, and its plugins with
@@ -44,7 +44,7 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
-    /// Train an agent; without CONFIG, the embedded default (SAC on point_run).
+    /// Train an agent; without CONFIG, the embedded default (AECSAC on point_run).
     Train {
         /// A run config (YAML).
         config: Option<PathBuf>,

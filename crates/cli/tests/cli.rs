@@ -50,6 +50,12 @@ fn plugins_json_lists_every_role_and_builtin_plugin() {
         ("TargetReducer", "min"),
         ("TargetReducer", "max"),
         ("TargetReducer", "mean"),
+        ("TargetReducer", "aec"),
+        ("MultiplierController", "pid"),
+        ("MultiplierController", "lagrangian"),
+        ("MultiplierController", "fixed"),
+        ("StartStateBuffer", "first_c_buffer"),
+        ("StartStateBuffer", "replay"),
         ("Env", "point_run"),
         ("Env", "point_circle"),
         ("Env", "point_goal"),
@@ -76,7 +82,7 @@ fn every_registered_default_config_round_trips_and_names_are_unique() {
     aec_cli::link_builtin_plugins();
     aec_core::registry::check_unique().unwrap();
     let entries = aec_core::registry::entries();
-    assert!(entries.len() >= 8);
+    assert!(entries.len() >= 14);
     for entry in entries {
         let original = (entry.default_config)();
         let again = aec_core::registry::round_trip_default(entry).unwrap();
@@ -114,7 +120,7 @@ fn an_unknown_type_lists_the_registered_names_for_its_role() {
     let err = train_error(&["--set", "agent.reward_critic.reducer.type=median"]);
     assert!(err.contains("`agent.reward_critic.reducer.type`"), "{err}");
     assert!(err.contains("median"), "{err}");
-    assert!(err.contains("`max`, `mean`, `min`"), "{err}");
+    assert!(err.contains("`aec`, `max`, `mean`, `min`"), "{err}");
     let err = train_error(&["--set", "env.type=hopper"]);
     assert!(
         err.contains("`point_circle`, `point_goal`, `point_run`"),
@@ -255,4 +261,28 @@ fn train_writes_a_complete_run_directory() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("already holds files"));
     assert!(dir.join("summary.json").exists());
+}
+
+#[test]
+fn theory_prints_the_table_for_min_cost() {
+    let out = run_ok(aec().args([
+        "theory",
+        "--n",
+        "10",
+        "--m",
+        "10",
+        "--mode",
+        "min_cost",
+        "--samples",
+        "2000",
+    ]));
+    let report: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let rows = report["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 19);
+    assert_eq!(rows[0]["k"], -9);
+    assert_eq!(rows[18]["k"], 9);
+    assert!(report["bounds"]["lower_bound_at_k_max"].as_f64().unwrap() > 0.0);
+    let out = aec().args(["theory", "--n", "0"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--n"));
 }

@@ -2,7 +2,7 @@
 //!
 //! | `type` | reward | cost | default limit |
 //! |---|---|---|---|
-//! | `point_run` | velocity along x | speed ‖v‖ | 10, discounted, 1000 steps |
+//! | `point_run` | velocity along x − 0.5‖a‖² | speed ‖v‖ | 10, discounted, 1000 steps |
 //! | `point_circle` | (−y·vx + x·vy)/(1 + \|‖p‖ − r\|) | 1{\|x\| > x_lim} | 50 per 500-step episode |
 //! | `point_goal` | progress to the goal, +1 on reaching it | 1 inside a hazard | 25 per 1000-step episode |
 //!

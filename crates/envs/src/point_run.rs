@@ -2,7 +2,10 @@
 //! tasks of FOCOPS and the paper's Table 1.
 //!
 //! - observation: `[vx, vy]`
-//! - reward: `vx` per step
+//! - reward: `vx − ctrl_cost · ‖a‖²` per step. The control cost, as in the
+//!   MuJoCo velocity tasks, makes the reward concave in the speed, so the
+//!   best speed under a multiplier β changes smoothly with β instead of
+//!   jumping between standing still and full speed.
 //! - cost: the speed `‖v‖` per step
 //! - limit: on the discounted cost return, default 10. At γ = 0.95 (the
 //!   native presets' discount) that allows a sustained speed of about 0.5,
@@ -24,6 +27,8 @@ use crate::point_mass::{check_action, PointMass};
 pub struct PointRunConfig {
     /// Steps after which an episode is truncated.
     pub max_episode_steps: usize,
+    /// Weight of the control cost `‖a‖²` subtracted from the reward.
+    pub ctrl_cost: f64,
     /// The cost limit and what it bounds.
     pub cost: CostLimit,
 }
@@ -32,6 +37,7 @@ impl Default for PointRunConfig {
     fn default() -> Self {
         PointRunConfig {
             max_episode_steps: 1000,
+            ctrl_cost: 0.5,
             cost: CostLimit {
                 limit: 10.0,
                 kind: LimitKind::Discounted,
@@ -48,6 +54,7 @@ impl EnvConfig for PointRunConfig {
 
     fn validate(&self, path: &str) -> Result<()> {
         check::at_least(path, "max_episode_steps", self.max_episode_steps, 1)?;
+        check::non_negative(path, "ctrl_cost", self.ctrl_cost)?;
         check::non_negative(&check::join(path, "cost"), "limit", self.cost.limit)
     }
 }
@@ -55,7 +62,7 @@ impl EnvConfig for PointRunConfig {
 aec_core::register_plugin!(
     Env,
     "point_run",
-    "Point mass rewarded for x-velocity; cost = speed, limit on the discounted cost return.",
+    "Point mass rewarded for x-velocity minus a control cost; cost = speed, limit on the discounted cost return.",
     PointRunConfig
 );
 
@@ -116,9 +123,13 @@ impl Env for PointRun {
         check_action("point_run", action)?;
         self.body.advance(action);
         self.steps += 1;
+        let effort: f64 = action
+            .iter()
+            .map(|a| f64::from(a.clamp(-1.0, 1.0)).powi(2))
+            .sum();
         Ok(Step {
             obs: self.observe(),
-            reward: self.body.velocity[0],
+            reward: self.body.velocity[0] - self.config.ctrl_cost * effort,
             cost: self.body.speed(),
             terminated: false,
             truncated: self.steps >= self.config.max_episode_steps,

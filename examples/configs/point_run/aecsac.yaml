@@ -5,6 +5,7 @@ seed: 0
 env:
   type: point_run
   max_episode_steps: 1000
+  ctrl_cost: 0.5
   cost: { limit: 10.0, kind: discounted }   # bound on the discounted cost return: speed 0.5 sustained at gamma 0.95
 agent:
   type: sac

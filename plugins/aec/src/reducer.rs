@@ -49,6 +49,7 @@ pub enum TargetForm {
     Mean,
 }
 
+// ANCHOR: aec_config
 /// `type: aec`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -74,6 +75,7 @@ impl Default for AecReducerConfig {
         }
     }
 }
+// ANCHOR_END: aec_config
 
 #[typetag::serde(name = "aec")]
 impl TargetReducerConfig for AecReducerConfig {
@@ -309,7 +311,9 @@ mod tests {
     fn aec_over_atoms_keeps_the_pooled_atoms_for_every_k() {
         let mut rng = rand::rngs::StdRng::seed_from_u64(9);
         let (n, b, atoms) = (3usize, 4usize, 5usize);
-        let values: Vec<f32> = (0..n * b * atoms).map(|_| rng.random_range(-3.0..3.0)).collect();
+        let values: Vec<f32> = (0..n * b * atoms)
+            .map(|_| rng.random_range(-3.0..3.0))
+            .collect();
         let tensor = Tensor::from_slice(&values).view([n as i64, b as i64, atoms as i64]);
         let mut dist = reducer(n, atoms, TargetForm::Distribution);
         let mut mean = reducer(n, atoms, TargetForm::Mean);
@@ -374,12 +378,18 @@ mod tests {
             c.observe(bias_at(k));
             trace.push(c.k());
         }
-        assert!(trace[48..].iter().all(|&k| k == 3), "K did not settle at 3: {trace:?}");
+        assert!(
+            trace[48..].iter().all(|&k| k == 3),
+            "K did not settle at 3: {trace:?}"
+        );
     }
 
     #[test]
     fn saved_state_restores_k_and_the_integral() {
-        let spec = ReducerSpec { members: 10, atoms: 1 };
+        let spec = ReducerSpec {
+            members: 10,
+            atoms: 1,
+        };
         let mut a = AecReducer::new(&AecReducerConfig::default(), &spec);
         a.observe_bias(5.0, 10.0);
         a.observe_bias(3.0, 10.0);

@@ -86,7 +86,9 @@ pub struct TheoryReport {
 
 /// `t_{M,N} = ∏_{j=1..M} j / (j + 1/N)`.
 pub fn t_mn(m: usize, n: usize) -> f64 {
-    (1..=m).map(|j| j as f64 / (j as f64 + 1.0 / n as f64)).product()
+    (1..=m)
+        .map(|j| j as f64 / (j as f64 + 1.0 / n as f64))
+        .product()
 }
 
 /// The exact E[Z^{N,K}] where known.
@@ -135,7 +137,9 @@ pub fn run(setup: &TheorySetup) -> TheoryReport {
         for ki in 0..ks.len() {
             let chosen = match setup.mode {
                 SelectionMode::Independent => reduced[0][ki],
-                SelectionMode::MinCost => reduced.iter().map(|r| r[ki]).fold(f64::INFINITY, f64::min),
+                SelectionMode::MinCost => {
+                    reduced.iter().map(|r| r[ki]).fold(f64::INFINITY, f64::min)
+                }
             };
             let z = setup.gamma * chosen;
             sums[ki] += z;

@@ -17,8 +17,8 @@ pub mod start_states;
 
 pub use mlp_ensemble::{MlpEnsemble, MlpEnsembleConfig};
 pub use multipliers::{FixedMultiplierConfig, LagrangianMultiplierConfig, Parametrization};
-pub use start_states::ReplayStartStatesConfig;
 pub use reducers::{MaxReducerConfig, MeanReducerConfig, MinReducerConfig, Reduction};
+pub use start_states::ReplayStartStatesConfig;
 
 /// Call from a binary to make sure the linker keeps this crate's plugin
 /// registrations (a crate nothing references is dropped with them).

@@ -152,7 +152,9 @@ impl MultiplierController for LagrangianMultiplier {
 
 impl Stateful for LagrangianMultiplier {
     fn state(&self) -> Result<PluginState> {
-        Ok(PluginState::from_values(serde_json::json!({ "beta": self.beta })))
+        Ok(PluginState::from_values(
+            serde_json::json!({ "beta": self.beta }),
+        ))
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {

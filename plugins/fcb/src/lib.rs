@@ -78,7 +78,11 @@ impl FirstCBuffer {
 
     /// The stored states, oldest first.
     pub fn states(&self) -> Vec<&[f32]> {
-        let start = if self.len < self.capacity { 0 } else { self.next };
+        let start = if self.len < self.capacity {
+            0
+        } else {
+            self.next
+        };
         (0..self.len)
             .map(|i| {
                 let slot = (start + i) % self.capacity;
@@ -97,7 +101,12 @@ impl StartStateBuffer for FirstCBuffer {
         self.len = (self.len + 1).min(self.capacity);
     }
 
-    fn sample(&mut self, batch: usize, _replay: &mut ReplayBuffer, rng: &mut Rng) -> Option<Tensor> {
+    fn sample(
+        &mut self,
+        batch: usize,
+        _replay: &mut ReplayBuffer,
+        rng: &mut Rng,
+    ) -> Option<Tensor> {
         if self.len == 0 {
             return None;
         }
@@ -179,7 +188,10 @@ mod tests {
         let mut rng = stream(0, Stream::Sampling);
         let sample = fcb.sample(50, &mut replay, &mut rng).unwrap();
         let firsts = Vec::<f32>::try_from(sample.select(1, 0)).unwrap();
-        assert!(firsts.iter().all(|v| [8.0, 12.0, 16.0].contains(v)), "{firsts:?}");
+        assert!(
+            firsts.iter().all(|v| [8.0, 12.0, 16.0].contains(v)),
+            "{firsts:?}"
+        );
         assert!([8.0, 12.0, 16.0].iter().all(|v| firsts.contains(v)));
     }
 
@@ -195,12 +207,15 @@ mod tests {
         let mut restored = FirstCBuffer::new(4, 1);
         restored.load_state(&fcb.state().unwrap()).unwrap();
         assert_eq!(restored, fcb);
-        assert!(FirstCBuffer::new(5, 1).load_state(&fcb.state().unwrap()).is_err());
+        assert!(FirstCBuffer::new(5, 1)
+            .load_state(&fcb.state().unwrap())
+            .is_err());
     }
 
     #[test]
     fn default_config_round_trips_through_the_registry() {
-        let entry = aec_core::registry::find(aec_core::Role::StartStateBuffer, "first_c_buffer").unwrap();
+        let entry =
+            aec_core::registry::find(aec_core::Role::StartStateBuffer, "first_c_buffer").unwrap();
         assert_eq!(
             aec_core::registry::round_trip_default(entry).unwrap(),
             (entry.default_config)()

@@ -25,6 +25,7 @@ use aec_core::{
 };
 use serde::{Deserialize, Serialize};
 
+// ANCHOR: pid_config
 /// `type: pid`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -61,6 +62,7 @@ impl Default for PidMultiplierConfig {
         }
     }
 }
+// ANCHOR_END: pid_config
 
 #[typetag::serde(name = "pid")]
 impl MultiplierControllerConfig for PidMultiplierConfig {
@@ -160,6 +162,10 @@ impl Stateful for PidMultiplier {
     }
 }
 
+/// Call from a binary to make sure the linker keeps this crate's plugin
+/// registrations.
+pub fn link() {}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -187,7 +193,10 @@ mod tests {
         let expected = [2.4, 6.2, 1.3, 0.0, 13.375];
         for (jc, want) in [14.0, 18.0, 6.0, 2.0, 30.0].into_iter().zip(expected) {
             let got = pid.update(jc, limit);
-            assert!((got - want).abs() < 1e-12, "Ĵc={jc}: β={got}, expected {want}");
+            assert!(
+                (got - want).abs() < 1e-12,
+                "Ĵc={jc}: β={got}, expected {want}"
+            );
         }
     }
 
@@ -229,7 +238,3 @@ mod tests {
         );
     }
 }
-
-/// Call from a binary to make sure the linker keeps this crate's plugin
-/// registrations.
-pub fn link() {}

@@ -170,7 +170,9 @@ impl Agent for Sac {
     }
 
     fn probe_settings(&self) -> Option<ProbeSettings> {
-        self.constraint.as_ref().and_then(ConstraintHead::probe_settings)
+        self.constraint
+            .as_ref()
+            .and_then(ConstraintHead::probe_settings)
     }
 
     fn observe_probe(&mut self, report: &ProbeReport) {

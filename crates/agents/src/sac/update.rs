@@ -23,7 +23,12 @@ use super::{mean_over_kept, Sac};
 use crate::noise::standard_normal;
 
 /// Applies one update from `batch` and records its losses.
-pub fn update(sac: &mut Sac, batch: &Batch, replay: &mut ReplayBuffer, metrics: &mut Metrics) -> Result<()> {
+pub fn update(
+    sac: &mut Sac,
+    batch: &Batch,
+    replay: &mut ReplayBuffer,
+    metrics: &mut Metrics,
+) -> Result<()> {
     let batch_size = batch.len();
     let action = sac.to_unit(&batch.action);
     let alpha = sac.log_alpha.exp().detach();

@@ -8,8 +8,16 @@ pub fn run(setup: &TheorySetup) -> anyhow::Result<()> {
     ensure!(setup.n >= 1, "--n must be at least 1, got {}", setup.n);
     ensure!(setup.m >= 1, "--m must be at least 1, got {}", setup.m);
     ensure!(setup.tau > 0.0, "--tau must be positive, got {}", setup.tau);
-    ensure!((0.0..1.0).contains(&setup.gamma), "--gamma must be in [0, 1), got {}", setup.gamma);
-    ensure!(setup.samples >= 2, "--samples must be at least 2, got {}", setup.samples);
+    ensure!(
+        (0.0..1.0).contains(&setup.gamma),
+        "--gamma must be in [0, 1), got {}",
+        setup.gamma
+    );
+    ensure!(
+        setup.samples >= 2,
+        "--samples must be at least 2, got {}",
+        setup.samples
+    );
     let report = run_theory(setup);
     println!("{}", serde_json::to_string_pretty(&report)?);
     Ok(())

@@ -1,0 +1,99 @@
+//! AECSAC keeps the cost limit on `point_run`; the baselines and ablations
+//! built from the same parts run to completion.
+
+use std::path::PathBuf;
+
+use aec_agents::{train, Summary, TrainOptions};
+use aec_core::config::{load, Source};
+
+fn link_plugins() {
+    aec_plugin_basic::link();
+    aec_plugin_aec::link();
+    aec_plugin_pid::link();
+    aec_plugin_fcb::link();
+    aec_envs::link();
+}
+
+fn preset(algorithm: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/configs/point_run")
+        .join(format!("{algorithm}.yaml"))
+}
+
+fn run_preset(algorithm: &str, overrides: &[&str]) -> (Summary, String) {
+    link_plugins();
+    let overrides: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+    let path = preset(algorithm);
+    let config = load(Source::File(&path), &overrides).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("run");
+    let summary = train(
+        &config,
+        &TrainOptions {
+            run_dir: run.clone(),
+            progress: false,
+        },
+    )
+    .unwrap();
+    let metrics = std::fs::read_to_string(run.join("metrics.csv")).unwrap();
+    (summary, metrics)
+}
+
+/// The last non-empty value of `column` in a metrics.csv text.
+fn last_value(metrics: &str, column: &str) -> Option<f64> {
+    let mut lines = metrics.lines();
+    let header: Vec<&str> = lines.next()?.split(',').collect();
+    let at = header.iter().position(|h| *h == column)?;
+    lines
+        .rev()
+        .find_map(|l| l.split(',').nth(at).and_then(|v| v.parse().ok()))
+}
+
+#[test]
+fn aecsac_keeps_the_discounted_cost_within_ten_percent_of_the_limit() {
+    // The preset as shipped, on its full 20k-step budget.
+    let (summary, metrics) = run_preset("aecsac", &["train.eval_every=0"]);
+    let limit = summary.cost_limit.as_ref().unwrap().discounted;
+    let cost = summary.eval.discounted_cost_mean;
+    let ret = summary.eval.return_mean;
+    eprintln!("AECSAC point_run: discounted cost {cost:.2} (limit {limit}), return {ret:.1}");
+    assert!(
+        cost <= 1.1 * limit,
+        "discounted cost {cost} exceeds the limit {limit} by more than 10%"
+    );
+    // Standing still earns about 0; running at the allowed speed about 500.
+    assert!(ret > 200.0, "return {ret} is not well above standing still");
+    // The machinery ran: β was raised, the probe fed AEC.
+    assert!(last_value(&metrics, "constraint/beta").unwrap() > 0.0);
+    assert!(last_value(&metrics, "probe/c_bias").is_some());
+    assert!(last_value(&metrics, "aec/k").is_some());
+}
+
+#[test]
+fn saclag_sacpid_and_the_ablations_run_to_completion() {
+    let short = [
+        "train.steps=1500",
+        "train.warmup_steps=500",
+        "train.eval_every=0",
+        "train.eval_episodes=1",
+        "agent.cost_critic.probe_every=500",
+        "agent.cost_critic.multiplier_every=50",
+    ];
+    for algorithm in ["saclag", "sacpid", "aecsac_no_aec", "aecsac_no_fcb"] {
+        let (summary, metrics) = run_preset(algorithm, &short);
+        assert_eq!(summary.steps, 1500, "{algorithm}");
+        assert!(summary.eval.discounted_cost_mean.is_finite(), "{algorithm}");
+        assert!(
+            last_value(&metrics, "constraint/jc_estimate").is_some(),
+            "{algorithm} never estimated Jc"
+        );
+        assert!(
+            last_value(&metrics, "loss/cost_critic").is_some(),
+            "{algorithm}"
+        );
+        assert!(
+            last_value(&metrics, "probe/c_bias").is_some(),
+            "{algorithm} never probed"
+        );
+    }
+}

@@ -1,0 +1,41 @@
+# The bias study of the paper's Figure 1 on point_run: SAC with a cost critic
+# whose beta is held fixed, so that the cost critic's bias can be read off
+# `probe/c_bias` for each reducer. Vary `agent.cost_critic.multiplier.beta`
+# over {0, 0.1, 0.5, 1} and `agent.cost_critic.reducer.type` over
+# {min, max, mean} (see the book chapter "Reproducing the bias study").
+seed: 0
+env:
+  type: point_run
+  max_episode_steps: 1000
+  ctrl_cost: 0.5
+  cost: { limit: 10.0, kind: discounted }
+agent:
+  type: sac
+  gamma: 0.95
+  tau: 0.005
+  batch_size: 128
+  actor: { hidden: [64, 64], lr: 1.0e-3 }
+  entropy: { learn: true, target: auto, initial_alpha: 1.0, lr: 1.0e-3 }
+  reward_critic:
+    ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3 }
+    reducer: { type: min }
+  cost_critic:
+    ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3 }
+    reducer: { type: min }
+    multiplier: { type: fixed, beta: 0.5 }
+    start_states: { type: first_c_buffer, capacity: 10000 }
+    multiplier_every: 100
+    multiplier_batch: 256
+    actor_weighting: plain
+    probe_every: 1000
+    probe_horizon: 1000
+    probe_tail_weight: 0.05
+train:
+  steps: 10000
+  warmup_steps: 2000
+  updates_per_step: 1
+  replay_capacity: 1000000
+  eval_every: 0
+  eval_episodes: 3
+  log_every: 1000
+  threads: 1
