@@ -110,8 +110,11 @@ pub fn train(config: &RunConfig, options: &TrainOptions) -> Result<Summary> {
         kind: l.kind,
         discounted: l.discounted(gamma, spec.max_episode_steps.unwrap_or(1000)),
     });
-    let eval_seed = config.seed.wrapping_add(EVAL_SEED_OFFSET);
-    let eval_steps = spec.max_episode_steps.unwrap_or(EVAL_MAX_STEPS);
+    let eval_plan = EvalPlan {
+        episodes: train.eval_episodes,
+        seed: config.seed.wrapping_add(EVAL_SEED_OFFSET),
+        max_steps: spec.max_episode_steps.unwrap_or(EVAL_MAX_STEPS),
+    };
     let mut explore_rng = rng::stream(config.seed, Stream::Exploration);
     let mut env_seeds = rng::stream(config.seed, Stream::Environment);
     let mut probe_seeds = rng::stream(config.seed, Stream::Probe);
@@ -188,13 +191,7 @@ pub fn train(config: &RunConfig, options: &TrainOptions) -> Result<Summary> {
         }
         if train.eval_every > 0 && done % train.eval_every as u64 == 0 && done < train.steps as u64
         {
-            let e = evaluate(
-                agent.as_mut(),
-                eval_env.as_mut(),
-                train.eval_episodes,
-                eval_seed,
-                eval_steps,
-            )?;
+            let e = eval_plan.run(agent.as_mut(), eval_env.as_mut())?;
             record_evaluation(&mut log, &e);
         }
         if done % train.log_every as u64 == 0 || done == train.steps as u64 {
@@ -214,13 +211,7 @@ pub fn train(config: &RunConfig, options: &TrainOptions) -> Result<Summary> {
         }
     }
 
-    let final_eval = evaluate(
-        agent.as_mut(),
-        eval_env.as_mut(),
-        train.eval_episodes,
-        eval_seed,
-        eval_steps,
-    )?;
+    let final_eval = eval_plan.run(agent.as_mut(), eval_env.as_mut())?;
     record_evaluation(&mut log, &final_eval);
     log.write_row(train.steps as u64)?;
     log.flush()?;
@@ -237,6 +228,24 @@ pub fn train(config: &RunConfig, options: &TrainOptions) -> Result<Summary> {
     let json = serde_json::to_string_pretty(&summary).expect("summaries serialise");
     run_dir::write_atomic(&dir.join("summary.json"), json.as_bytes())?;
     Ok(summary)
+}
+
+/// The fixed settings of every evaluation in a run.
+#[derive(Clone, Copy, Debug)]
+struct EvalPlan {
+    episodes: usize,
+    seed: u64,
+    max_steps: usize,
+}
+
+impl EvalPlan {
+    fn run(
+        &self,
+        agent: &mut dyn aec_core::Agent,
+        env: &mut dyn aec_core::Env,
+    ) -> Result<Evaluation> {
+        evaluate(agent, env, self.episodes, self.seed, self.max_steps)
+    }
 }
 
 fn check_finite(t: u64, step: &aec_core::Step) -> Result<()> {

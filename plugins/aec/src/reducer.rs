@@ -31,8 +31,11 @@ impl Default for KGains {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum BiasScale {
-    /// δ divided by the mean Monte-Carlo cost-to-go (floored at 1e-3), so the
-    /// gains do not depend on the task's cost scale.
+    /// δ divided by the larger magnitude of the mean Monte-Carlo cost-to-go
+    /// and the critics' mean value there (floored at 1e-3), so the gains do
+    /// not depend on the task's cost scale. Dividing by the larger of the
+    /// two bounds the scaled bias to [−2, 2], even where the Monte-Carlo
+    /// cost is near zero (a probe that met no cost).
     Relative,
     /// δ as measured, in cost units (the paper's eq. 8).
     Absolute,
@@ -224,7 +227,10 @@ impl TargetReducer for AecReducer {
     fn observe_bias(&mut self, bias: f64, mc_mean: f64) {
         let scaled = match self.bias_scale {
             BiasScale::Absolute => bias,
-            BiasScale::Relative => bias / mc_mean.abs().max(1e-3),
+            BiasScale::Relative => {
+                let critic_mean = mc_mean + bias;
+                bias / mc_mean.abs().max(critic_mean.abs()).max(1e-3)
+            }
         };
         self.controller.observe(scaled);
         self.last_bias = Some(bias);
@@ -382,6 +388,20 @@ mod tests {
             trace[48..].iter().all(|&k| k == 3),
             "K did not settle at 3: {trace:?}"
         );
+    }
+
+    #[test]
+    fn relative_bias_stays_bounded_when_the_monte_carlo_cost_is_zero() {
+        let spec = ReducerSpec {
+            members: 10,
+            atoms: 1,
+        };
+        let mut r = AecReducer::new(&AecReducerConfig::default(), &spec);
+        // Critics predict 0.5 where no cost was met: relative bias 1, not 500.
+        r.observe_bias(0.5, 0.0);
+        let gains = KGains::default();
+        let expected = -(gains.kp * 1.0 + gains.ki * 1.0).round() as i64;
+        assert_eq!(r.k(), expected);
     }
 
     #[test]
