@@ -290,61 +290,28 @@ impl ConstraintHead {
     }
 }
 
-/// `prefix.name` for every tensor of `state`.
-pub(crate) fn prefixed(
-    prefix: &str,
-    state: PluginState,
-) -> (serde_json::Value, Vec<(String, Tensor)>) {
-    let tensors = state
-        .tensors
-        .into_iter()
-        .map(|(n, t)| (format!("{prefix}.{n}"), t))
-        .collect();
-    (state.values, tensors)
-}
-
-/// The part of `state` saved under `prefix` by [`prefixed`].
-pub(crate) fn part(state: &PluginState, prefix: &str) -> PluginState {
-    PluginState {
-        values: state.values[prefix].clone(),
-        tensors: state
-            .tensors
-            .iter()
-            .filter_map(|(n, t)| {
-                n.strip_prefix(prefix)
-                    .and_then(|n| n.strip_prefix('.'))
-                    .map(|n| (n.to_string(), t.shallow_clone()))
-            })
-            .collect(),
-    }
-}
-
 impl Stateful for ConstraintHead {
     fn state(&self) -> Result<PluginState> {
-        let mut values = serde_json::json!({
-            "jc_estimate": self.jc_estimate,
-            "updates": self.updates,
-            "rng": self.rng,
-        });
-        let mut tensors = Vec::new();
-        for (name, state) in [
-            ("critic", self.critic.state()?),
-            ("reducer", self.reducer.state()?),
-            ("multiplier", self.multiplier.state()?),
-            ("start_states", self.start_states.state()?),
-        ] {
-            let (v, t) = prefixed(name, state);
-            values[name] = v;
-            tensors.extend(t);
-        }
-        Ok(PluginState { values, tensors })
+        Ok(PluginState::nested(
+            serde_json::json!({
+                "jc_estimate": self.jc_estimate,
+                "updates": self.updates,
+                "rng": self.rng,
+            }),
+            vec![
+                ("critic", self.critic.state()?),
+                ("reducer", self.reducer.state()?),
+                ("multiplier", self.multiplier.state()?),
+                ("start_states", self.start_states.state()?),
+            ],
+        ))
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
-        self.critic.load_state(&part(state, "critic"))?;
-        self.reducer.load_state(&part(state, "reducer"))?;
-        self.multiplier.load_state(&part(state, "multiplier"))?;
-        self.start_states.load_state(&part(state, "start_states"))?;
+        self.critic.load_state(&state.part("critic"))?;
+        self.reducer.load_state(&state.part("reducer"))?;
+        self.multiplier.load_state(&state.part("multiplier"))?;
+        self.start_states.load_state(&state.part("start_states"))?;
         self.jc_estimate = state.values["jc_estimate"].as_f64();
         self.updates = state.values["updates"]
             .as_u64()

@@ -154,23 +154,17 @@ impl CriticEnsemble for MlpEnsemble {
 
 impl Stateful for MlpEnsemble {
     fn state(&self) -> Result<PluginState> {
-        let adam = self.adam.state()?;
-        let mut tensors = Vec::new();
+        let mut state =
+            PluginState::nested(serde_json::json!({}), vec![("adam", self.adam.state()?)]);
         for (prefix, store) in [
             ("online", &self.online_store),
             ("target", &self.target_store),
         ] {
             for (name, t) in sorted_variables(store) {
-                tensors.push((format!("{prefix}.{name}"), t));
+                state.tensors.push((format!("{prefix}.{name}"), t));
             }
         }
-        for (name, t) in adam.tensors {
-            tensors.push((format!("adam.{name}"), t));
-        }
-        Ok(PluginState {
-            values: serde_json::json!({ "adam": adam.values }),
-            tensors,
-        })
+        Ok(state)
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
@@ -185,18 +179,7 @@ impl Stateful for MlpEnsemble {
             }
             Ok(())
         })?;
-        let adam = PluginState {
-            values: state.values["adam"].clone(),
-            tensors: state
-                .tensors
-                .iter()
-                .filter_map(|(n, t)| {
-                    n.strip_prefix("adam.")
-                        .map(|n| (n.to_string(), t.shallow_clone()))
-                })
-                .collect(),
-        };
-        self.adam.load_state(&adam)
+        self.adam.load_state(&state.part("adam"))
     }
 }
 

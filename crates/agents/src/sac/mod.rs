@@ -17,7 +17,7 @@ use aec_core::{
 };
 use aec_nn::{Adam, AdamConfig, SquashedGaussianActor};
 
-use crate::constraint::{part, prefixed, ConstraintHead};
+use crate::constraint::ConstraintHead;
 use tch::{nn, Device, Kind, Tensor};
 
 pub use config::{CriticConfig, EntropyConfig, EntropyTarget, PolicyConfig, SacConfig};
@@ -184,38 +184,33 @@ impl Agent for Sac {
 
 impl Stateful for Sac {
     fn state(&self) -> Result<PluginState> {
-        let mut tensors: Vec<(String, Tensor)> = self
-            .actor_store
-            .variables()
-            .into_iter()
-            .map(|(n, t)| (format!("actor.{n}"), t))
-            .collect();
-        let actor_adam = self.actor_adam.state()?;
-        let alpha_adam = self.alpha_adam.state()?;
-        let critic = self.critic.state()?;
-        let reducer = self.reducer.state()?;
-        let mut values = serde_json::json!({
-            "updates": self.updates,
-            "exploration_rng": self.exploration_rng,
-            "sampling_rng": self.sampling_rng,
-        });
-        for (name, state) in [
-            ("actor_adam", actor_adam),
-            ("alpha_adam", alpha_adam),
-            ("critic", critic),
-            ("reducer", reducer),
-        ] {
-            let (v, t) = prefixed(name, state);
-            values[name] = v;
-            tensors.extend(t);
-        }
-        tensors.push(("log_alpha".into(), self.log_alpha.shallow_clone()));
+        let mut parts = vec![
+            ("actor_adam", self.actor_adam.state()?),
+            ("alpha_adam", self.alpha_adam.state()?),
+            ("critic", self.critic.state()?),
+            ("reducer", self.reducer.state()?),
+        ];
         if let Some(head) = &self.constraint {
-            let (v, t) = prefixed("constraint", head.state()?);
-            values["constraint"] = v;
-            tensors.extend(t);
+            parts.push(("constraint", head.state()?));
         }
-        Ok(PluginState { values, tensors })
+        let mut state = PluginState::nested(
+            serde_json::json!({
+                "updates": self.updates,
+                "exploration_rng": self.exploration_rng,
+                "sampling_rng": self.sampling_rng,
+            }),
+            parts,
+        );
+        state.tensors.extend(
+            self.actor_store
+                .variables()
+                .into_iter()
+                .map(|(n, t)| (format!("actor.{n}"), t)),
+        );
+        state
+            .tensors
+            .push(("log_alpha".into(), self.log_alpha.shallow_clone()));
+        Ok(state)
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
@@ -228,10 +223,10 @@ impl Stateful for Sac {
                 .copy_(state.tensor("log_alpha")?);
             Ok(())
         })?;
-        self.actor_adam.load_state(&part(state, "actor_adam"))?;
-        self.alpha_adam.load_state(&part(state, "alpha_adam"))?;
-        self.critic.load_state(&part(state, "critic"))?;
-        self.reducer.load_state(&part(state, "reducer"))?;
+        self.actor_adam.load_state(&state.part("actor_adam"))?;
+        self.alpha_adam.load_state(&state.part("alpha_adam"))?;
+        self.critic.load_state(&state.part("critic"))?;
+        self.reducer.load_state(&state.part("reducer"))?;
         let rng = |key: &str| -> Result<Rng> {
             serde_json::from_value(state.values[key].clone())
                 .map_err(|e| Error::State(format!("SAC `{key}`: {e}")))
@@ -242,7 +237,7 @@ impl Stateful for Sac {
             .as_u64()
             .ok_or_else(|| Error::State("SAC state lacks `updates`".into()))?;
         if let Some(head) = &mut self.constraint {
-            head.load_state(&part(state, "constraint"))?;
+            head.load_state(&state.part("constraint"))?;
         }
         Ok(())
     }
