@@ -4,6 +4,13 @@
 seed: 0
 env:
   type: point_goal
+  arena: 2.0
+  hazards: 8
+  hazard_radius: 0.25
+  goal_radius: 0.3
+  goal_bonus: 1.0
+  lidar_bins: 16
+  lidar_range: 3.0
   max_episode_steps: 1000
   cost: { limit: 25.0, kind: per_episode }  # Safety-Gymnasium's usual budget, converted to a discounted bound
 agent:
