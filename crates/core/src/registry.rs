@@ -210,6 +210,27 @@ pub fn round_trip_default(entry: &PluginEntry) -> Result<serde_yaml::Value> {
     })
 }
 
+/// Checks the contract of `(role, name)`'s default config: it is registered,
+/// names itself in `type`, and survives the round trip through its role's
+/// trait object unchanged. Each plugin crate's tests call this for its own
+/// plugins.
+pub fn check_default_round_trip(role: Role, name: &str) -> Result<()> {
+    let entry = find(role, name)?;
+    let original = (entry.default_config)();
+    let again = round_trip_default(entry)?;
+    let mismatch = |message: String| Error::InvalidValue {
+        key: format!("default config of {role} `{name}`"),
+        message,
+    };
+    if original["type"].as_str() != Some(name) {
+        return Err(mismatch(format!("its `type` is {:?}", original["type"])));
+    }
+    if original != again {
+        return Err(mismatch(format!("{original:?} came back as {again:?}")));
+    }
+    Ok(())
+}
+
 /// `` `a`, `b`, `c` `` (or `(none)`).
 pub fn quoted_list(names: &[&str]) -> String {
     if names.is_empty() {

@@ -423,10 +423,6 @@ mod tests {
 
     #[test]
     fn default_config_round_trips_through_the_registry() {
-        let entry = aec_core::registry::find(aec_core::Role::TargetReducer, "aec").unwrap();
-        assert_eq!(
-            aec_core::registry::round_trip_default(entry).unwrap(),
-            (entry.default_config)()
-        );
+        aec_core::registry::check_default_round_trip(aec_core::Role::TargetReducer, "aec").unwrap();
     }
 }

@@ -106,18 +106,15 @@ mod tests {
 
     #[test]
     fn default_configs_round_trip_through_the_registry() {
+        use aec_core::registry::check_default_round_trip;
+        use aec_core::Role;
         for name in ["min", "max", "mean"] {
-            let entry = aec_core::registry::find(aec_core::Role::TargetReducer, name).unwrap();
-            let value = (entry.default_config)();
-            let again = aec_core::registry::round_trip_default(entry).unwrap();
-            assert_eq!(value, again);
-            assert_eq!(value["type"].as_str(), Some(name));
+            check_default_round_trip(Role::TargetReducer, name).unwrap();
         }
-        let entry = aec_core::registry::find(aec_core::Role::CriticEnsemble, "mlp").unwrap();
-        assert_eq!(
-            aec_core::registry::round_trip_default(entry).unwrap(),
-            (entry.default_config)()
-        );
+        check_default_round_trip(Role::CriticEnsemble, "mlp").unwrap();
+        check_default_round_trip(Role::MultiplierController, "fixed").unwrap();
+        check_default_round_trip(Role::MultiplierController, "lagrangian").unwrap();
+        check_default_round_trip(Role::StartStateBuffer, "replay").unwrap();
     }
 
     #[test]
