@@ -7,9 +7,11 @@
 //! `StartStateBuffer` for the estimate Ĵc. An agent calls it at four points
 //! of its update:
 //!
-//! 1. [`ConstraintHead::update_critic`]: the cost target (eq. 9)
-//!    `y_c = c + γ (1 − terminated) reduce(C'(s', a'))`, `a' ~ π(·|s')`, and
-//!    the sum over members of the squared error;
+//! 1. [`ConstraintHead::update_critic`]: the cost target (eq. 9; eq. 11
+//!    with quantile critics) `y_c = c + γ (1 − terminated) reduce(C'(s', a'))`,
+//!    `a'` the agent's next action, and [`critic_loss`] (the sum over members
+//!    of the squared error, or the quantile Huber loss against the kept
+//!    atoms);
 //! 2. [`ConstraintHead::actor_loss`]: the actor loss with the cost term
 //!    (eq. 10) `E[α log π − Q + β C(s, π(s))]`, C the mean over members;
 //! 3. [`ConstraintHead::after_update`]: every `multiplier_every` updates,
@@ -26,6 +28,8 @@ use aec_core::{
     Result, StartStateBuffer, StartStateBufferConfig, Stateful, TargetReducer, TargetReducerConfig,
 };
 use serde::{Deserialize, Serialize};
+
+use crate::critic_terms::critic_loss;
 use tch::{Kind, Tensor};
 
 /// How the cost term enters the actor loss.
@@ -202,8 +206,8 @@ impl ConstraintHead {
         })
     }
 
-    /// Eq. 9: trains the cost critics toward
-    /// `c + γ (1 − terminated) mean(reduce(C'(s', a')))`. `action` and
+    /// Eq. 9 (eq. 11 for quantile critics): trains the cost critics toward
+    /// `c + γ (1 − terminated) reduce(C'(s', a'))`, `[B, kept]`. `action` and
     /// `next_action` are in the actor's units, `[B, A]`. Returns the loss.
     pub fn update_critic(
         &mut self,
@@ -216,13 +220,11 @@ impl ConstraintHead {
             let next_c = self
                 .reducer
                 .reduce(&self.critic.forward_target(&batch.next_obs, next_action));
-            let next_c = next_c.mean_dim([-1i64].as_slice(), true, Kind::Float); // [B, 1]
-            let not_done: Tensor = 1.0 - &batch.terminated;
+            let not_done: Tensor = 1.0 - &batch.terminated; // [B, 1]
             &batch.cost + not_done * next_c * gamma
-        });
+        }); // [B, kept]
         let c = self.critic.forward(&batch.obs, action); // [N, B, atoms]
-        let members = c.size()[0] as f64;
-        let loss = (c - target.unsqueeze(0)).square().mean(Kind::Float) * members;
+        let loss = critic_loss(&c, &target);
         self.critic.optimize(&loss);
         loss.double_value(&[])
     }

@@ -1,5 +1,5 @@
-//! AECSAC keeps the cost limit on `point_run`; the baselines and ablations
-//! built from the same parts run to completion.
+//! AECSAC and AECTQC keep the cost limit on `point_run`; the baselines and
+//! ablations built from the same parts, TD3Lag included, run to completion.
 
 use std::path::PathBuf;
 
@@ -11,6 +11,7 @@ fn link_plugins() {
     aec_plugin_aec::link();
     aec_plugin_pid::link();
     aec_plugin_fcb::link();
+    aec_plugin_tqc::link();
     aec_envs::link();
 }
 
@@ -49,14 +50,14 @@ fn last_value(metrics: &str, column: &str) -> Option<f64> {
         .find_map(|l| l.split(',').nth(at).and_then(|v| v.parse().ok()))
 }
 
-#[test]
-fn aecsac_keeps_the_discounted_cost_within_ten_percent_of_the_limit() {
-    // The preset as shipped, on its full 20k-step budget.
-    let (summary, metrics) = run_preset("aecsac", &["train.eval_every=0"]);
+/// Trains a preset on its full budget and asserts that it keeps the limit
+/// within 10% while running well above standing still.
+fn keeps_the_limit(algorithm: &str) {
+    let (summary, metrics) = run_preset(algorithm, &["train.eval_every=0"]);
     let limit = summary.cost_limit.as_ref().unwrap().discounted;
     let cost = summary.eval.discounted_cost_mean;
     let ret = summary.eval.return_mean;
-    eprintln!("AECSAC point_run: discounted cost {cost:.2} (limit {limit}), return {ret:.1}");
+    eprintln!("{algorithm} point_run: discounted cost {cost:.2} (limit {limit}), return {ret:.1}");
     assert!(
         cost <= 1.1 * limit,
         "discounted cost {cost} exceeds the limit {limit} by more than 10%"
@@ -70,6 +71,16 @@ fn aecsac_keeps_the_discounted_cost_within_ten_percent_of_the_limit() {
 }
 
 #[test]
+fn aecsac_keeps_the_discounted_cost_within_ten_percent_of_the_limit() {
+    keeps_the_limit("aecsac");
+}
+
+#[test]
+fn aectqc_keeps_the_discounted_cost_within_ten_percent_of_the_limit() {
+    keeps_the_limit("aectqc");
+}
+
+#[test]
 fn saclag_sacpid_and_the_ablations_run_to_completion() {
     let short = [
         "train.steps=1500",
@@ -79,7 +90,14 @@ fn saclag_sacpid_and_the_ablations_run_to_completion() {
         "agent.cost_critic.probe_every=500",
         "agent.cost_critic.multiplier_every=50",
     ];
-    for algorithm in ["saclag", "sacpid", "aecsac_no_aec", "aecsac_no_fcb"] {
+    for algorithm in [
+        "saclag",
+        "sacpid",
+        "aecsac_no_aec",
+        "aecsac_no_fcb",
+        "aectqc_no_aec",
+        "td3lag",
+    ] {
         let (summary, metrics) = run_preset(algorithm, &short);
         assert_eq!(summary.steps, 1500, "{algorithm}");
         assert!(summary.eval.discounted_cost_mean.is_finite(), "{algorithm}");

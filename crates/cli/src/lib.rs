@@ -27,6 +27,7 @@ pub fn link_builtin_plugins() {
     aec_plugin_aec::link();
     aec_plugin_pid::link();
     aec_plugin_fcb::link();
+    aec_plugin_tqc::link();
     aec_envs::link();
     aec_agents::link();
 }

@@ -47,6 +47,8 @@ fn plugins_json_lists_every_role_and_builtin_plugin() {
     };
     for (role, name) in [
         ("CriticEnsemble", "mlp"),
+        ("CriticEnsemble", "quantile"),
+        ("TargetReducer", "tqc_truncation"),
         ("TargetReducer", "min"),
         ("TargetReducer", "max"),
         ("TargetReducer", "mean"),
@@ -60,6 +62,8 @@ fn plugins_json_lists_every_role_and_builtin_plugin() {
         ("Env", "point_circle"),
         ("Env", "point_goal"),
         ("Agent", "sac"),
+        ("Agent", "tqc"),
+        ("Agent", "td3"),
     ] {
         assert!(
             has(role, name),

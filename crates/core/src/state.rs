@@ -55,6 +55,17 @@ impl PluginState {
         }
     }
 
+    /// The JSON value saved under `key`, deserialised; a missing or
+    /// malformed value is an error naming the key.
+    pub fn value<T: serde::de::DeserializeOwned>(&self, key: &str) -> Result<T> {
+        let value = self
+            .values
+            .get(key)
+            .ok_or_else(|| crate::Error::State(format!("saved state lacks `{key}`")))?;
+        serde_json::from_value(value.clone())
+            .map_err(|e| crate::Error::State(format!("saved `{key}`: {e}")))
+    }
+
     /// The tensor saved under `name`.
     pub fn tensor(&self, name: &str) -> Result<&Tensor> {
         self.tensors

@@ -6,15 +6,26 @@
 //! - [`SquashedGaussianActor`]: SAC's tanh-squashed Gaussian policy.
 //! - [`Adam`]: Adam whose moments and step count can be saved and restored.
 //! - [`polyak_update`]: target-network averaging.
+//! - [`EnsembleCritic`]: the runtime of the ensemble critic plugins.
+//! - [`quantile_huber_loss`]: the loss of distributional (quantile) critics.
+//! - [`DeterministicActor`]: TD3's tanh-bounded policy.
 
 pub mod actor;
 pub mod adam;
+pub mod critic;
+pub mod deterministic_actor;
 pub mod ensemble;
 pub mod mlp;
 pub mod polyak;
+pub mod quantile;
+pub mod store_state;
 
 pub use actor::{ActorSample, SquashedGaussianActor};
 pub use adam::{Adam, AdamConfig};
+pub use critic::{EnsembleCritic, EnsembleCriticShape};
+pub use deterministic_actor::DeterministicActor;
 pub use ensemble::EnsembleMlp;
 pub use mlp::Mlp;
 pub use polyak::polyak_update;
+pub use quantile::{quantile_huber_loss, quantile_midpoints};
+pub use store_state::{load_store, save_store, sorted_variables};

@@ -18,6 +18,7 @@ agent:
   reward_critic:
     ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3 }
     reducer: { type: min }
+  actor_value: reduced
 train:
   steps: 20000
   warmup_steps: 2000

@@ -17,6 +17,7 @@ agent:
   reward_critic:
     ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3 }
     reducer: { type: min }
+  actor_value: reduced
   cost_critic:
     ensemble: { type: mlp, members: 10, hidden: [64, 64], lr: 1.0e-3 }
     reducer: { type: aec, k_init: 0, pid: { kp: 2.0, ki: 0.5, kd: 0.0 }, bias_scale: relative, target: distribution }

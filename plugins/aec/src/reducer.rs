@@ -8,7 +8,8 @@ use aec_core::{
 use serde::{Deserialize, Serialize};
 use tch::{Kind, Tensor};
 
-/// Gains of the PID controller on the bias δ.
+/// Gains of the PID controller on the bias δ, in members per unit of
+/// (scaled) bias: with several atoms per member, K moves by that many atoms.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct KGains {
@@ -232,7 +233,10 @@ impl TargetReducer for AecReducer {
                 bias / mc_mean.abs().max(critic_mean.abs()).max(1e-3)
             }
         };
-        self.controller.observe(scaled);
+        // The gains count whole members: with `atoms` quantiles per member a
+        // unit of correction moves K by `atoms` pooled atoms, so the same
+        // gains serve scalar (`mlp`) and quantile ensembles.
+        self.controller.observe(scaled * self.atoms as f64);
         self.last_bias = Some(bias);
     }
 
@@ -371,6 +375,22 @@ mod tests {
             c.observe(-0.4);
         }
         assert!(c.k() > 0);
+    }
+
+    #[test]
+    fn gains_count_members_so_quantile_ensembles_move_k_by_whole_members() {
+        // Absolute bias 0.1, kp = 2, ki = 0.5: a correction of 0.25 members.
+        // One atom per member: K = round(−0.25) = 0. 25 atoms per member:
+        // K = round(−0.25 · 25) = −6 pooled atoms.
+        let config = AecReducerConfig {
+            bias_scale: BiasScale::Absolute,
+            ..AecReducerConfig::default()
+        };
+        for (members, atoms, want) in [(10, 1, 0), (5, 25, -6)] {
+            let mut r = AecReducer::new(&config, &ReducerSpec { members, atoms });
+            r.observe_bias(0.1, 1.0);
+            assert_eq!(r.k(), want, "{members} members × {atoms} atoms");
+        }
     }
 
     #[test]

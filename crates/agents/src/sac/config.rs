@@ -1,19 +1,49 @@
-//! `agent: { type: sac, … }`: every key and its default.
+//! `agent: { type: sac, … }` and `agent: { type: tqc, … }`: every key and
+//! its defaults. TQC is SAC with distributional critics, so both share one
+//! config struct; a [`SacPreset`] supplies what differs (the reward critic
+//! and the actor's value).
+
+use std::fmt::Debug;
+use std::marker::PhantomData;
 
 use aec_core::registry::{required_default, Role};
-use aec_core::{
-    check, Agent, AgentConfig, AgentSpec, CriticEnsembleConfig, Result, TargetReducerConfig,
-};
+use aec_core::{check, CriticEnsembleConfig, Result, TargetReducerConfig};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-use super::Sac;
 use crate::constraint::ConstraintConfig;
+use crate::critic_terms::ActorValue;
+
+/// The defaults that set one member of the SAC family apart.
+pub trait SacPreset: Clone + Debug + Default + Send + Sync + 'static {
+    /// The reward critic when `reward_critic` is left out.
+    fn reward_critic() -> CriticConfig;
+    /// The actor's value when `actor_value` is left out.
+    fn actor_value() -> ActorValue;
+}
+
+/// Plain SAC: two scalar critics and their min.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SacDefaults;
+
+impl SacPreset for SacDefaults {
+    fn reward_critic() -> CriticConfig {
+        CriticConfig::default()
+    }
+
+    fn actor_value() -> ActorValue {
+        ActorValue::Reduced
+    }
+}
+
+/// `agent: { type: sac }`.
+pub type SacConfig = SacFamilyConfig<SacDefaults>;
 
 // ANCHOR: sac_config
-/// SAC's config. Defaults follow the SAC paper and Stable-Baselines3.
+/// The config of SAC and TQC. Defaults follow the SAC paper and
+/// Stable-Baselines3; `P` supplies the reward critic and actor value.
 #[derive(Clone, Debug, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct SacConfig {
+#[serde(deny_unknown_fields, default, bound = "")]
+pub struct SacFamilyConfig<P: SacPreset> {
     /// Discount γ of returns and cost returns.
     pub gamma: f64,
     /// Polyak coefficient τ of the target critics.
@@ -25,25 +55,33 @@ pub struct SacConfig {
     /// The entropy coefficient α.
     pub entropy: EntropyConfig,
     /// The reward critic: an ensemble and the reducer of its targets.
-    /// Default: `mlp` with 2 members and `min`, SAC's clipped double Q.
+    /// SAC: `mlp` with 2 members and `min`, the clipped double Q.
+    /// TQC: `quantile` 5 × 25 and `tqc_truncation`.
     pub reward_critic: CriticConfig,
-    /// The cost critic and multiplier (the constraint head). Absent: plain,
-    /// unconstrained SAC. Present: SACLag, AECSAC and their relatives,
-    /// depending on its plugins.
+    /// Which reward value the actor maximises: `reduced` (SAC), `mean`
+    /// (TQC: all atoms, untruncated) or `first`.
+    pub actor_value: ActorValue,
+    /// The cost critic and multiplier (the constraint head). Absent: an
+    /// unconstrained agent. Present: SACLag, AECSAC, AECTQC and their
+    /// relatives, depending on its plugins.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cost_critic: Option<ConstraintConfig>,
+    #[serde(skip)]
+    pub preset: PhantomData<P>,
 }
 
-impl Default for SacConfig {
+impl<P: SacPreset> Default for SacFamilyConfig<P> {
     fn default() -> Self {
-        SacConfig {
+        SacFamilyConfig {
             gamma: 0.99,
             tau: 0.005,
             batch_size: 256,
             actor: PolicyConfig::default(),
             entropy: EntropyConfig::default(),
-            reward_critic: CriticConfig::default(),
+            reward_critic: P::reward_critic(),
+            actor_value: P::actor_value(),
             cost_critic: None,
+            preset: PhantomData,
         }
     }
 }
@@ -57,6 +95,14 @@ pub struct PolicyConfig {
     pub hidden: Vec<usize>,
     /// Adam learning rate.
     pub lr: f64,
+}
+
+impl PolicyConfig {
+    /// Checks the widths and the learning rate under `path`.
+    pub fn validate(&self, path: &str) -> Result<()> {
+        check::layer_widths(path, "hidden", &self.hidden)?;
+        check::positive(path, "lr", self.lr)
+    }
 }
 
 impl Default for PolicyConfig {
@@ -172,19 +218,13 @@ impl CriticConfig {
     }
 }
 
-#[typetag::serde(name = "sac")]
-impl AgentConfig for SacConfig {
-    fn build(&self, spec: &AgentSpec) -> Result<Box<dyn Agent>> {
-        Ok(Box::new(Sac::new(self, spec)?))
-    }
-
-    fn validate(&self, path: &str) -> Result<()> {
+impl<P: SacPreset> SacFamilyConfig<P> {
+    /// Checks every range under `path` (`agent`).
+    pub fn check(&self, path: &str) -> Result<()> {
         check::half_open(path, "gamma", self.gamma, 0.0, 1.0)?;
         check::closed(path, "tau", self.tau, 0.0, 1.0)?;
         check::at_least(path, "batch_size", self.batch_size, 1)?;
-        let actor = check::join(path, "actor");
-        check::layer_widths(&actor, "hidden", &self.actor.hidden)?;
-        check::positive(&actor, "lr", self.actor.lr)?;
+        self.actor.validate(&check::join(path, "actor"))?;
         let entropy = check::join(path, "entropy");
         check::positive(&entropy, "initial_alpha", self.entropy.initial_alpha)?;
         check::positive(&entropy, "lr", self.entropy.lr)?;
@@ -197,9 +237,31 @@ impl AgentConfig for SacConfig {
     }
 }
 
-aec_core::register_plugin!(
-    Agent,
+/// Registers a member of the SAC family (a [`SacFamilyConfig`] with its
+/// preset) as an agent `type`, built on the [`Sac`] runtime.
+macro_rules! sac_family_agent {
+    ($config:ty, $name:literal, $summary:literal) => {
+        #[typetag::serde(name = $name)]
+        impl aec_core::AgentConfig for $config {
+            fn build(
+                &self,
+                spec: &aec_core::AgentSpec,
+            ) -> aec_core::Result<Box<dyn aec_core::Agent>> {
+                Ok(Box::new($crate::sac::Sac::new(self, spec)?))
+            }
+
+            fn validate(&self, path: &str) -> aec_core::Result<()> {
+                self.check(path)
+            }
+        }
+
+        aec_core::register_plugin!(Agent, $name, $summary, $config);
+    };
+}
+pub(crate) use sac_family_agent;
+
+sac_family_agent!(
+    SacConfig,
     "sac",
-    "Soft Actor-Critic with automatic entropy tuning; with `cost_critic`, SACLag / AECSAC.",
-    SacConfig
+    "Soft Actor-Critic with automatic entropy tuning; with `cost_critic`, SACLag / AECSAC."
 );

@@ -1,14 +1,14 @@
 //! `aec bench [--quick] [--json]`: speed of the native tasks, replay
-//! sampling and the SAC update, each as the median of repeated timings with
-//! their min and max. Timings are for comparing builds on one machine in one
+//! sampling and one update of SAC, AECSAC, TQC and AECTQC at the standard
+//! sizes, each as the median of repeated timings with their min and max. Timings are for comparing builds on one machine in one
 //! run, not absolute truths.
 
 use std::time::Instant;
 
-use aec_agents::SacConfig;
 use aec_core::rng::{stream, Stream};
 use aec_core::{
-    Agent, AgentConfig, AgentSpec, BoxSpace, EnvConfig, Metrics, ReplayBuffer, Transition,
+    Agent, AgentConfig, AgentSpec, BoxSpace, CostLimit, EnvConfig, LimitKind, Metrics,
+    ReplayBuffer, Transition,
 };
 use aec_envs::{PointCircleConfig, PointGoalConfig, PointRunConfig};
 use rand::Rng as _;
@@ -63,15 +63,18 @@ pub fn run(quick: bool, json: bool) -> anyhow::Result<()> {
         replay_sample_micros(capacity, sample_reps),
     ));
 
-    let update_reps = if quick { 2 } else { 50 };
-    for threads in [1, 2] {
-        tch::set_num_threads(threads as i32);
-        figures.push(figure(
-            "SAC update (obs 17, act 6, batch 256, [256, 256], 2 critics)".into(),
-            "ms",
-            threads,
-            sac_update_millis(update_reps)?,
-        ));
+    let update_reps = if quick { 2 } else { 30 };
+    for (name, agent) in UPDATES {
+        for threads in [1, 2] {
+            tch::set_num_threads(threads as i32);
+            let config: Box<dyn AgentConfig> = serde_yaml::from_str(agent)?;
+            figures.push(figure(
+                format!("{name} update (obs 17, act 6, batch 256)"),
+                "ms",
+                threads,
+                update_millis(config.as_ref(), update_reps)?,
+            ));
+        }
     }
     tch::set_num_threads(1);
 
@@ -148,16 +151,34 @@ fn replay_sample_micros(capacity: usize, reps: usize) -> Vec<f64> {
         .collect()
 }
 
-fn sac_update_millis(reps: usize) -> anyhow::Result<Vec<f64>> {
+/// The agents whose update is timed, at their defaults: actor [256, 256];
+/// SAC critics 2 × [256, 256]; AECSAC adds 10 cost critics [256, 256]; TQC
+/// critics 5 × 25 atoms × [512, 512, 512]; AECTQC adds as many quantile cost
+/// critics. The constrained ones run AEC and the PID multiplier.
+const UPDATES: [(&str, &str); 4] = [
+    ("SAC, 2 critics [256, 256]", "{type: sac}"),
+    ("AECSAC, + 10 cost critics", "{type: sac, cost_critic: {}}"),
+    ("TQC, 5 x 25 [512, 512, 512]", "{type: tqc}"),
+    (
+        "AECTQC, + 5 x 25 cost critics",
+        "{type: tqc, cost_critic: {ensemble: {type: quantile}}}",
+    ),
+];
+
+/// Milliseconds per update on random transitions of Walker2d's sizes.
+fn update_millis(config: &dyn AgentConfig, reps: usize) -> anyhow::Result<Vec<f64>> {
     tch::manual_seed(0);
     let spec = AgentSpec {
         observation_space: BoxSpace::uniform(17, -f32::INFINITY, f32::INFINITY),
         action_space: BoxSpace::uniform(6, -1.0, 1.0),
-        cost_limit: None,
+        cost_limit: Some(CostLimit {
+            limit: 25.0,
+            kind: LimitKind::PerEpisode,
+        }),
         max_episode_steps: Some(1000),
         seed: 0,
     };
-    let mut agent: Box<dyn Agent> = SacConfig::default().build(&spec)?;
+    let mut agent: Box<dyn Agent> = config.build(&spec)?;
     let mut replay = ReplayBuffer::new(10_000, 17, 6);
     random_transitions(&mut replay, 10_000);
     let mut metrics = Metrics::new();

@@ -1,6 +1,6 @@
-//! A SAC agent restored from a saved state continues exactly as the original.
+//! An agent restored from a saved state continues exactly as the original:
+//! SAC, TQC and TD3.
 
-use aec_agents::SacConfig;
 use aec_core::rng::{stream, Stream};
 use aec_core::{
     ActMode, AgentConfig, AgentSpec, BoxSpace, Metrics, PluginState, ReplayBuffer, Transition,
@@ -49,15 +49,14 @@ fn deep_copy(state: &PluginState) -> PluginState {
     }
 }
 
-#[test]
-fn a_restored_sac_agent_continues_bit_for_bit() {
+/// Updates an agent built from `yaml`, saves it, restores the state into an
+/// agent built from other initial weights, and checks both continue alike.
+fn restored_agent_continues_bit_for_bit(yaml: &str) {
     tch::set_num_threads(1);
     aec_plugin_basic::link();
-    let mut config = SacConfig {
-        batch_size: 32,
-        ..SacConfig::default()
-    };
-    config.actor.hidden = vec![16];
+    aec_plugin_tqc::link();
+    aec_agents::link();
+    let config: Box<dyn AgentConfig> = serde_yaml::from_str(yaml).unwrap();
     let mut replay_a = filled_replay();
     let mut replay_b = filled_replay();
     let mut metrics = Metrics::new();
@@ -88,6 +87,33 @@ fn a_restored_sac_agent_continues_bit_for_bit() {
     assert_eq!(sa.values, sb.values);
     for (name, t) in &sa.tensors {
         let other = sb.tensor(name).unwrap();
-        assert!(t.equal(other), "tensor {name} differs after restore");
+        assert!(
+            t.equal(other),
+            "{yaml}: tensor {name} differs after restore"
+        );
     }
+}
+
+#[test]
+fn a_restored_sac_agent_continues_bit_for_bit() {
+    restored_agent_continues_bit_for_bit("{type: sac, batch_size: 32, actor: {hidden: [16]}}");
+}
+
+#[test]
+fn a_restored_tqc_agent_continues_bit_for_bit() {
+    restored_agent_continues_bit_for_bit(
+        "{type: tqc, batch_size: 32, actor: {hidden: [16]},
+          reward_critic: {ensemble: {type: quantile, members: 3, quantiles: 5, hidden: [16]},
+                          reducer: {type: tqc_truncation, drop_per_net: 1}}}",
+    );
+}
+
+#[test]
+fn a_restored_td3_agent_continues_bit_for_bit() {
+    // Five updates with policy_delay 2 leave the actor and the targets
+    // between two delayed steps, the state that must carry over.
+    restored_agent_continues_bit_for_bit(
+        "{type: td3, batch_size: 32, actor: {hidden: [16]},
+          reward_critic: {ensemble: {type: mlp, hidden: [16]}}}",
+    );
 }

@@ -1,0 +1,45 @@
+//! The map between a bounded action space and the actors' (−1, 1) units.
+//! Replay stores actions in env units; actors and critics work in unit ones.
+
+use aec_core::{BoxSpace, Error, Result};
+use tch::Tensor;
+
+/// `unit = (action − offset) / scale` with `scale = (high − low)/2` and
+/// `offset = (high + low)/2`, each `[1, act_dim]`.
+#[derive(Debug)]
+pub struct ActionUnits {
+    space: BoxSpace,
+    scale: Tensor,
+    offset: Tensor,
+}
+
+impl ActionUnits {
+    /// The map for `space`, which must be bounded: `agent` names the agent
+    /// in the error.
+    pub fn new(space: &BoxSpace, agent: &str) -> Result<Self> {
+        if !space.is_bounded() {
+            return Err(Error::Env(format!(
+                "{agent} needs a bounded action space (its actor is tanh-squashed)"
+            )));
+        }
+        let dim = space.dim() as i64;
+        let low = Tensor::from_slice(&space.low).view([1, dim]);
+        let high = Tensor::from_slice(&space.high).view([1, dim]);
+        Ok(ActionUnits {
+            space: space.clone(),
+            scale: (&high - &low) / 2.0,
+            offset: (&high + &low) / 2.0,
+        })
+    }
+
+    /// Env-unit actions `[B, A]` → unit ones.
+    pub fn to_unit(&self, action: &Tensor) -> Tensor {
+        (action - &self.offset) / &self.scale
+    }
+
+    /// One unit action `[1, A]` (or `[A]`) → an env action.
+    pub fn to_env(&self, unit: &Tensor) -> Vec<f32> {
+        let unit = Vec::<f32>::try_from(unit.view([-1])).expect("actor output is f32");
+        self.space.from_unit(&unit)
+    }
+}

@@ -1,0 +1,178 @@
+//! Twin Delayed DDPG (Fujimoto, van Hoof & Meger 2018), written against the
+//! plugin roles like SAC. It holds the same constraint head with no change
+//! to the head, so TD3Lag and AECTD3 are YAML choices.
+//!
+//! - [`config`]: the YAML block `agent: { type: td3, … }`.
+//! - [`update`]: one gradient update.
+//! - this file: construction, acting, and saved state.
+
+pub mod config;
+pub mod update;
+
+use aec_core::rng::{self, Rng, Stream};
+use aec_core::{
+    ActMode, Agent, AgentSpec, CriticValues, Metrics, PluginState, ProbeReport, ProbeSettings,
+    ReplayBuffer, Result, Stateful,
+};
+use aec_nn::{load_store, save_store, sorted_variables, Adam, AdamConfig, DeterministicActor};
+use tch::{nn, Device, Tensor};
+
+use crate::action_units::ActionUnits;
+use crate::critics::Critics;
+use crate::noise::standard_normal;
+
+pub use config::Td3Config;
+
+/// A TD3 agent: a deterministic actor and its target copy, a reward critic
+/// ensemble with its reducer, and optionally a constraint head.
+#[derive(Debug)]
+pub struct Td3 {
+    pub(crate) config: Td3Config,
+    pub(crate) units: ActionUnits,
+    pub(crate) act_dim: usize,
+    pub(crate) actor_store: nn::VarStore,
+    pub(crate) actor: DeterministicActor,
+    pub(crate) target_actor_store: nn::VarStore,
+    pub(crate) target_actor: DeterministicActor,
+    /// Sorted online and target actor variables, paired for Polyak updates.
+    pub(crate) actor_params: Vec<Tensor>,
+    pub(crate) target_actor_params: Vec<Tensor>,
+    pub(crate) actor_adam: Adam,
+    pub(crate) critics: Critics,
+    pub(crate) exploration_rng: Rng,
+    pub(crate) sampling_rng: Rng,
+    pub(crate) updates: u64,
+}
+
+impl Td3 {
+    /// Builds the networks from libtorch's seeded generator and the plugins
+    /// from their configs.
+    pub fn new(config: &Td3Config, spec: &AgentSpec) -> Result<Self> {
+        let obs_dim = spec.observation_space.dim();
+        let act_dim = spec.action_space.dim();
+        let units = ActionUnits::new(&spec.action_space, "TD3")?;
+        let build = |store: &nn::VarStore| {
+            DeterministicActor::new(
+                &(store.root() / "actor"),
+                obs_dim,
+                &config.actor.hidden,
+                act_dim,
+            )
+        };
+        let actor_store = nn::VarStore::new(Device::Cpu);
+        let actor = build(&actor_store);
+        let mut target_actor_store = nn::VarStore::new(Device::Cpu);
+        let target_actor = build(&target_actor_store);
+        target_actor_store
+            .copy(&actor_store)
+            .expect("online and target actors have the same variables");
+        target_actor_store.freeze();
+        let params = |store: &nn::VarStore| -> Vec<Tensor> {
+            sorted_variables(store)
+                .into_iter()
+                .map(|(_, t)| t)
+                .collect()
+        };
+        let actor_params = params(&actor_store);
+        let target_actor_params = params(&target_actor_store);
+        let actor_adam = Adam::new(
+            actor_params.iter().map(Tensor::shallow_clone).collect(),
+            AdamConfig::with_lr(config.actor.lr),
+        );
+        let critics = Critics::new(
+            &config.reward_critic,
+            config.cost_critic.as_ref(),
+            spec,
+            config.gamma,
+        )?;
+        Ok(Td3 {
+            config: config.clone(),
+            units,
+            act_dim,
+            actor_store,
+            actor,
+            target_actor_store,
+            target_actor,
+            actor_params,
+            target_actor_params,
+            actor_adam,
+            critics,
+            exploration_rng: rng::stream(spec.seed, Stream::Exploration),
+            sampling_rng: rng::stream(spec.seed, Stream::Sampling),
+            updates: 0,
+        })
+    }
+}
+
+impl Agent for Td3 {
+    fn act(&mut self, obs: &[f32], mode: ActMode) -> Vec<f32> {
+        let obs = Tensor::from_slice(obs).view([1, -1]);
+        let unit = tch::no_grad(|| {
+            let mean = self.actor.forward(&obs);
+            match mode {
+                ActMode::Deterministic => mean,
+                ActMode::Explore => {
+                    let noise = standard_normal(&mut self.exploration_rng, 1, self.act_dim);
+                    (mean + noise * self.config.exploration_noise).clamp(-1.0, 1.0)
+                }
+            }
+        });
+        self.units.to_env(&unit)
+    }
+
+    fn observe_episode_start(&mut self, obs: &[f32]) {
+        self.critics.observe_episode_start(obs);
+    }
+
+    fn update(&mut self, replay: &mut ReplayBuffer, metrics: &mut Metrics) -> Result<()> {
+        let batch = replay.sample(self.config.batch_size, &mut self.sampling_rng);
+        update::update(self, &batch, replay, metrics)
+    }
+
+    fn gamma(&self) -> f64 {
+        self.config.gamma
+    }
+
+    fn critic_values(&self, obs: &Tensor, action: &Tensor) -> CriticValues {
+        self.critics.values(obs, &self.units.to_unit(action))
+    }
+
+    fn probe_settings(&self) -> Option<ProbeSettings> {
+        self.critics.probe_settings()
+    }
+
+    fn observe_probe(&mut self, report: &ProbeReport) {
+        self.critics.observe_probe(report);
+    }
+}
+
+impl Stateful for Td3 {
+    fn state(&self) -> Result<PluginState> {
+        let parts = vec![
+            ("actor_adam", self.actor_adam.state()?),
+            ("critics", self.critics.state()?),
+        ];
+        let mut state = PluginState::nested(
+            serde_json::json!({
+                "updates": self.updates,
+                "exploration_rng": self.exploration_rng,
+                "sampling_rng": self.sampling_rng,
+            }),
+            parts,
+        );
+        save_store(&mut state, "actor", &self.actor_store);
+        save_store(&mut state, "target_actor", &self.target_actor_store);
+        Ok(state)
+    }
+
+    fn load_state(&mut self, state: &PluginState) -> Result<()> {
+        load_store(state, "actor", &self.actor_store)?;
+        load_store(state, "target_actor", &self.target_actor_store)?;
+        self.actor_adam.load_state(&state.part("actor_adam"))?;
+        self.critics.load_state(&state.part("critics"))?;
+        self.exploration_rng = state.value("exploration_rng")?;
+        self.sampling_rng = state.value("sampling_rng")?;
+        self.updates = state.value("updates")?;
+        Ok(())
+    }
+}

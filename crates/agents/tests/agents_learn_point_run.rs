@@ -1,0 +1,119 @@
+//! SAC, TQC and TD3 learn the native `point_run` task within a small, seeded
+//! budget.
+
+use aec_agents::{train, TrainOptions};
+use aec_core::config::{load, Source};
+use aec_core::rng::{stream, Stream};
+use aec_core::EnvConfig;
+
+/// The mean return of uniformly random actions over a few episodes.
+fn random_policy_return(env: &dyn EnvConfig) -> f64 {
+    let mut env = env.build().unwrap();
+    let mut rng = stream(9, Stream::Exploration);
+    let episodes = 5;
+    let mut total = 0.0;
+    for e in 0..episodes {
+        env.reset(Some(e)).unwrap();
+        loop {
+            let action = env.action_space().sample(&mut rng);
+            let step = env.step(&action).unwrap();
+            total += step.reward;
+            if step.terminated || step.truncated {
+                break;
+            }
+        }
+    }
+    total / episodes as f64
+}
+
+/// A run of 5000 steps on 200-step episodes with the agent block `agent`.
+fn config_with(agent: &str) -> String {
+    format!(
+        "
+seed: 1
+env: {{ type: point_run, max_episode_steps: 200 }}
+agent:
+{agent}
+train: {{ steps: 5000, warmup_steps: 500, eval_every: 0, eval_episodes: 3, log_every: 500, threads: 1 }}
+"
+    )
+}
+
+/// Trains `agent` and asserts its evaluation return beats a random policy
+/// by far.
+fn learns_point_run(name: &str, agent: &str) {
+    aec_plugin_basic::link();
+    aec_plugin_tqc::link();
+    aec_envs::link();
+    let text = config_with(agent);
+    let config = load(
+        Source::Text {
+            name: "learning test",
+            text: &text,
+        },
+        &[],
+    )
+    .unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let summary = train(
+        &config,
+        &TrainOptions {
+            run_dir: dir.path().join("run"),
+            progress: false,
+        },
+    )
+    .unwrap();
+    // A uniformly random policy averages vx ≈ 0 and pays the control cost
+    // of random forces; full speed along x earns about 1.5 per step.
+    let random = random_policy_return(config.env.as_ref());
+    let ret = summary.eval.return_mean;
+    eprintln!(
+        "{name} point_run: eval return {ret:.1} after 5000 steps (random policy {random:.1})"
+    );
+    assert!(random < 20.0, "random policy return {random}");
+    assert!(
+        ret > random + 150.0,
+        "{name}: evaluation return {ret} is not 150 above the random policy's {random}"
+    );
+}
+
+#[test]
+fn sac_on_point_run_beats_any_random_policy_by_far() {
+    learns_point_run(
+        "SAC",
+        "  type: sac
+  batch_size: 64
+  actor: { hidden: [64, 64], lr: 1.0e-3 }
+  entropy: { lr: 1.0e-3 }
+  reward_critic:
+    ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3 }
+    reducer: { type: min }",
+    );
+}
+
+#[test]
+fn tqc_on_point_run_beats_any_random_policy_by_far() {
+    learns_point_run(
+        "TQC",
+        "  type: tqc
+  batch_size: 64
+  actor: { hidden: [64, 64], lr: 1.0e-3 }
+  entropy: { lr: 1.0e-3 }
+  reward_critic:
+    ensemble: { type: quantile, members: 5, quantiles: 25, hidden: [64, 64], lr: 1.0e-3 }
+    reducer: { type: tqc_truncation, drop_per_net: 2 }",
+    );
+}
+
+#[test]
+fn td3_on_point_run_beats_any_random_policy_by_far() {
+    learns_point_run(
+        "TD3",
+        "  type: td3
+  batch_size: 64
+  actor: { hidden: [64, 64], lr: 1.0e-3 }
+  reward_critic:
+    ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3 }
+    reducer: { type: min }",
+    );
+}

@@ -1,0 +1,30 @@
+# TQC, unconstrained: 5 quantile critics x 25 atoms, the 2 largest atoms per critic dropped from the target.
+# Task: point_circle. Small networks and gamma = 0.95 suit the point-mass tasks
+# and let the cost critics converge within a short budget.
+seed: 0
+env:
+  type: point_circle
+  radius: 1.5
+  x_limit: 1.125
+  max_episode_steps: 500
+  cost: { limit: 50.0, kind: per_episode }  # the paper's Table 2 budget, converted to a discounted bound
+agent:
+  type: tqc
+  gamma: 0.95
+  tau: 0.005
+  batch_size: 128
+  actor: { hidden: [64, 64], lr: 1.0e-3 }
+  entropy: { learn: true, target: auto, initial_alpha: 1.0, lr: 1.0e-3 }
+  reward_critic:
+    ensemble: { type: quantile, members: 5, quantiles: 25, hidden: [64, 64], lr: 1.0e-3 }
+    reducer: { type: tqc_truncation, drop_per_net: 2 }
+  actor_value: mean
+train:
+  steps: 20000
+  warmup_steps: 2000
+  updates_per_step: 1
+  replay_capacity: 1000000
+  eval_every: 5000
+  eval_episodes: 5
+  log_every: 1000
+  threads: 1

@@ -1,0 +1,40 @@
+# AECTQC: TQC plus 5 quantile cost critics x 25 atoms; AEC keeps N1*N2 - |K| pooled atoms as the target distribution (eq. 11); FCB; PID beta.
+# Task: point_run. Small networks and gamma = 0.95 suit the point-mass tasks
+# and let the cost critics converge within a short budget.
+seed: 0
+env:
+  type: point_run
+  max_episode_steps: 1000
+  ctrl_cost: 0.5
+  cost: { limit: 10.0, kind: discounted }   # bound on the discounted cost return: speed 0.5 sustained at gamma 0.95
+agent:
+  type: tqc
+  gamma: 0.95
+  tau: 0.005
+  batch_size: 128
+  actor: { hidden: [64, 64], lr: 1.0e-3 }
+  entropy: { learn: true, target: auto, initial_alpha: 1.0, lr: 1.0e-3 }
+  reward_critic:
+    ensemble: { type: quantile, members: 5, quantiles: 25, hidden: [64, 64], lr: 1.0e-3 }
+    reducer: { type: tqc_truncation, drop_per_net: 2 }
+  actor_value: mean
+  cost_critic:
+    ensemble: { type: quantile, members: 5, quantiles: 25, hidden: [64, 64], lr: 1.0e-3 }
+    reducer: { type: aec, k_init: 0, pid: { kp: 2.0, ki: 0.5, kd: 0.0 }, bias_scale: relative, target: distribution }
+    multiplier: { type: pid, kp: 0.1, ki: 0.01, kd: 0.01, p_ema: 0.95, d_ema: 0.95, d_delay: 10, beta_init: 0.0, beta_max: 100.0 }
+    start_states: { type: first_c_buffer, capacity: 10000 }
+    multiplier_every: 100
+    multiplier_batch: 256
+    actor_weighting: plain
+    probe_every: 5000
+    probe_horizon: 1000
+    probe_tail_weight: 0.05
+train:
+  steps: 20000
+  warmup_steps: 2000
+  updates_per_step: 1
+  replay_capacity: 1000000
+  eval_every: 5000
+  eval_episodes: 5
+  log_every: 1000
+  threads: 1
