@@ -1,15 +1,25 @@
-//! The book's includes resolve: every `{{#include path:anchor}}` names a file
-//! that exists and an anchor that it defines, and no code block is `ignore`d.
+//! The book's includes and links resolve: every `{{#include path:anchor}}`
+//! names a file that exists and an anchor that it defines, every link to a
+//! page names a page and a heading that exist, and no code block is
+//! `ignore`d.
 
 use std::path::{Path, PathBuf};
 
+/// Every page under `book/src`, subfolders included.
 fn book_pages() -> Vec<PathBuf> {
+    fn walk(dir: &Path, pages: &mut Vec<PathBuf>) {
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                walk(&path, pages);
+            } else if path.extension().is_some_and(|e| e == "md") {
+                pages.push(path);
+            }
+        }
+    }
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("../book/src");
-    let mut pages: Vec<PathBuf> = std::fs::read_dir(&src)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "md"))
-        .collect();
+    let mut pages = Vec::new();
+    walk(&src, &mut pages);
     pages.sort();
     assert!(!pages.is_empty(), "no pages under {}", src.display());
     pages
@@ -66,4 +76,88 @@ fn no_code_block_is_ignored() {
             );
         }
     }
+}
+
+/// mdBook's id of a heading: lower case, spaces to `-`, punctuation other
+/// than `-` and `_` dropped.
+fn heading_id(heading: &str) -> String {
+    heading
+        .trim()
+        .to_lowercase()
+        .chars()
+        .filter_map(|c| match c {
+            ' ' => Some('-'),
+            c if c.is_alphanumeric() || c == '-' || c == '_' => Some(c),
+            _ => None,
+        })
+        .collect()
+}
+
+/// The ids of the headings of a page, outside code blocks.
+fn heading_ids(text: &str) -> Vec<String> {
+    let mut in_code = false;
+    let mut ids = Vec::new();
+    for line in text.lines() {
+        if line.trim_start().starts_with("```") {
+            in_code = !in_code;
+        } else if !in_code && line.starts_with('#') {
+            ids.push(heading_id(line.trim_start_matches('#')));
+        }
+    }
+    ids
+}
+
+/// The targets of the inline links `[text](target)` of a page, outside code
+/// blocks.
+fn link_targets(text: &str) -> Vec<String> {
+    let mut in_code = false;
+    let mut targets = Vec::new();
+    for line in text.lines() {
+        if line.trim_start().starts_with("```") {
+            in_code = !in_code;
+            continue;
+        }
+        if in_code {
+            continue;
+        }
+        for (at, _) in line.match_indices("](") {
+            if let Some(end) = line[at + 2..].find(')') {
+                targets.push(line[at + 2..at + 2 + end].to_string());
+            }
+        }
+    }
+    targets
+}
+
+#[test]
+fn every_link_to_a_page_names_an_existing_page_and_heading() {
+    let mut checked = 0;
+    for page in book_pages() {
+        let text = std::fs::read_to_string(&page).unwrap();
+        for target in link_targets(&text) {
+            if target.contains("://") || target.starts_with("mailto:") {
+                continue; // external: not reachable from CI
+            }
+            let (file, anchor) = match target.split_once('#') {
+                Some((f, a)) => (f, Some(a)),
+                None => (target.as_str(), None),
+            };
+            let linked = if file.is_empty() {
+                page.clone()
+            } else {
+                page.parent().unwrap().join(file)
+            };
+            let body = std::fs::read_to_string(&linked)
+                .unwrap_or_else(|e| panic!("{}: link `{target}`: {e}", page.display()));
+            if let Some(anchor) = anchor {
+                assert!(
+                    heading_ids(&body).iter().any(|id| id == anchor),
+                    "{}: link `{target}`: no heading with id `{anchor}`",
+                    page.display()
+                );
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked >= 5, "only {checked} links found");
 }

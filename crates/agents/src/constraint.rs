@@ -283,6 +283,7 @@ impl ConstraintHead {
             }
         }
         metrics.push(names::CONSTRAINT_BETA, self.beta());
+        self.multiplier.metrics(metrics);
         self.reducer.metrics(metrics);
     }
 

@@ -97,6 +97,7 @@ fn saclag_sacpid_and_the_ablations_run_to_completion() {
         "aecsac_no_fcb",
         "aectqc_no_aec",
         "td3lag",
+        "aectd3",
     ] {
         let (summary, metrics) = run_preset(algorithm, &short);
         assert_eq!(summary.steps, 1500, "{algorithm}");

@@ -9,6 +9,7 @@
 //! ```
 
 pub mod commands;
+pub mod reference;
 
 use std::ffi::OsString;
 use std::path::PathBuf;

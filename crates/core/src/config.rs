@@ -148,12 +148,16 @@ pub fn load_tree(source: Source<'_>, overrides: &[String]) -> Result<serde_yaml:
         }
         Source::Text { name, text } => (name.to_string(), text.to_string()),
     };
+    let parsed: Vec<(&str, serde_yaml::Value)> = overrides
+        .iter()
+        .map(|given| parse_override(given))
+        .collect::<Result<_>>()?;
+    let text = drop_replaced_plugins(&text, &parsed).unwrap_or(text);
     let mut builder = config::Config::builder()
         .add_source(config::File::from_str(&text, config::FileFormat::Yaml));
-    for given in overrides {
-        let (key, value) = parse_override(given)?;
+    for (key, value) in parsed {
         builder = builder
-            .set_override(key, value)
+            .set_override(key, from_yaml_tree(value))
             .map_err(|e| Error::InvalidValue {
                 key: key.to_string(),
                 message: e.to_string(),
@@ -176,7 +180,56 @@ pub fn load_tree(source: Source<'_>, overrides: &[String]) -> Result<serde_yaml:
     Ok(to_yaml_tree(root))
 }
 
-fn parse_override(given: &str) -> Result<(&str, config::Value)> {
+/// An override that sets a plugin block of another `type`
+/// (`--set agent.cost_critic.reducer={type: mean}`), at its key or anywhere
+/// inside the mapping it sets, replaces that block: the old plugin's keys
+/// mean nothing to the new one. The config crate merges mappings, so the old
+/// block is removed from the source first. Returns the rewritten source, or
+/// `None` when nothing is replaced (or the source does not parse, which the
+/// config crate then reports).
+fn drop_replaced_plugins(text: &str, overrides: &[(&str, serde_yaml::Value)]) -> Option<String> {
+    let mut tree: serde_yaml::Value = serde_yaml::from_str(text).ok()?;
+    let mut replaced = false;
+    for (key, value) in overrides {
+        let mut path: Vec<&str> = key.split('.').collect();
+        let Some(last) = path.pop() else { continue };
+        let mut parent = Some(&mut tree);
+        for part in path {
+            parent = parent.and_then(|node| node.get_mut(part));
+        }
+        if let Some(serde_yaml::Value::Mapping(parent)) = parent {
+            replaced |= drop_conflicting(parent, last, value);
+        }
+    }
+    replaced.then(|| serde_yaml::to_string(&tree).expect("a parsed tree serialises"))
+}
+
+/// Removes `parent[key]` where `new` is a plugin block of another `type`,
+/// else recurses into the mappings both hold. Returns whether it removed
+/// anything.
+fn drop_conflicting(parent: &mut serde_yaml::Mapping, key: &str, new: &serde_yaml::Value) -> bool {
+    let (Some(old), Some(new_map)) = (parent.get_mut(key), new.as_mapping()) else {
+        return false;
+    };
+    if let (Some(old_type), Some(new_type)) = (old.get("type"), new.get("type")) {
+        if old_type != new_type {
+            parent.remove(key);
+            return true;
+        }
+    }
+    let Some(old_map) = old.as_mapping_mut() else {
+        return false;
+    };
+    let mut removed = false;
+    for (k, v) in new_map {
+        if let Some(k) = k.as_str() {
+            removed |= drop_conflicting(old_map, k, v);
+        }
+    }
+    removed
+}
+
+fn parse_override(given: &str) -> Result<(&str, serde_yaml::Value)> {
     let (key, raw) = given
         .split_once('=')
         .filter(|(k, _)| !k.trim().is_empty())
@@ -186,7 +239,7 @@ fn parse_override(given: &str) -> Result<(&str, config::Value)> {
     // A value that is not valid YAML on its own is taken as a plain string.
     let parsed = serde_yaml::from_str::<serde_yaml::Value>(raw)
         .unwrap_or_else(|_| serde_yaml::Value::String(raw.to_string()));
-    Ok((key.trim(), from_yaml_tree(parsed)))
+    Ok((key.trim(), parsed))
 }
 
 fn from_yaml_tree(value: serde_yaml::Value) -> config::Value {
@@ -335,6 +388,54 @@ mod tests {
         );
         assert_eq!(t["agent"]["gamma"].as_f64(), Some(0.9));
         assert_eq!(t["seed"].as_i64(), Some(3));
+    }
+
+    #[test]
+    fn a_block_of_another_plugin_type_replaces_the_old_block() {
+        let base = "agent:\n  critic:\n    reducer: { type: aec, k_init: 2 }\n    ensemble: { type: mlp, members: 4 }\n";
+        let t = tree(
+            base,
+            &[
+                "agent.critic.reducer={type: mean}",
+                "agent.critic.ensemble={type: mlp, hidden: [8]}",
+            ],
+        )
+        .unwrap();
+        let want: serde_yaml::Value = serde_yaml::from_str("{type: mean}").unwrap();
+        assert_eq!(
+            t["agent"]["critic"]["reducer"], want,
+            "aec's k_init survived"
+        );
+        // The same type merges: members stays, hidden is added.
+        assert_eq!(
+            t["agent"]["critic"]["ensemble"]["members"].as_i64(),
+            Some(4)
+        );
+        assert_eq!(
+            t["agent"]["critic"]["ensemble"]["hidden"][0].as_i64(),
+            Some(8)
+        );
+        // A nested block of another type is replaced too.
+        let t = tree(base, &["agent.critic={reducer: {type: max}}"]).unwrap();
+        assert_eq!(
+            t["agent"]["critic"]["reducer"],
+            serde_yaml::from_str::<serde_yaml::Value>("{type: max}").unwrap()
+        );
+        assert_eq!(
+            t["agent"]["critic"]["ensemble"]["members"].as_i64(),
+            Some(4)
+        );
+        // Later overrides still refine the new block.
+        let t = tree(
+            base,
+            &[
+                "agent.critic.reducer={type: min}",
+                "agent.critic.reducer.extra=1",
+            ],
+        )
+        .unwrap();
+        assert_eq!(t["agent"]["critic"]["reducer"]["extra"].as_i64(), Some(1));
+        assert!(t["agent"]["critic"]["reducer"].get("k_init").is_none());
     }
 
     #[test]

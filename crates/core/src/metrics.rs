@@ -42,6 +42,31 @@ pub mod names {
         ENTROPY_ALPHA,
         PERF_STEPS_PER_S,
     ];
+
+    /// What each public name measures (the book's metric reference is
+    /// generated from this).
+    pub fn describe(name: &str) -> Option<&'static str> {
+        Some(match name {
+            TRAIN_EPISODE_RETURN => "undiscounted return of the training episodes that ended in the interval",
+            TRAIN_EPISODE_COST => "undiscounted cost of the training episodes that ended in the interval",
+            EVAL_RETURN => "mean return of the deterministic policy over `train.eval_episodes` episodes from fixed seeds",
+            EVAL_COST => "mean undiscounted cost of those evaluation episodes",
+            EVAL_DISCOUNTED_COST => "mean discounted cost return of those episodes, under the agent's γ: the quantity the limit bounds",
+            LOSS_ACTOR => "the actor's loss, including the β C term when constrained",
+            LOSS_REWARD_CRITIC => "the reward critics' loss (squared error, or quantile Huber for quantile critics)",
+            LOSS_COST_CRITIC => "the cost critics' loss",
+            CONSTRAINT_BETA => "the Lagrange multiplier β",
+            CONSTRAINT_JC_ESTIMATE => "Ĵc, the cost critics' estimate of the discounted cost return over start states",
+            CONSTRAINT_LIMIT => "the limit b as a bound on the discounted cost return",
+            AEC_K => "AEC's K: keep the N − K highest (K > 0) or N + K lowest (K < 0) pooled values",
+            AEC_BIAS => "the last bias δ that AEC's controller received",
+            PROBE_Q_BIAS => "the probe's mean of (reward critic − Monte-Carlo return), a diagnostic",
+            PROBE_C_BIAS => "the probe's mean of (cost critic − Monte-Carlo cost-to-go), eq. 7",
+            ENTROPY_ALPHA => "SAC's and TQC's entropy coefficient α",
+            PERF_STEPS_PER_S => "environment steps per second over the interval, updates included",
+            _ => return None,
+        })
+    }
 }
 
 /// Named scalar values reported by one update or one evaluation.
@@ -78,5 +103,21 @@ impl Metrics {
     /// Removes every entry.
     pub fn clear(&mut self) {
         self.entries.clear();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::names;
+
+    #[test]
+    fn every_public_name_has_a_description_and_unknown_names_none() {
+        for name in names::ALL {
+            assert!(
+                names::describe(name).is_some(),
+                "`{name}` has no description"
+            );
+        }
+        assert_eq!(names::describe("no/such_metric"), None);
     }
 }

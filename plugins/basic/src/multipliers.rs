@@ -1,9 +1,7 @@
 //! The `fixed` and `lagrangian` multiplier controllers.
 
-use aec_core::metrics::names;
 use aec_core::{
-    check, Error, Metrics, MultiplierController, MultiplierControllerConfig, PluginState, Result,
-    Stateful,
+    check, Error, MultiplierController, MultiplierControllerConfig, PluginState, Result, Stateful,
 };
 use serde::{Deserialize, Serialize};
 
@@ -54,10 +52,6 @@ impl MultiplierController for FixedMultiplier {
 
     fn update(&mut self, _jc_estimate: f64, _limit: f64) -> f64 {
         self.beta
-    }
-
-    fn metrics(&self, out: &mut Metrics) {
-        out.push(names::CONSTRAINT_BETA, self.beta);
     }
 }
 
@@ -143,10 +137,6 @@ impl MultiplierController for LagrangianMultiplier {
         };
         self.beta = beta.clamp(0.0, self.config.beta_max);
         self.beta
-    }
-
-    fn metrics(&self, out: &mut Metrics) {
-        out.push(names::CONSTRAINT_BETA, self.beta);
     }
 }
 

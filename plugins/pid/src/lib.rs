@@ -18,10 +18,8 @@
 
 use std::collections::VecDeque;
 
-use aec_core::metrics::names;
 use aec_core::{
-    check, Error, Metrics, MultiplierController, MultiplierControllerConfig, PluginState, Result,
-    Stateful,
+    check, Error, MultiplierController, MultiplierControllerConfig, PluginState, Result, Stateful,
 };
 use serde::{Deserialize, Serialize};
 
@@ -141,10 +139,6 @@ impl MultiplierController for PidMultiplier {
         let output = c.kp * proportional + self.integral + c.kd * derivative;
         self.beta = output.clamp(0.0, c.beta_max);
         self.beta
-    }
-
-    fn metrics(&self, out: &mut Metrics) {
-        out.push(names::CONSTRAINT_BETA, self.beta);
     }
 }
 

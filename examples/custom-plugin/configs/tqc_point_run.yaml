@@ -1,0 +1,19 @@
+# TQC on point_run with both plugins of this crate: 5 quantile cost critics
+# whose target is their trimmed mean, atom by atom, and the augmented
+# Lagrangian for beta. Every other key keeps the toolkit's default.
+seed: 0
+env: { type: point_run, cost: { limit: 10.0, kind: discounted } }
+agent:
+  type: tqc
+  gamma: 0.95
+  batch_size: 128
+  actor: { hidden: [64, 64], lr: 1.0e-3 }
+  entropy: { lr: 1.0e-3 }
+  reward_critic:
+    ensemble: { type: quantile, members: 5, quantiles: 25, hidden: [64, 64], lr: 1.0e-3 }
+    reducer: { type: tqc_truncation, drop_per_net: 2 }
+  cost_critic:
+    ensemble: { type: quantile, members: 5, quantiles: 25, hidden: [64, 64], lr: 1.0e-3 }
+    reducer: { type: trimmed_mean, trim: 1 }
+    multiplier: { type: augmented_lagrangian, rho_init: 0.001, rho_growth: 1.01, rho_max: 0.05 }
+train: { steps: 20000, warmup_steps: 2000, eval_every: 5000, log_every: 1000 }
