@@ -69,6 +69,15 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// The final evaluation of several runs (e.g. seeds), with mean ± std.
+    Summarize {
+        /// Run directories, each holding a summary.json.
+        #[arg(required = true)]
+        runs: Vec<PathBuf>,
+        /// Machine-readable output.
+        #[arg(long)]
+        json: bool,
+    },
     /// Monte-Carlo check of Theorem 1: E[Z^{N,K}] for every K, as JSON.
     Theory {
         /// N, the number of critics.
@@ -150,6 +159,7 @@ where
                 quiet,
             } => commands::train::run(config.as_deref(), &overrides, out, dry_run, quiet),
             Command::Plugins { json } => commands::plugins::run(json),
+            Command::Summarize { runs, json } => commands::summarize::run(&runs, json),
             Command::Bench { quick, json } => commands::bench::run(quick, json),
             Command::Theory {
                 n,

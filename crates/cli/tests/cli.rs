@@ -290,3 +290,38 @@ fn theory_prints_the_table_for_min_cost() {
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--n"));
 }
+
+#[test]
+fn summarize_reports_each_run_and_the_mean_and_std_across_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let write = |name: &str, ret: f64, cost: f64| {
+        let run = dir.path().join(name);
+        std::fs::create_dir(&run).unwrap();
+        let summary = serde_json::json!({
+            "steps": 100, "wall_s": 1.0, "steps_per_s": 100.0,
+            "eval": { "return_mean": ret, "return_std": 0.0, "cost_mean": cost,
+                      "cost_std": 0.0, "discounted_cost_mean": cost / 10.0, "episodes": 5 },
+            "cost_limit": { "limit": 25.0, "kind": "per_episode", "discounted": 1.5 }
+        });
+        std::fs::write(run.join("summary.json"), summary.to_string()).unwrap();
+        run
+    };
+    let (a, b) = (write("seed0", 10.0, 20.0), write("seed1", 14.0, 30.0));
+    let out = run_ok(aec().arg("summarize").arg(&a).arg(&b).arg("--json"));
+    let report: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(report["runs"].as_array().unwrap().len(), 2);
+    assert_eq!(report["eval_return"]["mean"], 12.0);
+    // Sample std of {10, 14}: sqrt(((−2)² + 2²) / 1).
+    assert!((report["eval_return"]["std"].as_f64().unwrap() - 8f64.sqrt()).abs() < 1e-12);
+    assert_eq!(report["eval_cost"]["mean"], 25.0);
+
+    let empty = dir.path().join("not_a_run");
+    std::fs::create_dir(&empty).unwrap();
+    let out = aec().arg("summarize").arg(&a).arg(&empty).output().unwrap();
+    assert!(!out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("not_a_run") && stderr.contains("summary.json"),
+        "{stderr}"
+    );
+}

@@ -12,6 +12,7 @@ use rand::Rng as _;
 use serde::{Deserialize, Serialize};
 use tch::Tensor;
 
+// ANCHOR: plugin
 /// `type: first_c_buffer`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -43,6 +44,7 @@ aec_core::register_plugin!(
     "FCB: a FIFO of the first observation of every episode; J_c is estimated on these states.",
     FirstCBufferConfig
 );
+// ANCHOR_END: plugin
 
 /// A ring of start observations, `[capacity, obs_dim]` in one array.
 #[derive(Debug, Clone, PartialEq)]

@@ -2,5 +2,6 @@
 
 pub mod bench;
 pub mod plugins;
+pub mod summarize;
 pub mod theory;
 pub mod train;

@@ -33,6 +33,7 @@ pub trait CriticEnsembleConfig: Debug + Send + Sync {
 /// - `obs`: `[batch, obs_dim]`, `act`: `[batch, act_dim]`
 /// - every forward returns `[members, batch, atoms]` (`atoms` = 1 for scalar
 ///   critics)
+// ANCHOR: trait
 pub trait CriticEnsemble: Stateful + Send + Debug {
     /// N, the number of members.
     fn members(&self) -> usize;
@@ -58,3 +59,4 @@ pub trait CriticEnsemble: Stateful + Send + Debug {
     /// Polyak averaging of the targets: `θ' ← (1 − τ) θ' + τ θ`.
     fn update_targets(&mut self, tau: f64);
 }
+// ANCHOR_END: trait

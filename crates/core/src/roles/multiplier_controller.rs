@@ -40,6 +40,7 @@ pub trait MultiplierControllerConfig: Debug + Send + Sync {
 /// assert_eq!(c.update(30.0, 25.0), 1.0);
 /// assert_eq!(c.update(20.0, 25.0), 0.0);
 /// ```
+// ANCHOR: trait
 pub trait MultiplierController: Stateful + Send + Debug {
     /// The current β.
     fn beta(&self) -> f64;
@@ -51,3 +52,4 @@ pub trait MultiplierController: Stateful + Send + Debug {
     /// Values to log beyond β itself.
     fn metrics(&self, _out: &mut Metrics) {}
 }
+// ANCHOR_END: trait

@@ -48,6 +48,7 @@ pub trait StartStateBufferConfig: Debug + Send + Sync {
 /// buffer.observe_episode_start(&[0.5, -0.5]);
 /// assert_eq!(buffer.sample(4, &mut replay, &mut rng).unwrap().size(), vec![4, 2]);
 /// ```
+// ANCHOR: trait
 pub trait StartStateBuffer: Stateful + Send + Debug {
     /// Called with the first observation of every training episode.
     fn observe_episode_start(&mut self, _obs: &[f32]) {}
@@ -55,3 +56,4 @@ pub trait StartStateBuffer: Stateful + Send + Debug {
     /// `batch` states, `[batch, obs_dim]`, or `None` while there are none.
     fn sample(&mut self, batch: usize, replay: &mut ReplayBuffer, rng: &mut Rng) -> Option<Tensor>;
 }
+// ANCHOR_END: trait

@@ -48,6 +48,7 @@ pub trait TargetReducerConfig: Debug + Send + Sync {
 /// assert_eq!(target.size(), vec![2, 1]);
 /// assert_eq!(target.double_value(&[1, 0]), 2.0);
 /// ```
+// ANCHOR: trait
 pub trait TargetReducer: Stateful + Send + Debug {
     /// `values: [members, batch, atoms]` → `[batch, kept]`.
     fn reduce(&self, values: &Tensor) -> Tensor;
@@ -61,3 +62,4 @@ pub trait TargetReducer: Stateful + Send + Debug {
     /// Values to log (e.g. `aec/k`).
     fn metrics(&self, _out: &mut Metrics) {}
 }
+// ANCHOR_END: trait

@@ -1,0 +1,106 @@
+//! The toolkit as a library: AECSAC built in Rust, from typed configs, with
+//! no YAML, then trained.
+//!
+//! `cargo run --release -p aec-examples --example library`
+
+use std::path::Path;
+
+use aec_agents::{train, ConstraintConfig, SacConfig, Summary, TrainOptions};
+use aec_core::config::{RunConfig, TrainConfig};
+use aec_envs::PointRunConfig;
+use aec_plugin_aec::AecReducerConfig;
+use aec_plugin_basic::MlpEnsembleConfig;
+use aec_plugin_fcb::FirstCBufferConfig;
+use aec_plugin_pid::PidMultiplierConfig;
+
+// ANCHOR: build
+/// AECSAC on `point_run`, every part named by its Rust type. Fields left to
+/// `..Default::default()` take the same defaults as keys left out of YAML.
+fn aecsac(steps: usize) -> RunConfig {
+    let small_critics = |members| MlpEnsembleConfig {
+        members,
+        hidden: vec![64, 64],
+        lr: 1e-3,
+    };
+    let mut agent = SacConfig {
+        gamma: 0.95,
+        batch_size: 128,
+        cost_critic: Some(ConstraintConfig {
+            ensemble: Box::new(small_critics(10)),
+            reducer: Box::new(AecReducerConfig::default()),
+            multiplier: Box::new(PidMultiplierConfig::default()),
+            start_states: Box::new(FirstCBufferConfig::default()),
+            ..ConstraintConfig::default()
+        }),
+        ..SacConfig::default()
+    };
+    agent.actor.hidden = vec![64, 64];
+    agent.actor.lr = 1e-3;
+    agent.entropy.lr = 1e-3;
+    agent.reward_critic.ensemble = Box::new(small_critics(2));
+    RunConfig {
+        seed: 0,
+        env: Box::new(PointRunConfig::default()),
+        agent: Box::new(agent),
+        train: TrainConfig {
+            steps,
+            warmup_steps: steps / 10,
+            eval_every: 5_000,
+            eval_episodes: 5,
+            ..TrainConfig::default()
+        },
+    }
+}
+// ANCHOR_END: build
+
+// ANCHOR: train
+/// Checks the config as `load` would, then trains into `run_dir`.
+fn run(config: &RunConfig, run_dir: &Path) -> anyhow::Result<Summary> {
+    // The agents' defaults name plugins through the registry, so the crates
+    // that register them must be linked.
+    aec_cli::link_builtin_plugins();
+    config.validate()?;
+    let summary = train(
+        config,
+        &TrainOptions {
+            run_dir: run_dir.to_path_buf(),
+            progress: true,
+        },
+    )?;
+    println!(
+        "return {:.1}, discounted cost {:.2}",
+        summary.eval.return_mean, summary.eval.discounted_cost_mean
+    );
+    Ok(summary)
+}
+// ANCHOR_END: train
+
+fn main() -> anyhow::Result<()> {
+    run(&aecsac(20_000), Path::new("runs/library"))?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_typed_config_equals_the_aecsac_preset_and_trains() {
+        aec_cli::link_builtin_plugins();
+        // The same run as examples/configs/point_run/aecsac.yaml.
+        let preset = aec_core::config::load(
+            aec_core::config::Source::File(&aec_examples::preset("point_run", "aecsac")),
+            &[],
+        )
+        .unwrap();
+        let typed: serde_yaml::Value = serde_yaml::from_str(&aecsac(20_000).to_yaml()).unwrap();
+        let yaml: serde_yaml::Value = serde_yaml::from_str(&preset.to_yaml()).unwrap();
+        assert_eq!(typed, yaml);
+
+        let dir = tempfile::tempdir().unwrap();
+        let mut short = aecsac(400);
+        short.train.eval_episodes = 1;
+        let summary = run(&short, &dir.path().join("run")).unwrap();
+        assert_eq!(summary.steps, 400);
+    }
+}
