@@ -36,6 +36,9 @@ pub struct Summary {
     pub eval: EvalSummary,
     /// The task's limit as configured and as a discounted bound.
     pub cost_limit: Option<LimitSummary>,
+    /// The process's peak resident memory, in MB (Linux only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub peak_resident_mb: Option<f64>,
 }
 
 /// The final evaluation in `summary.json`.
@@ -224,6 +227,7 @@ pub fn train(config: &RunConfig, options: &TrainOptions) -> Result<Summary> {
         steps_per_s: train.steps as f64 / wall_s.max(1e-9),
         eval: EvalSummary::from(&final_eval),
         cost_limit: limit,
+        peak_resident_mb: aec_core::memory::peak_resident_bytes().map(|b| b * 1e-6),
     };
     let json = serde_json::to_string_pretty(&summary).expect("summaries serialise");
     run_dir::write_atomic(&dir.join("summary.json"), json.as_bytes())?;

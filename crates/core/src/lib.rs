@@ -15,6 +15,7 @@ pub mod check;
 pub mod config;
 pub mod env;
 pub mod error;
+pub mod memory;
 pub mod metrics;
 pub mod registry;
 pub mod replay;

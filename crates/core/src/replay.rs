@@ -68,6 +68,27 @@ impl ReplayBuffer {
     }
 
     /// Number of stored transitions.
+    /// Bytes of the stored fields in their natural types: f32 observations,
+    /// next observations, actions, rewards and costs, and one byte for each
+    /// of the three flags.
+    pub fn raw_field_bytes(&self) -> usize {
+        let floats = self.capacity * (2 * self.obs_dim + self.act_dim + 2);
+        floats * std::mem::size_of::<f32>() + 3 * self.capacity
+    }
+
+    /// Bytes this buffer allocates for its storage (the sampling scratch
+    /// excluded: it holds one batch).
+    pub fn allocated_bytes(&self) -> usize {
+        let f32s = self.obs.capacity()
+            + self.action.capacity()
+            + self.reward.capacity()
+            + self.cost.capacity()
+            + self.next_obs.capacity()
+            + self.terminated.capacity()
+            + self.truncated.capacity();
+        f32s * std::mem::size_of::<f32>() + self.episode_start.capacity()
+    }
+
     pub fn len(&self) -> usize {
         self.len
     }
@@ -191,6 +212,16 @@ fn gather_rows(src: &[f32], width: usize, indices: &[usize], dst: &mut Vec<f32>)
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn memory_is_the_raw_fields_plus_the_flags_stored_as_floats() {
+        // 10 × (obs 3, act 2): raw = 10·(3 + 3 + 2 + 2)·4 + 3·10 = 430 bytes;
+        // stored = 10·(3 + 2 + 1 + 1 + 3 + 1 + 1)·4 + 10 = 490 bytes.
+        let replay = ReplayBuffer::new(10, 3, 2);
+        assert_eq!(replay.raw_field_bytes(), 430);
+        assert_eq!(replay.allocated_bytes(), 490);
+    }
+
     use super::*;
     use crate::rng::{stream, Stream};
 

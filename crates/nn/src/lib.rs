@@ -27,5 +27,5 @@ pub use deterministic_actor::DeterministicActor;
 pub use ensemble::EnsembleMlp;
 pub use mlp::Mlp;
 pub use polyak::polyak_update;
-pub use quantile::{quantile_huber_loss, quantile_midpoints};
+pub use quantile::{quantile_huber_loss, quantile_huber_loss_pairwise, quantile_midpoints};
 pub use store_state::{load_store, save_store, sorted_variables};

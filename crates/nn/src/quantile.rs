@@ -86,6 +86,20 @@ pub fn quantile_huber_loss(current: &Tensor, target: &Tensor) -> Tensor {
     (total.sum(Kind::Double) / (members * batch * atoms * pairs_per_sample) as f64).to_kind(kind)
 }
 
+/// The same loss in its pairwise form, every `[N, B, Q, M]` element at once,
+/// as the reference implementations compute it. It serves to measure what
+/// [`quantile_huber_loss`] saves (`aec bench`) and as a second check of it.
+pub fn quantile_huber_loss_pairwise(current: &Tensor, target: &Tensor) -> Tensor {
+    let atoms = current.size()[2] as usize;
+    let delta = target.detach().unsqueeze(0).unsqueeze(2) - current.unsqueeze(-1); // [N, B, Q, M]
+    let abs = delta.abs();
+    let huber =
+        (delta.square() * 0.5).where_self(&abs.le(HUBER_KAPPA), &(&abs - 0.5 * HUBER_KAPPA));
+    let tau = quantile_midpoints(atoms, current.kind()).view([1, 1, -1, 1]);
+    let below: Tensor = delta.lt(0.0).to_kind(current.kind());
+    ((tau - below).abs() * huber).mean(Kind::Float)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -146,6 +160,24 @@ mod tests {
                 "({n},{b},{q},{m}): {got} vs {want}"
             );
         }
+    }
+
+    #[test]
+    fn the_prefix_sum_form_equals_the_pairwise_form_in_value_and_gradient() {
+        tch::manual_seed(7);
+        let current =
+            (Tensor::randn([5, 16, 25], (Kind::Float, Device::Cpu)) * 4.0).set_requires_grad(true);
+        let target = Tensor::randn([16, 115], (Kind::Float, Device::Cpu)) * 4.0;
+        let fast = quantile_huber_loss(&current, &target);
+        fast.backward();
+        let fast_grad = current.grad().copy();
+        let _ = current.grad().zero_();
+        let pairwise = quantile_huber_loss_pairwise(&current, &target);
+        pairwise.backward();
+        let gap = (fast - pairwise).abs().double_value(&[]);
+        assert!(gap < 1e-5, "values differ by {gap}");
+        let gap = (fast_grad - current.grad()).abs().max().double_value(&[]);
+        assert!(gap < 1e-7, "gradients differ by {gap}");
     }
 
     #[test]

@@ -1,0 +1,351 @@
+//! `aec bench [--quick] [--json]`: the matmul peak of this machine, one
+//! update of SAC, AECSAC, TQC and AECTQC at the standard sizes (with their
+//! GFLOP/s and fraction of the peak), what each optimisation buys, replay
+//! sampling and memory, and the speed of the native tasks. Each timing is
+//! the median of repeated runs, with their min and max. Timings are for comparing builds on one machine in one
+//! run, not absolute truths.
+
+use std::time::Instant;
+
+use aec_core::rng::{stream, Stream};
+use aec_core::{
+    Agent, AgentConfig, AgentSpec, BoxSpace, CostLimit, EnvConfig, LimitKind, Metrics,
+    ReplayBuffer, Transition,
+};
+use aec_envs::{PointCircleConfig, PointGoalConfig, PointRunConfig};
+use tch::{Device, Kind, Tensor};
+
+mod ablations;
+pub mod flops;
+
+use flops::{update_flops, EnsembleShape, UpdateShape};
+use rand::Rng as _;
+use serde::Serialize;
+
+/// One measured figure.
+#[derive(Debug, Serialize)]
+pub struct Figure {
+    pub name: String,
+    pub unit: &'static str,
+    pub threads: usize,
+    pub median: f64,
+    pub min: f64,
+    pub max: f64,
+    pub repetitions: usize,
+    /// For updates: the documented FLOP count over the median time.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gflop_per_s: Option<f64>,
+    /// For updates: `gflop_per_s` over the matmul peak at the same threads.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub peak_fraction: Option<f64>,
+}
+
+fn figure(name: String, unit: &'static str, threads: usize, mut samples: Vec<f64>) -> Figure {
+    samples.sort_by(|a, b| a.total_cmp(b));
+    Figure {
+        name,
+        unit,
+        threads,
+        median: samples[samples.len() / 2],
+        min: samples[0],
+        max: samples[samples.len() - 1],
+        repetitions: samples.len(),
+        gflop_per_s: None,
+        peak_fraction: None,
+    }
+}
+
+/// A single measured value (memory sizes, ratios).
+fn value(name: String, unit: &'static str, v: f64) -> Figure {
+    figure(name, unit, 1, vec![v])
+}
+
+/// Runs every benchmark and prints the report.
+pub fn run(quick: bool, json: bool) -> anyhow::Result<()> {
+    let mut figures = Vec::new();
+    let matmul_reps = if quick { 2 } else { 20 };
+    let mut peak = [0.0; 3];
+    for threads in [1, 2] {
+        tch::set_num_threads(threads as i32);
+        let f = figure(
+            "matmul peak (fp32, 1024 x 1024 x 1024)".into(),
+            "GFLOP/s",
+            threads,
+            matmul_gflops(matmul_reps),
+        );
+        peak[threads] = f.median;
+        figures.push(f);
+    }
+    let (env_steps, env_reps) = if quick { (5_000, 1) } else { (500_000, 5) };
+    let envs: Vec<(&str, Box<dyn EnvConfig>)> = vec![
+        ("point_run", Box::new(PointRunConfig::default())),
+        ("point_circle", Box::new(PointCircleConfig::default())),
+        ("point_goal", Box::new(PointGoalConfig::default())),
+    ];
+    for (name, config) in envs {
+        let samples = (0..env_reps)
+            .map(|_| env_steps_per_second(config.as_ref(), env_steps))
+            .collect::<anyhow::Result<Vec<_>>>()?;
+        figures.push(figure(format!("env {name}"), "steps/s", 1, samples));
+    }
+
+    let (capacity, sample_reps) = if quick { (10_000, 5) } else { (1_000_000, 500) };
+    let resident_before = aec_core::memory::resident_bytes();
+    let mut replay = ReplayBuffer::new(capacity, 17, 6);
+    random_transitions(&mut replay, capacity);
+    let resident_growth = aec_core::memory::resident_bytes()
+        .zip(resident_before)
+        .map(|(after, before)| after - before);
+    figures.push(figure(
+        format!("replay sample 256 of {capacity}"),
+        "us",
+        1,
+        replay_sample_micros(&mut replay, sample_reps),
+    ));
+    let mb = 1e-6;
+    let raw = replay.raw_field_bytes() as f64;
+    figures.push(value(
+        format!("replay {capacity} x (obs 17, act 6): raw bytes of the fields"),
+        "MB",
+        raw * mb,
+    ));
+    figures.push(value(
+        "replay: bytes allocated / raw bytes".into(),
+        "ratio",
+        replay.allocated_bytes() as f64 / raw,
+    ));
+    if let Some(growth) = resident_growth {
+        figures.push(value(
+            "replay: resident growth when filled / raw bytes".into(),
+            "ratio",
+            growth / raw,
+        ));
+    }
+    drop(replay);
+
+    let update_reps = if quick { 2 } else { 30 };
+    for (name, agent, ensembles) in UPDATES {
+        let gflop = update_flops(&standard_shape(ensembles())) / 1e9;
+        for threads in [1, 2] {
+            tch::set_num_threads(threads as i32);
+            let config: Box<dyn AgentConfig> = serde_yaml::from_str(agent)?;
+            let mut f = figure(
+                format!("{name} update ({gflop:.2} GFLOP)"),
+                "ms",
+                threads,
+                update_millis(config.as_ref(), update_reps)?,
+            );
+            let rate = gflop / (f.median / 1e3);
+            f.gflop_per_s = Some(rate);
+            f.peak_fraction = Some(rate / peak[threads]);
+            figures.push(f);
+        }
+    }
+    tch::set_num_threads(1);
+
+    let ablation_reps = if quick { 2 } else { 30 };
+    let pairs = [
+        (
+            "10 critics [256, 256] x 256 fwd+bwd: batched",
+            "10 critics [256, 256] x 256 fwd+bwd: loop of 10 MLPs",
+            ablations::ensemble_batched_vs_loop(ablation_reps, &[256, 256], 256),
+        ),
+        (
+            "10 critics [64, 64] x 128 fwd+bwd: batched",
+            "10 critics [64, 64] x 128 fwd+bwd: loop of 10 MLPs",
+            ablations::ensemble_batched_vs_loop(ablation_reps, &[64, 64], 128),
+        ),
+        (
+            "actor pass through 10 critics: detached weights",
+            "actor pass through 10 critics: attached weights",
+            ablations::actor_pass_detached_vs_attached(ablation_reps),
+        ),
+        (
+            "quantile Huber 5x256x25 vs 115: prefix sums",
+            "quantile Huber 5x256x25 vs 115: pairwise",
+            ablations::quantile_loss_prefix_vs_pairwise(ablation_reps),
+        ),
+    ];
+    for (ours, theirs, (a, b)) in pairs {
+        figures.push(figure(ours.into(), "ms", 1, a));
+        figures.push(figure(theirs.into(), "ms", 1, b));
+    }
+
+    if let Some(peak) = aec_core::memory::peak_resident_bytes() {
+        figures.push(value(
+            "peak resident memory of this run".into(),
+            "MB",
+            peak * 1e-6,
+        ));
+    }
+
+    if json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&serde_json::json!({ "figures": figures }))?
+        );
+    } else {
+        println!(
+            "{:<64} {:>7} {:>12} {:>12} {:>12} {:>8} {:>8} {:>7}",
+            "figure", "threads", "median", "min", "max", "unit", "GFLOP/s", "of peak"
+        );
+        for f in &figures {
+            let rate = f.gflop_per_s.map_or(String::new(), |r| format!("{r:.1}"));
+            let share = f
+                .peak_fraction
+                .map_or(String::new(), |p| format!("{:.0}%", 100.0 * p));
+            println!(
+                "{:<64} {:>7} {:>12.2} {:>12.2} {:>12.2} {:>8} {:>8} {:>7}",
+                f.name, f.threads, f.median, f.min, f.max, f.unit, rate, share
+            );
+        }
+    }
+    Ok(())
+}
+
+/// Steps per second under a fixed cycle of pre-drawn random actions, so the
+/// figure measures the task, not the random generator.
+fn env_steps_per_second(config: &dyn EnvConfig, steps: usize) -> anyhow::Result<f64> {
+    let mut env = config.build()?;
+    let mut rng = stream(0, Stream::Exploration);
+    let actions: Vec<Vec<f32>> = (0..1024)
+        .map(|_| env.action_space().sample(&mut rng))
+        .collect();
+    env.reset(Some(0))?;
+    let started = Instant::now();
+    for t in 0..steps {
+        let step = env.step(&actions[t % actions.len()])?;
+        if step.terminated || step.truncated {
+            env.reset(None)?;
+        }
+    }
+    Ok(steps as f64 / started.elapsed().as_secs_f64())
+}
+
+fn random_transitions(replay: &mut ReplayBuffer, count: usize) {
+    let mut rng = stream(0, Stream::Sampling);
+    let (o, a) = (replay.obs_dim(), replay.act_dim());
+    let mut row = |n: usize| -> Vec<f32> { (0..n).map(|_| rng.random_range(-1.0..1.0)).collect() };
+    for k in 0..count {
+        let (obs, next, act) = (row(o), row(o), row(a));
+        replay.push(&Transition {
+            obs: &obs,
+            action: &act,
+            reward: obs[0],
+            cost: next[0].abs(),
+            next_obs: &next,
+            terminated: k % 1000 == 999,
+            truncated: false,
+            episode_start: k % 1000 == 0,
+        });
+    }
+}
+
+fn replay_sample_micros(replay: &mut ReplayBuffer, reps: usize) -> Vec<f64> {
+    let mut rng = stream(1, Stream::Sampling);
+    (0..reps)
+        .map(|_| {
+            let started = Instant::now();
+            let batch = replay.sample(256, &mut rng);
+            let elapsed = started.elapsed().as_secs_f64() * 1e6;
+            drop(batch);
+            elapsed
+        })
+        .collect()
+}
+
+/// The agents whose update is timed, at their defaults: actor [256, 256];
+/// SAC critics 2 × [256, 256]; AECSAC adds 10 cost critics [256, 256]; TQC
+/// critics 5 × 25 atoms × [512, 512, 512]; AECTQC adds as many quantile cost
+/// critics. The constrained ones run AEC and the PID multiplier. The third
+/// entry gives the critic ensembles for the FLOP count.
+type UpdateEntry = (&'static str, &'static str, fn() -> Vec<EnsembleShape>);
+const UPDATES: [UpdateEntry; 4] = [
+    ("SAC, 2 critics [256, 256]", "{type: sac}", || {
+        vec![sac_critics(2)]
+    }),
+    (
+        "AECSAC, + 10 cost critics",
+        "{type: sac, cost_critic: {}}",
+        || vec![sac_critics(2), sac_critics(10)],
+    ),
+    ("TQC, 5 x 25 [512, 512, 512]", "{type: tqc}", || {
+        vec![tqc_critics()]
+    }),
+    (
+        "AECTQC, + 5 x 25 cost critics",
+        "{type: tqc, cost_critic: {ensemble: {type: quantile}}}",
+        || vec![tqc_critics(), tqc_critics()],
+    ),
+];
+
+fn sac_critics(members: usize) -> EnsembleShape {
+    EnsembleShape {
+        members,
+        hidden: vec![256, 256],
+        atoms: 1,
+    }
+}
+
+fn tqc_critics() -> EnsembleShape {
+    EnsembleShape {
+        members: 5,
+        hidden: vec![512, 512, 512],
+        atoms: 25,
+    }
+}
+
+/// Walker2d's sizes, batch 256, the Gaussian actor [256, 256].
+fn standard_shape(ensembles: Vec<EnsembleShape>) -> UpdateShape {
+    UpdateShape {
+        obs: 17,
+        act: 6,
+        batch: 256,
+        actor_hidden: vec![256, 256],
+        actor_outputs: 12,
+        ensembles,
+    }
+}
+
+/// GFLOP/s of a 1024³ fp32 matmul.
+fn matmul_gflops(reps: usize) -> Vec<f64> {
+    let n = 1024i64;
+    let a = Tensor::randn([n, n], (Kind::Float, Device::Cpu));
+    let b = Tensor::randn([n, n], (Kind::Float, Device::Cpu));
+    let flop = 2.0 * (n * n * n) as f64;
+    ablations::millis(reps, || {
+        let _ = a.matmul(&b);
+    })
+    .into_iter()
+    .map(|ms| flop / (ms / 1e3) / 1e9)
+    .collect()
+}
+
+/// Milliseconds per update on random transitions of Walker2d's sizes.
+fn update_millis(config: &dyn AgentConfig, reps: usize) -> anyhow::Result<Vec<f64>> {
+    tch::manual_seed(0);
+    let spec = AgentSpec {
+        observation_space: BoxSpace::uniform(17, -f32::INFINITY, f32::INFINITY),
+        action_space: BoxSpace::uniform(6, -1.0, 1.0),
+        cost_limit: Some(CostLimit {
+            limit: 25.0,
+            kind: LimitKind::PerEpisode,
+        }),
+        max_episode_steps: Some(1000),
+        seed: 0,
+    };
+    let mut agent: Box<dyn Agent> = config.build(&spec)?;
+    let mut replay = ReplayBuffer::new(10_000, 17, 6);
+    random_transitions(&mut replay, 10_000);
+    let mut metrics = Metrics::new();
+    for _ in 0..3 {
+        agent.update(&mut replay, &mut metrics)?;
+    }
+    (0..reps)
+        .map(|_| {
+            let started = Instant::now();
+            agent.update(&mut replay, &mut metrics)?;
+            Ok(started.elapsed().as_secs_f64() * 1e3)
+        })
+        .collect()
+}
