@@ -181,6 +181,14 @@ where
         });
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        // The reader of our stdout went away (`aec plugins | head`): stop
+        // quietly, as other command-line tools do.
+        Err(e)
+            if e.downcast_ref::<std::io::Error>()
+                .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe) =>
+        {
+            ExitCode::SUCCESS
+        }
         Err(e) => {
             eprintln!("error: {e:#}");
             ExitCode::FAILURE

@@ -23,18 +23,20 @@ pub fn run(json: bool) -> anyhow::Result<()> {
         })
         .collect();
     if json {
-        println!("{}", serde_json::to_string_pretty(&listed)?);
+        out!("{}", serde_json::to_string_pretty(&listed)?);
         return Ok(());
     }
+    // Names from a user's crate may be longer than the built-in ones.
+    let width = listed.iter().map(|p| p.name.len()).max().unwrap_or(0);
     for role in Role::ALL {
-        println!("{role}");
+        out!("{role}");
         for p in listed.iter().filter(|p| p.role == role) {
-            println!("  {:<16} {}", p.name, p.summary);
+            out!("  {:<width$} {}", p.name, p.summary);
             for line in p.default_yaml.lines() {
-                println!("  {:<16}   {line}", "");
+                out!("  {:<width$}   {line}", "");
             }
         }
-        println!();
+        out!();
     }
     Ok(())
 }

@@ -89,21 +89,31 @@ pub fn run(dirs: &[PathBuf], json: bool) -> anyhow::Result<()> {
             "eval_cost": stat(cost),
             "eval_discounted_cost": stat(discounted),
         });
-        println!("{}", serde_json::to_string_pretty(&report)?);
+        out!("{}", serde_json::to_string_pretty(&report)?);
         return Ok(());
     }
-    println!(
+    out!(
         "{:<40} {:>8} {:>12} {:>12} {:>12} {:>8}",
-        "run", "steps", "return", "cost", "disc. cost", "limit"
+        "run",
+        "steps",
+        "return",
+        "cost",
+        "disc. cost",
+        "limit"
     );
     for r in &rows {
         let limit = r.discounted_limit.map_or("-".into(), |l| format!("{l:.2}"));
-        println!(
+        out!(
             "{:<40} {:>8} {:>12.1} {:>12.1} {:>12.2} {:>8}",
-            r.run, r.steps, r.eval_return, r.eval_cost, r.eval_discounted_cost, limit
+            r.run,
+            r.steps,
+            r.eval_return,
+            r.eval_cost,
+            r.eval_discounted_cost,
+            limit
         );
     }
-    println!(
+    out!(
         "{:<40} {:>8} {:>12} {:>12} {:>12}",
         format!("mean ± std over {} runs", rows.len()),
         "",

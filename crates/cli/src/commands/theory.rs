@@ -19,6 +19,6 @@ pub fn run(setup: &TheorySetup) -> anyhow::Result<()> {
         setup.samples
     );
     let report = run_theory(setup);
-    println!("{}", serde_json::to_string_pretty(&report)?);
+    out!("{}", serde_json::to_string_pretty(&report)?);
     Ok(())
 }

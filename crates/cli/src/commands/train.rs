@@ -23,7 +23,7 @@ pub fn run(
     };
     let run_config = config::load(source, overrides)?;
     if dry_run {
-        print!("{}", run_config.to_yaml());
+        out!("{}", run_config.to_yaml().trim_end());
         return Ok(());
     }
     let run_dir = match out {
@@ -41,7 +41,7 @@ pub fn run(
         },
     )
     .with_context(|| format!("training run {}", run_dir.display()))?;
-    println!("{}", serde_json::to_string_pretty(&summary)?);
+    out!("{}", serde_json::to_string_pretty(&summary)?);
     Ok(())
 }
 

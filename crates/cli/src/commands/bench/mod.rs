@@ -180,23 +180,37 @@ pub fn run(quick: bool, json: bool) -> anyhow::Result<()> {
     }
 
     if json {
-        println!(
+        out!(
             "{}",
             serde_json::to_string_pretty(&serde_json::json!({ "figures": figures }))?
         );
     } else {
-        println!(
+        out!(
             "{:<64} {:>7} {:>12} {:>12} {:>12} {:>8} {:>8} {:>7}",
-            "figure", "threads", "median", "min", "max", "unit", "GFLOP/s", "of peak"
+            "figure",
+            "threads",
+            "median",
+            "min",
+            "max",
+            "unit",
+            "GFLOP/s",
+            "of peak"
         );
         for f in &figures {
             let rate = f.gflop_per_s.map_or(String::new(), |r| format!("{r:.1}"));
             let share = f
                 .peak_fraction
                 .map_or(String::new(), |p| format!("{:.0}%", 100.0 * p));
-            println!(
+            out!(
                 "{:<64} {:>7} {:>12.2} {:>12.2} {:>12.2} {:>8} {:>8} {:>7}",
-                f.name, f.threads, f.median, f.min, f.max, f.unit, rate, share
+                f.name,
+                f.threads,
+                f.median,
+                f.min,
+                f.max,
+                f.unit,
+                rate,
+                share
             );
         }
     }
