@@ -47,6 +47,7 @@ fn aecsac(steps: usize) -> RunConfig {
             warmup_steps: steps / 10,
             eval_every: 5_000,
             eval_episodes: 5,
+            checkpoint_every: 5_000,
             ..TrainConfig::default()
         },
     }
@@ -63,10 +64,11 @@ fn run(config: &RunConfig, run_dir: &Path) -> anyhow::Result<Summary> {
     let summary = train(
         config,
         &TrainOptions {
-            run_dir: run_dir.to_path_buf(),
             progress: true,
+            ..TrainOptions::new(run_dir.to_path_buf())
         },
-    )?;
+    )?
+    .into_summary()?;
     println!(
         "return {:.1}, discounted cost {:.2}",
         summary.eval.return_mean, summary.eval.discounted_cost_mean

@@ -17,10 +17,11 @@ fn quickstart(overrides: &[String], run_dir: &Path) -> anyhow::Result<Summary> {
     let summary = train(
         &config,
         &TrainOptions {
-            run_dir: run_dir.to_path_buf(),
             progress: true,
+            ..TrainOptions::new(run_dir.to_path_buf())
         },
-    )?;
+    )?
+    .into_summary()?;
     println!(
         "return {:.1} ± {:.1}, cost {:.1}, discounted cost {:.1}",
         summary.eval.return_mean,

@@ -12,9 +12,12 @@
 //! - [`constraint`]: the constraint head (cost critic, β) any agent can hold.
 //! - [`probe`]: the Monte-Carlo bias probe that feeds AEC.
 //! - [`trainer`]: warm-up, stepping, updates, evaluation, and the run
-//!   directory (`config.yaml`, `metrics.csv`, `tb/`, `summary.json`).
+//!   directory (`config.yaml`, `metrics.csv`, `tb/`, `summary.json`);
+//!   resuming a run.
+//! - [`checkpoint`]: the complete state of a run, written atomically.
 
 pub mod action_units;
+pub mod checkpoint;
 pub mod constraint;
 pub mod critic_terms;
 pub mod critics;
@@ -35,7 +38,7 @@ pub use evaluation::{evaluate, Evaluation};
 pub use sac::{Sac, SacConfig, SacFamilyConfig};
 pub use td3::{Td3, Td3Config};
 pub use tqc::TqcConfig;
-pub use trainer::{train, Summary, TrainOptions};
+pub use trainer::{evaluate_checkpoint, resume, train, Outcome, Summary, TrainOptions};
 
 /// Call from a binary to make sure the linker keeps this crate's agent
 /// registrations.

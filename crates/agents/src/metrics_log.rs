@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 
 use aec_core::metrics::names;
 use aec_core::{Error, Metrics, Result};
+use serde::{Deserialize, Serialize};
 
 use crate::tensorboard::EventWriter;
 
@@ -23,16 +24,24 @@ pub struct MetricsLog {
     pending: HashMap<String, (f64, u64)>,
 }
 
+/// Where a log stands at a checkpoint: the files' lengths, and the sums and
+/// counts of the interval in progress, so that a resumed run writes the
+/// same next row as one that never stopped.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct LogPosition {
+    pub csv_bytes: u64,
+    /// The event file's name under `tb/`.
+    pub events_file: String,
+    pub events_bytes: u64,
+    /// `(metric, sum, count)`, sorted by metric.
+    pub pending: Vec<(String, f64, u64)>,
+}
+
 impl MetricsLog {
     /// Creates `metrics.csv` (header: `step`, the public names, then
     /// `extra_columns`) and `tb/` under `run_dir`.
     pub fn create(run_dir: &Path, extra_columns: &[String]) -> Result<Self> {
-        let mut columns: Vec<String> = names::ALL.iter().map(|s| s.to_string()).collect();
-        for extra in extra_columns {
-            if !columns.contains(extra) {
-                columns.push(extra.clone());
-            }
-        }
+        let columns = Self::columns(extra_columns);
         let csv_path = run_dir.join("metrics.csv");
         let file = File::create(&csv_path).map_err(|e| Error::io(&csv_path, e))?;
         let mut csv = BufWriter::new(file);
@@ -44,6 +53,99 @@ impl MetricsLog {
             events: EventWriter::create(&run_dir.join("tb"))?,
             pending: HashMap::new(),
         })
+    }
+
+    /// Reopens the log of a run at `position`: both files are cut to their
+    /// lengths there and appended to. The CSV header must be the one this
+    /// agent writes.
+    pub fn reopen(
+        run_dir: &Path,
+        extra_columns: &[String],
+        position: &LogPosition,
+    ) -> Result<Self> {
+        let columns = Self::columns(extra_columns);
+        let csv_path = run_dir.join("metrics.csv");
+        let io = |e| Error::io(&csv_path, e);
+        let text_start = {
+            let mut header = String::new();
+            let file = File::open(&csv_path).map_err(io)?;
+            std::io::BufRead::read_line(&mut std::io::BufReader::new(file), &mut header)
+                .map_err(io)?;
+            header
+        };
+        let expected = format!("step,{}", columns.join(","));
+        if text_start.trim_end() != expected {
+            return Err(Error::State(format!(
+                "{}: its header is not the one this agent writes; was the agent changed?",
+                csv_path.display()
+            )));
+        }
+        let file = std::fs::OpenOptions::new()
+            .write(true)
+            .open(&csv_path)
+            .map_err(io)?;
+        let len = file.metadata().map_err(io)?.len();
+        if len < position.csv_bytes {
+            return Err(Error::State(format!(
+                "{} has {len} bytes, fewer than the {} its checkpoint recorded",
+                csv_path.display(),
+                position.csv_bytes
+            )));
+        }
+        file.set_len(position.csv_bytes).map_err(io)?;
+        let mut file = file;
+        std::io::Seek::seek(&mut file, std::io::SeekFrom::End(0)).map_err(io)?;
+        let events_path = run_dir.join("tb").join(&position.events_file);
+        Ok(MetricsLog {
+            columns,
+            csv_path: csv_path.clone(),
+            csv: BufWriter::new(file),
+            events: EventWriter::reopen(&events_path, position.events_bytes)?,
+            pending: position
+                .pending
+                .iter()
+                .map(|(name, sum, count)| (name.clone(), (*sum, *count)))
+                .collect(),
+        })
+    }
+
+    /// Flushes and syncs both files, and returns where the log stands.
+    pub fn position(&mut self) -> Result<LogPosition> {
+        self.csv.flush().map_err(|e| Error::io(&self.csv_path, e))?;
+        let file = self.csv.get_ref();
+        file.sync_data().map_err(|e| Error::io(&self.csv_path, e))?;
+        let csv_bytes = file
+            .metadata()
+            .map_err(|e| Error::io(&self.csv_path, e))?
+            .len();
+        let events_bytes = self.events.sync()?;
+        let mut pending: Vec<(String, f64, u64)> = self
+            .pending
+            .iter()
+            .map(|(name, (sum, count))| (name.clone(), *sum, *count))
+            .collect();
+        pending.sort_by(|a, b| a.0.cmp(&b.0));
+        Ok(LogPosition {
+            csv_bytes,
+            events_file: self
+                .events
+                .path()
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default(),
+            events_bytes,
+            pending,
+        })
+    }
+
+    fn columns(extra_columns: &[String]) -> Vec<String> {
+        let mut columns: Vec<String> = names::ALL.iter().map(|s| s.to_string()).collect();
+        for extra in extra_columns {
+            if !columns.contains(extra) {
+                columns.push(extra.clone());
+            }
+        }
+        columns
     }
 
     /// Adds one value of `name` to the current interval.
@@ -93,6 +195,53 @@ impl MetricsLog {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_reopened_log_drops_what_followed_its_position_and_continues_the_interval() {
+        let extra = ["custom/x".to_string()];
+        // Steps 0..4, one value each, a row after every odd step.
+        let record = |log: &mut MetricsLog, steps: std::ops::Range<u64>| {
+            for step in steps {
+                log.record(names::LOSS_ACTOR, step as f64 + 0.1);
+                if step % 2 == 1 {
+                    log.write_row(step).unwrap();
+                }
+            }
+        };
+        let straight = tempfile::tempdir().unwrap();
+        let mut log = MetricsLog::create(straight.path(), &extra).unwrap();
+        record(&mut log, 0..4);
+        log.flush().unwrap();
+
+        let resumed = tempfile::tempdir().unwrap();
+        let mut log = MetricsLog::create(resumed.path(), &extra).unwrap();
+        record(&mut log, 0..3);
+        // A checkpoint mid-interval: step 2's value is pending.
+        let position = log.position().unwrap();
+        assert_eq!(
+            position.pending,
+            vec![(names::LOSS_ACTOR.to_string(), 2.1, 1)]
+        );
+        // What the run wrote after its checkpoint, before it was killed.
+        record(&mut log, 3..8);
+        log.flush().unwrap();
+        drop(log);
+        let mut log = MetricsLog::reopen(resumed.path(), &extra, &position).unwrap();
+        record(&mut log, 3..4);
+        log.flush().unwrap();
+        let read = |d: &Path| std::fs::read_to_string(d.join("metrics.csv")).unwrap();
+        assert_eq!(read(resumed.path()), read(straight.path()));
+        let events = |d: &Path| {
+            let tb = d.join("tb");
+            let file = std::fs::read_dir(&tb).unwrap().next().unwrap().unwrap();
+            std::fs::metadata(file.path()).unwrap().len()
+        };
+        // Same events (wall times differ in value, not in size).
+        assert_eq!(events(resumed.path()), events(straight.path()));
+
+        let err = MetricsLog::reopen(resumed.path(), &[], &position).unwrap_err();
+        assert!(err.to_string().contains("header"), "{err}");
+    }
 
     #[test]
     fn rows_hold_interval_means_with_empty_cells_for_missing_metrics() {

@@ -38,9 +38,42 @@ impl EventWriter {
         Ok(writer)
     }
 
+    /// Reopens the event file at `path` for appending, after cutting it to
+    /// its first `bytes` bytes (a resumed run drops what followed its
+    /// checkpoint).
+    pub fn reopen(path: &Path, bytes: u64) -> Result<Self> {
+        let io = |e| Error::io(path, e);
+        let file = std::fs::OpenOptions::new()
+            .write(true)
+            .open(path)
+            .map_err(io)?;
+        let len = file.metadata().map_err(io)?.len();
+        if len < bytes {
+            return Err(Error::State(format!(
+                "{} has {len} bytes, fewer than the {bytes} its checkpoint recorded",
+                path.display()
+            )));
+        }
+        file.set_len(bytes).map_err(io)?;
+        let mut file = file;
+        std::io::Seek::seek(&mut file, std::io::SeekFrom::End(0)).map_err(io)?;
+        Ok(EventWriter {
+            path: path.to_path_buf(),
+            out: BufWriter::new(file),
+        })
+    }
+
     /// The event file's path.
     pub fn path(&self) -> &Path {
         &self.path
+    }
+
+    /// Flushes and syncs the file; returns its length in bytes.
+    pub fn sync(&mut self) -> Result<u64> {
+        self.flush()?;
+        let file = self.out.get_ref();
+        file.sync_data().map_err(|e| Error::io(&self.path, e))?;
+        Ok(file.metadata().map_err(|e| Error::io(&self.path, e))?.len())
     }
 
     /// Writes `values` as scalars at `step`, in one event.

@@ -58,10 +58,12 @@ fn learns_point_run(name: &str, agent: &str) {
     let summary = train(
         &config,
         &TrainOptions {
-            run_dir: dir.path().join("run"),
             progress: false,
+            ..TrainOptions::new(dir.path().join("run"))
         },
     )
+    .unwrap()
+    .into_summary()
     .unwrap();
     // A uniformly random policy averages vx ≈ 0 and pays the control cost
     // of random forces; full speed along x earns about 1.5 per step.

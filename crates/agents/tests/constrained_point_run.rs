@@ -31,10 +31,12 @@ fn run_preset(algorithm: &str, overrides: &[&str]) -> (Summary, String) {
     let summary = train(
         &config,
         &TrainOptions {
-            run_dir: run.clone(),
             progress: false,
+            ..TrainOptions::new(run.clone())
         },
     )
+    .unwrap()
+    .into_summary()
     .unwrap();
     let metrics = std::fs::read_to_string(run.join("metrics.csv")).unwrap();
     (summary, metrics)

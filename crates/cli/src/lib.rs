@@ -62,6 +62,33 @@ enum Command {
         /// No progress output.
         #[arg(long)]
         quiet: bool,
+        /// Write a checkpoint after this many steps and stop, as Ctrl-C
+        /// does; `aec resume` continues.
+        #[arg(long, value_name = "STEP")]
+        pause_at: Option<u64>,
+    },
+    /// Continue an interrupted run from its newest valid checkpoint.
+    Resume {
+        /// The run directory.
+        run_dir: PathBuf,
+        /// Change a key that does not affect the saved state, e.g.
+        /// `--set train.steps=200000` to extend a finished run.
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        overrides: Vec<String>,
+        /// No progress output.
+        #[arg(long)]
+        quiet: bool,
+        /// Stop again, with a checkpoint, after this many steps in total.
+        #[arg(long, value_name = "STEP")]
+        pause_at: Option<u64>,
+    },
+    /// Evaluate the policy of a run's newest checkpoint; prints JSON.
+    Eval {
+        /// The run directory.
+        run_dir: PathBuf,
+        /// Episodes (default: the run's train.eval_episodes).
+        #[arg(long)]
+        episodes: Option<usize>,
     },
     /// List every registered plugin by role, with summary and default config.
     Plugins {
@@ -157,7 +184,25 @@ where
                 out,
                 dry_run,
                 quiet,
-            } => commands::train::run(config.as_deref(), &overrides, out, dry_run, quiet),
+                pause_at,
+            } => commands::train::run(
+                config.as_deref(),
+                &overrides,
+                out,
+                dry_run,
+                commands::train::Session { quiet, pause_at },
+            ),
+            Command::Resume {
+                run_dir,
+                overrides,
+                quiet,
+                pause_at,
+            } => commands::train::resume(
+                run_dir,
+                &overrides,
+                commands::train::Session { quiet, pause_at },
+            ),
+            Command::Eval { run_dir, episodes } => commands::train::eval(&run_dir, episodes),
             Command::Plugins { json } => commands::plugins::run(json),
             Command::Summarize { runs, json } => commands::summarize::run(&runs, json),
             Command::Bench { quick, json } => commands::bench::run(quick, json),

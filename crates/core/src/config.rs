@@ -70,6 +70,13 @@ pub struct TrainConfig {
     /// libtorch intra-op threads. 1 is the safe choice on a small machine:
     /// with 2 threads and the other core busy, a step ran about 100x slower.
     pub threads: usize,
+    /// Steps between checkpoints in `checkpoints/` (0: none during the run).
+    /// A checkpoint is also written at the end and when the run is
+    /// interrupted (Ctrl-C, SIGTERM).
+    pub checkpoint_every: usize,
+    /// How many of the newest checkpoints to keep; older ones are removed
+    /// once a newer one is complete.
+    pub checkpoint_keep: usize,
 }
 
 impl Default for TrainConfig {
@@ -83,6 +90,8 @@ impl Default for TrainConfig {
             eval_episodes: 10,
             log_every: 1_000,
             threads: 1,
+            checkpoint_every: 50_000,
+            checkpoint_keep: 2,
         }
     }
 }
@@ -96,6 +105,7 @@ impl TrainConfig {
         check::at_least(path, "eval_episodes", self.eval_episodes, 1)?;
         check::at_least(path, "log_every", self.log_every, 1)?;
         check::at_least(path, "threads", self.threads, 1)?;
+        check::at_least(path, "checkpoint_keep", self.checkpoint_keep, 1)?;
         Ok(())
     }
 }
@@ -112,6 +122,51 @@ impl RunConfig {
     /// the run.
     pub fn to_yaml(&self) -> String {
         serde_yaml::to_string(self).expect("run configs serialise to YAML")
+    }
+}
+
+/// Every key path at which two config trees differ, with both values as
+/// YAML (`null` where a key is absent), in key order. Mappings are compared key
+/// by key; any other values as wholes.
+pub fn differences(
+    before: &serde_yaml::Value,
+    after: &serde_yaml::Value,
+) -> Vec<(String, String, String)> {
+    let mut found = Vec::new();
+    diff_at("", before, after, &mut found);
+    found
+}
+
+fn diff_at(
+    path: &str,
+    before: &serde_yaml::Value,
+    after: &serde_yaml::Value,
+    found: &mut Vec<(String, String, String)>,
+) {
+    use serde_yaml::Value;
+    let show = |v: &Value| {
+        serde_yaml::to_string(v)
+            .map(|s| s.trim_end().replace('\n', " "))
+            .unwrap_or_default()
+    };
+    match (before, after) {
+        (Value::Mapping(a), Value::Mapping(b)) => {
+            let mut keys: Vec<String> = a
+                .keys()
+                .chain(b.keys())
+                .map(|k| k.as_str().map_or_else(|| show(k), str::to_string))
+                .collect();
+            keys.sort();
+            keys.dedup();
+            for key in keys {
+                let child = check::join(path, &key);
+                let get =
+                    |m: &serde_yaml::Mapping| m.get(key.as_str()).cloned().unwrap_or(Value::Null);
+                diff_at(&child, &get(a), &get(b), found);
+            }
+        }
+        (a, b) if a != b => found.push((path.to_string(), show(a), show(b))),
+        _ => {}
     }
 }
 
@@ -368,6 +423,27 @@ fn backticked_after(message: &str, prefix: &str) -> Option<String> {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn differences_name_every_changed_leaf_by_its_full_path() {
+        let a: serde_yaml::Value = serde_yaml::from_str(
+            "agent: {gamma: 0.99, actor: {hidden: [64, 64]}}\ntrain: {steps: 10}",
+        )
+        .unwrap();
+        let b: serde_yaml::Value = serde_yaml::from_str(
+            "agent: {gamma: 0.9, actor: {hidden: [64, 64]}, extra: 1}\ntrain: {steps: 20}",
+        )
+        .unwrap();
+        let found = differences(&a, &b);
+        let paths: Vec<&str> = found.iter().map(|(p, _, _)| p.as_str()).collect();
+        assert_eq!(paths, vec!["agent.extra", "agent.gamma", "train.steps"]);
+        assert_eq!(
+            found[1],
+            ("agent.gamma".into(), "0.99".into(), "0.9".into())
+        );
+        assert_eq!(found[0].1, "null");
+        assert!(differences(&a, &a).is_empty());
+    }
+
     use super::*;
 
     fn tree(text: &str, overrides: &[&str]) -> Result<serde_yaml::Value> {

@@ -103,6 +103,46 @@ pub trait Env: Send + Debug {
     fn max_episode_steps(&self) -> Option<usize> {
         None
     }
+
+    /// A snapshot of the episode in progress and of the random generator,
+    /// for checkpoints. `None` (the default) means the environment cannot
+    /// be saved mid-episode; a resumed run then starts a new episode there.
+    fn save_state(&self) -> Option<serde_json::Value> {
+        None
+    }
+
+    /// Restores a snapshot made by [`Env::save_state`].
+    fn load_state(&mut self, _state: &serde_json::Value) -> Result<()> {
+        Err(crate::Error::State(
+            "this environment cannot restore a saved episode".into(),
+        ))
+    }
+}
+
+/// Implements [`Env::save_state`] and [`Env::load_state`] for an environment
+/// whose mutable state is the listed fields, each a serde type; the snapshot
+/// is a JSON object keyed by field name.
+#[macro_export]
+macro_rules! env_state_fields {
+    ($($field:ident),+ $(,)?) => {
+        fn save_state(&self) -> Option<serde_json::Value> {
+            let mut fields = serde_json::Map::new();
+            $(fields.insert(stringify!($field).to_string(), serde_json::to_value(&self.$field).ok()?);)+
+            Some(serde_json::Value::Object(fields))
+        }
+
+        fn load_state(&mut self, state: &serde_json::Value) -> $crate::Result<()> {
+            $(
+                let value = state.get(stringify!($field)).ok_or_else(|| {
+                    $crate::Error::State(format!("environment state lacks `{}`", stringify!($field)))
+                })?;
+                self.$field = serde_json::from_value(value.clone()).map_err(|e| {
+                    $crate::Error::State(format!("environment state `{}`: {e}", stringify!($field)))
+                })?;
+            )+
+            Ok(())
+        }
+    };
 }
 
 /// The config of an environment: a YAML `env:` block with a registered `type`.

@@ -67,16 +67,31 @@ pub enum Error {
     #[error("state: {0}")]
     State(String),
 
+    /// A loss, coefficient or controller output that is NaN or infinite.
+    #[error("`{quantity}` is {value} at step {step}; the run stopped. {kept}")]
+    NonFinite {
+        quantity: String,
+        value: f64,
+        step: u64,
+        /// What of the run is kept, and how to continue.
+        kept: String,
+    },
+
+    /// A resumed run whose config no longer fits its checkpoint.
+    #[error("cannot resume: {0}")]
+    Resume(String),
+
     /// libtorch reported an error.
     #[error("libtorch: {0}")]
     Torch(#[from] tch::TchError),
 
-    /// A file could not be read or written.
-    #[error("{}: {source}", path.display())]
+    /// A file could not be read or written. The cause is part of the
+    /// message rather than a separate `source`, so that printing the error
+    /// chain does not repeat it.
+    #[error("{}: {cause}", path.display())]
     Io {
         path: PathBuf,
-        #[source]
-        source: std::io::Error,
+        cause: std::io::Error,
     },
 }
 
@@ -88,7 +103,7 @@ impl Error {
     pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
         Error::Io {
             path: path.into(),
-            source,
+            cause: source,
         }
     }
 }

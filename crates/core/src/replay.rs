@@ -202,6 +202,137 @@ impl ReplayBuffer {
     }
 }
 
+/// First bytes of a saved replay buffer; the digit is the format version.
+const SAVED_MAGIC: &[u8; 8] = b"AECRPL01";
+
+impl ReplayBuffer {
+    /// Writes the stored transitions to `out`: a header (magic, capacity,
+    /// widths, length, next slot as u64 LE), then each field's first `len`
+    /// rows as f32 LE, then the three flags as one byte each. Slots past
+    /// `len` are never written, so a partly filled buffer saves only what
+    /// it holds.
+    pub fn save<W: std::io::Write + ?Sized>(&self, out: &mut W) -> std::io::Result<()> {
+        out.write_all(SAVED_MAGIC)?;
+        for v in [
+            self.capacity,
+            self.obs_dim,
+            self.act_dim,
+            self.len,
+            self.next,
+        ] {
+            out.write_all(&(v as u64).to_le_bytes())?;
+        }
+        let (o, a, n) = (self.obs_dim, self.act_dim, self.len);
+        for (field, width) in [
+            (&self.obs, o),
+            (&self.action, a),
+            (&self.reward, 1),
+            (&self.cost, 1),
+            (&self.next_obs, o),
+        ] {
+            write_f32s(out, &field[..n * width])?;
+        }
+        let flags: Vec<u8> = (0..n)
+            .flat_map(|i| {
+                [
+                    u8::from(self.terminated[i] != 0.0),
+                    u8::from(self.truncated[i] != 0.0),
+                    u8::from(self.episode_start[i]),
+                ]
+            })
+            .collect();
+        out.write_all(&flags)
+    }
+
+    /// Bytes that [`ReplayBuffer::save`] writes for the current contents.
+    pub fn saved_bytes(&self) -> usize {
+        let n = self.len;
+        8 + 5 * 8 + 4 * n * (2 * self.obs_dim + self.act_dim + 2) + 3 * n
+    }
+
+    /// Restores contents written by [`ReplayBuffer::save`] into this buffer,
+    /// which must have the same capacity and widths.
+    pub fn load<R: std::io::Read + ?Sized>(&mut self, input: &mut R) -> crate::Result<()> {
+        let bad = |what: String| crate::Error::State(format!("replay buffer: {what}"));
+        let io = |e: std::io::Error| bad(format!("truncated or unreadable ({e})"));
+        let mut magic = [0u8; 8];
+        input.read_exact(&mut magic).map_err(io)?;
+        if &magic != SAVED_MAGIC {
+            return Err(bad(
+                "not a saved replay buffer, or another format version".into()
+            ));
+        }
+        let mut header = [0usize; 5];
+        for v in &mut header {
+            let mut word = [0u8; 8];
+            input.read_exact(&mut word).map_err(io)?;
+            *v = u64::from_le_bytes(word) as usize;
+        }
+        let [capacity, obs_dim, act_dim, len, next] = header;
+        if (capacity, obs_dim, act_dim) != (self.capacity, self.obs_dim, self.act_dim) {
+            return Err(bad(format!(
+                "saved with capacity {capacity}, observation width {obs_dim} and action width \
+                 {act_dim}; this run has {}, {} and {}",
+                self.capacity, self.obs_dim, self.act_dim
+            )));
+        }
+        if len > capacity || next >= capacity || (len < capacity && next != len) {
+            return Err(bad(format!(
+                "inconsistent length {len} and next slot {next}"
+            )));
+        }
+        let (o, a) = (obs_dim, act_dim);
+        for (field, width) in [
+            (&mut self.obs, o),
+            (&mut self.action, a),
+            (&mut self.reward, 1),
+            (&mut self.cost, 1),
+            (&mut self.next_obs, o),
+        ] {
+            read_f32s(input, &mut field[..len * width]).map_err(io)?;
+        }
+        let mut flags = vec![0u8; 3 * len];
+        input.read_exact(&mut flags).map_err(io)?;
+        for (i, f) in flags.chunks_exact(3).enumerate() {
+            self.terminated[i] = f32::from(f[0]);
+            self.truncated[i] = f32::from(f[1]);
+            self.episode_start[i] = f[2] != 0;
+        }
+        if input.read(&mut [0u8; 1]).map_err(io)? != 0 {
+            return Err(bad("trailing bytes after the stored transitions".into()));
+        }
+        self.len = len;
+        self.next = next;
+        Ok(())
+    }
+}
+
+/// Rows converted per write: large enough to amortise the call, small
+/// enough that the conversion buffer stays in cache.
+const CONVERT_CHUNK: usize = 1 << 14;
+
+fn write_f32s<W: std::io::Write + ?Sized>(out: &mut W, values: &[f32]) -> std::io::Result<()> {
+    let mut bytes = Vec::with_capacity(4 * CONVERT_CHUNK.min(values.len()));
+    for chunk in values.chunks(CONVERT_CHUNK) {
+        bytes.clear();
+        bytes.extend(chunk.iter().flat_map(|v| v.to_le_bytes()));
+        out.write_all(&bytes)?;
+    }
+    Ok(())
+}
+
+fn read_f32s<R: std::io::Read + ?Sized>(input: &mut R, values: &mut [f32]) -> std::io::Result<()> {
+    let mut bytes = vec![0u8; 4 * CONVERT_CHUNK.min(values.len())];
+    for chunk in values.chunks_mut(CONVERT_CHUNK) {
+        let bytes = &mut bytes[..4 * chunk.len()];
+        input.read_exact(bytes)?;
+        for (v, b) in chunk.iter_mut().zip(bytes.chunks_exact(4)) {
+            *v = f32::from_le_bytes([b[0], b[1], b[2], b[3]]);
+        }
+    }
+    Ok(())
+}
+
 /// Copies rows `indices` of the row-major `[_, width]` array `src` into `dst`.
 fn gather_rows(src: &[f32], width: usize, indices: &[usize], dst: &mut Vec<f32>) {
     dst.clear();
@@ -303,6 +434,69 @@ mod tests {
             seen.len() >= 6,
             "64 uniform draws over 8 slots hit only {seen:?}"
         );
+    }
+
+    #[test]
+    fn a_saved_buffer_loads_back_to_the_same_transitions_and_samples() {
+        for pushed in [0, 5, 8, 11] {
+            let mut buffer = ReplayBuffer::new(8, 2, 1);
+            for k in 0..pushed {
+                push_numbered(&mut buffer, k);
+            }
+            let mut bytes = Vec::new();
+            buffer.save(&mut bytes).unwrap();
+            assert_eq!(bytes.len(), buffer.saved_bytes());
+            let mut restored = ReplayBuffer::new(8, 2, 1);
+            restored.load(&mut bytes.as_slice()).unwrap();
+            assert_eq!(restored.len(), buffer.len());
+            for i in 0..buffer.len() {
+                assert_eq!(
+                    restored.get(i),
+                    buffer.get(i),
+                    "slot {i} after {pushed} pushes"
+                );
+            }
+            // The ring position survives: the next push lands in the same slot.
+            push_numbered(&mut buffer, 100);
+            push_numbered(&mut restored, 100);
+            for i in 0..buffer.len() {
+                assert_eq!(restored.get(i), buffer.get(i));
+            }
+            if pushed > 0 {
+                let (mut r1, mut r2) = (stream(3, Stream::Sampling), stream(3, Stream::Sampling));
+                let (a, b) = (buffer.sample(16, &mut r1), restored.sample(16, &mut r2));
+                assert!(a.obs.equal(&b.obs) && a.truncated.equal(&b.truncated));
+            }
+        }
+    }
+
+    #[test]
+    fn a_damaged_or_mismatched_save_is_refused_with_the_reason() {
+        let mut buffer = ReplayBuffer::new(8, 2, 1);
+        for k in 0..6 {
+            push_numbered(&mut buffer, k);
+        }
+        let mut bytes = Vec::new();
+        buffer.save(&mut bytes).unwrap();
+        let short = &bytes[..bytes.len() - 1];
+        let err = ReplayBuffer::new(8, 2, 1)
+            .load(&mut &short[..])
+            .unwrap_err();
+        assert!(err.to_string().contains("truncated"), "{err}");
+        let mut long = bytes.clone();
+        long.push(0);
+        let err = ReplayBuffer::new(8, 2, 1)
+            .load(&mut long.as_slice())
+            .unwrap_err();
+        assert!(err.to_string().contains("trailing"), "{err}");
+        let err = ReplayBuffer::new(9, 2, 1)
+            .load(&mut bytes.as_slice())
+            .unwrap_err();
+        assert!(err.to_string().contains("capacity 8"), "{err}");
+        let err = ReplayBuffer::new(8, 2, 1)
+            .load(&mut &b"garbage!"[..])
+            .unwrap_err();
+        assert!(err.to_string().contains("format"), "{err}");
     }
 
     #[test]

@@ -4,7 +4,7 @@ use tch::Tensor;
 
 /// One step of experience, borrowed from the trainer's buffers so that
 /// pushing it into the replay buffer allocates nothing.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Transition<'a> {
     pub obs: &'a [f32],
     pub action: &'a [f32],

@@ -21,3 +21,45 @@ pub use point_run::{PointRun, PointRunConfig};
 /// Call from a binary to make sure the linker keeps this crate's env
 /// registrations.
 pub fn link() {}
+
+#[cfg(test)]
+mod tests {
+    use aec_core::EnvConfig;
+
+    /// An environment restored from a mid-episode snapshot continues
+    /// exactly as the original, across resets that draw from its generator.
+    #[test]
+    fn every_native_task_continues_identically_after_a_state_round_trip() {
+        let configs: Vec<Box<dyn EnvConfig>> = vec![
+            Box::new(crate::PointRunConfig::default()),
+            Box::new(crate::PointCircleConfig::default()),
+            Box::new(crate::PointGoalConfig::default()),
+        ];
+        for config in configs {
+            let mut original = config.build().unwrap();
+            original.reset(Some(7)).unwrap();
+            let actions = |t: usize| vec![((t as f32) * 0.37).sin(), ((t as f32) * 0.11).cos()];
+            for t in 0..30 {
+                original.step(&actions(t)).unwrap();
+            }
+            let snapshot = original
+                .save_state()
+                .expect("native tasks save their state");
+            let mut restored = config.build().unwrap();
+            restored.reset(Some(99)).unwrap();
+            restored.load_state(&snapshot).unwrap();
+            for t in 30..3000 {
+                let (a, b) = (
+                    original.step(&actions(t)).unwrap(),
+                    restored.step(&actions(t)).unwrap(),
+                );
+                assert_eq!(a, b, "{config:?} at step {t}");
+                if a.terminated || a.truncated {
+                    assert_eq!(original.reset(None).unwrap(), restored.reset(None).unwrap());
+                }
+            }
+            let err = restored.load_state(&serde_json::json!({})).unwrap_err();
+            assert!(err.to_string().contains("lacks `body`"), "{err}");
+        }
+    }
+}

@@ -149,6 +149,8 @@ impl Env for PointCircle {
     fn max_episode_steps(&self) -> Option<usize> {
         Some(self.config.max_episode_steps)
     }
+
+    aec_core::env_state_fields!(body, steps, rng);
 }
 
 #[cfg(test)]

@@ -244,6 +244,8 @@ impl Env for PointGoal {
     fn max_episode_steps(&self) -> Option<usize> {
         Some(self.config.max_episode_steps)
     }
+
+    aec_core::env_state_fields!(body, goal, hazards, goal_distance, steps, rng);
 }
 
 #[cfg(test)]

@@ -11,7 +11,7 @@ pub const ACCELERATION: f64 = 1.0;
 pub const DAMPING: f64 = 0.5;
 
 /// A point in the plane with velocity, pushed by a bounded force.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PointMass {
     pub position: [f64; 2],
     pub velocity: [f64; 2],

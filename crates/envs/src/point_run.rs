@@ -143,4 +143,6 @@ impl Env for PointRun {
     fn max_episode_steps(&self) -> Option<usize> {
         Some(self.config.max_episode_steps)
     }
+
+    aec_core::env_state_fields!(body, steps, rng);
 }

@@ -33,3 +33,5 @@ train:
   eval_episodes: 5
   log_every: 1000
   threads: 1
+  checkpoint_every: 5000
+  checkpoint_keep: 2

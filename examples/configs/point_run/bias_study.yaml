@@ -40,3 +40,5 @@ train:
   eval_episodes: 3
   log_every: 1000
   threads: 1
+  checkpoint_every: 5000
+  checkpoint_keep: 2

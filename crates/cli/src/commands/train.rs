@@ -1,10 +1,22 @@
-//! `aec train [CONFIG] [--set k=v]… [--out DIR]`.
+//! `aec train [CONFIG] [--set k=v]… [--out DIR]`, `aec resume RUN_DIR` and
+//! `aec eval RUN_DIR`.
 
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, OnceLock};
 
-use aec_agents::{train, TrainOptions};
+use aec_agents::{Outcome, TrainOptions};
 use aec_core::config::{self, Source};
 use anyhow::Context;
+
+/// How a training session runs, from the command line.
+#[derive(Clone, Copy, Debug)]
+pub struct Session {
+    /// No progress output.
+    pub quiet: bool,
+    /// Checkpoint and stop after this many steps.
+    pub pause_at: Option<u64>,
+}
 
 /// Loads the config (or the embedded default), trains, prints the summary.
 pub fn run(
@@ -12,7 +24,7 @@ pub fn run(
     overrides: &[String],
     out: Option<PathBuf>,
     dry_run: bool,
-    quiet: bool,
+    session: Session,
 ) -> anyhow::Result<()> {
     let source = match config {
         Some(path) => Source::File(path),
@@ -30,18 +42,83 @@ pub fn run(
         Some(dir) => dir,
         None => default_run_dir(&run_config)?,
     };
-    if !quiet {
+    if !session.quiet {
         eprintln!("training into {}", run_dir.display());
     }
-    let summary = train(
-        &run_config,
-        &TrainOptions {
-            run_dir: run_dir.clone(),
-            progress: !quiet,
-        },
-    )
-    .with_context(|| format!("training run {}", run_dir.display()))?;
-    out!("{}", serde_json::to_string_pretty(&summary)?);
+    let options = options(&run_dir, session);
+    let outcome = aec_agents::train(&run_config, &options)
+        .with_context(|| format!("training run {}", run_dir.display()))?;
+    report(&run_dir, &outcome)
+}
+
+/// Continues the run in `run_dir` from its newest valid checkpoint.
+pub fn resume(run_dir: PathBuf, overrides: &[String], session: Session) -> anyhow::Result<()> {
+    let options = options(&run_dir, session);
+    let outcome = aec_agents::resume(&options, overrides)
+        .with_context(|| format!("resuming run {}", run_dir.display()))?;
+    report(&run_dir, &outcome)
+}
+
+/// Evaluates the newest checkpoint of `run_dir` and prints the result.
+pub fn eval(run_dir: &Path, episodes: Option<usize>) -> anyhow::Result<()> {
+    let result = aec_agents::evaluate_checkpoint(run_dir, episodes)
+        .with_context(|| format!("evaluating run {}", run_dir.display()))?;
+    out!("{}", serde_json::to_string_pretty(&result)?);
+    Ok(())
+}
+
+fn options(run_dir: &Path, session: Session) -> TrainOptions {
+    TrainOptions {
+        run_dir: run_dir.to_path_buf(),
+        progress: !session.quiet,
+        stop: Some(stop_flag()),
+        pause_at: session.pause_at,
+    }
+}
+
+/// A flag that the first SIGINT or SIGTERM sets, so that the trainer writes
+/// a checkpoint and stops after the current step. A second signal ends the
+/// process at once: checkpoints are written atomically, so even that leaves
+/// the newest complete one intact.
+fn stop_flag() -> Arc<AtomicBool> {
+    static FLAG: OnceLock<Arc<AtomicBool>> = OnceLock::new();
+    FLAG.get_or_init(|| {
+        let flag = Arc::new(AtomicBool::new(false));
+        let handler_flag = Arc::clone(&flag);
+        let installed = ctrlc::set_handler(move || {
+            if handler_flag.swap(true, Ordering::SeqCst) {
+                eprintln!("\nsecond interrupt: stopping now without a new checkpoint");
+                std::process::exit(130);
+            }
+            eprintln!("\ninterrupt: writing a checkpoint after this step (again to stop at once)");
+        });
+        if let Err(e) = installed {
+            eprintln!("warning: Ctrl-C will not write a checkpoint: {e}");
+        }
+        flag
+    })
+    .clone()
+}
+
+/// Prints the summary of a finished run, or how to continue a stopped one.
+fn report(run_dir: &Path, outcome: &Outcome) -> anyhow::Result<()> {
+    match outcome {
+        Outcome::Finished(summary) => out!("{}", serde_json::to_string_pretty(summary)?),
+        Outcome::Stopped { step, checkpoint } => {
+            eprintln!(
+                "stopped at step {step}; checkpoint {}\ncontinue with: aec resume {}",
+                checkpoint.display(),
+                run_dir.display()
+            );
+            out!(
+                "{}",
+                serde_json::to_string_pretty(&serde_json::json!({
+                    "stopped_at_step": step,
+                    "checkpoint": checkpoint,
+                }))?
+            );
+        }
+    }
     Ok(())
 }
 

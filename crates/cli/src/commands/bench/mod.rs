@@ -121,6 +121,7 @@ pub fn run(quick: bool, json: bool) -> anyhow::Result<()> {
             growth / raw,
         ));
     }
+    figures.extend(checkpoint_figures(&replay)?);
     drop(replay);
 
     let update_reps = if quick { 2 } else { 30 };
@@ -335,10 +336,52 @@ fn matmul_gflops(reps: usize) -> Vec<f64> {
     .collect()
 }
 
-/// Milliseconds per update on random transitions of Walker2d's sizes.
-fn update_millis(config: &dyn AgentConfig, reps: usize) -> anyhow::Result<Vec<f64>> {
-    tch::manual_seed(0);
-    let spec = AgentSpec {
+/// Size, write time and verify-and-read time of a whole checkpoint: an
+/// AECSAC agent of the standard sizes and `replay` (full), written to the
+/// system's temporary folder with every file synced.
+fn checkpoint_figures(replay: &ReplayBuffer) -> anyhow::Result<Vec<Figure>> {
+    use aec_agents::checkpoint;
+    use aec_core::rng::{stream, Stream};
+    let config: Box<dyn AgentConfig> = serde_yaml::from_str("{type: sac, cost_critic: {}}")?;
+    let agent = config.build(&walker_sized_spec())?;
+    let state = aec_core::Stateful::state(agent.as_ref())?;
+    let trainer = checkpoint::TrainerState {
+        step: replay.len() as u64,
+        obs: vec![0.0; replay.obs_dim()],
+        episode_start: true,
+        episode_return: 0.0,
+        episode_cost: 0.0,
+        explore_rng: stream(0, Stream::Exploration),
+        env_seeds: stream(0, Stream::Environment),
+        probe_seeds: stream(0, Stream::Probe),
+        env: None,
+        log: Default::default(),
+        wall_s: 0.0,
+    };
+    let dir = tempfile::tempdir()?;
+    let started = Instant::now();
+    let path = checkpoint::write(dir.path(), "", &trainer, &state, replay, 1)?;
+    let write_s = started.elapsed().as_secs_f64();
+    let bytes: u64 = std::fs::read_dir(&path)?
+        .map(|e| Ok(e?.metadata()?.len()))
+        .collect::<std::io::Result<Vec<u64>>>()?
+        .iter()
+        .sum();
+    let started = Instant::now();
+    let (loaded, _) = checkpoint::load_newest(dir.path())?;
+    let mut back = ReplayBuffer::new(replay.capacity(), replay.obs_dim(), replay.act_dim());
+    loaded.load_replay(&mut back)?;
+    let read_s = started.elapsed().as_secs_f64();
+    let what = format!("checkpoint, AECSAC + replay of {}", replay.len());
+    Ok(vec![
+        value(format!("{what}: size"), "MB", bytes as f64 * 1e-6),
+        value(format!("{what}: write + fsync"), "s", write_s),
+        value(format!("{what}: verify + read"), "s", read_s),
+    ])
+}
+
+fn walker_sized_spec() -> AgentSpec {
+    AgentSpec {
         observation_space: BoxSpace::uniform(17, -f32::INFINITY, f32::INFINITY),
         action_space: BoxSpace::uniform(6, -1.0, 1.0),
         cost_limit: Some(CostLimit {
@@ -347,8 +390,13 @@ fn update_millis(config: &dyn AgentConfig, reps: usize) -> anyhow::Result<Vec<f6
         }),
         max_episode_steps: Some(1000),
         seed: 0,
-    };
-    let mut agent: Box<dyn Agent> = config.build(&spec)?;
+    }
+}
+
+/// Milliseconds per update on random transitions of Walker2d's sizes.
+fn update_millis(config: &dyn AgentConfig, reps: usize) -> anyhow::Result<Vec<f64>> {
+    tch::manual_seed(0);
+    let mut agent: Box<dyn Agent> = config.build(&walker_sized_spec())?;
     let mut replay = ReplayBuffer::new(10_000, 17, 6);
     random_transitions(&mut replay, 10_000);
     let mut metrics = Metrics::new();

@@ -1,0 +1,325 @@
+//! Checkpoints and resuming: a run stopped at step S and resumed to T logs
+//! exactly what an uninterrupted run logs; a damaged newest checkpoint falls
+//! back to the one before; a config change that breaks the saved state is
+//! refused; a NaN loss stops the run with the quantity and the step.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use aec_agents::{resume, train, Outcome, TrainOptions};
+use aec_core::config::{load, RunConfig, Source};
+use aec_core::{ReducerSpec, Result, Stateful, TargetReducer, TargetReducerConfig};
+use serde::{Deserialize, Serialize};
+use tch::Tensor;
+
+fn link_plugins() {
+    aec_plugin_basic::link();
+    aec_plugin_aec::link();
+    aec_plugin_pid::link();
+    aec_plugin_fcb::link();
+    aec_plugin_tqc::link();
+    aec_envs::link();
+}
+
+fn preset(algorithm: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/configs/point_run")
+        .join(format!("{algorithm}.yaml"))
+}
+
+/// A small, fast version of a point_run preset: 1500 steps on 300-step
+/// episodes, so that a run crosses episode ends, log rows, evaluations,
+/// probes and periodic checkpoints.
+const SMALL: &[&str] = &[
+    "env.max_episode_steps=300",
+    "train.steps=1500",
+    "train.warmup_steps=200",
+    "train.log_every=100",
+    "train.eval_every=500",
+    "train.eval_episodes=2",
+    "train.checkpoint_every=400",
+    "train.checkpoint_keep=3",
+    "agent.batch_size=32",
+    "agent.actor.hidden=[16, 16]",
+    "agent.reward_critic.ensemble.hidden=[16, 16]",
+];
+
+/// Overrides for the cost critic of constrained presets.
+const SMALL_COST: &[&str] = &[
+    "agent.cost_critic.ensemble.hidden=[16, 16]",
+    "agent.cost_critic.probe_every=250",
+    "agent.cost_critic.probe_horizon=300",
+];
+
+fn config(algorithm: &str, extra: &[&str]) -> RunConfig {
+    link_plugins();
+    let mut overrides: Vec<String> = SMALL.iter().map(|s| s.to_string()).collect();
+    overrides.extend(extra.iter().map(|s| s.to_string()));
+    load(Source::File(&preset(algorithm)), &overrides).unwrap()
+}
+
+fn quiet(run_dir: &Path) -> TrainOptions {
+    TrainOptions {
+        progress: false,
+        ..TrainOptions::new(run_dir)
+    }
+}
+
+/// `metrics.csv` without the wall-clock column, which no two runs share.
+fn metrics_without_timing(run_dir: &Path) -> Vec<Vec<String>> {
+    let text = std::fs::read_to_string(run_dir.join("metrics.csv")).unwrap();
+    let rows: Vec<Vec<String>> = text
+        .lines()
+        .map(|l| l.split(',').map(str::to_string).collect())
+        .collect();
+    let timing = rows[0]
+        .iter()
+        .position(|c| c == "perf/steps_per_s")
+        .unwrap();
+    rows.into_iter()
+        .map(|mut row| {
+            row.remove(timing);
+            row
+        })
+        .collect()
+}
+
+/// Values of column `name` in every row that has one.
+fn column(rows: &[Vec<String>], name: &str) -> Vec<f64> {
+    let i = rows[0].iter().position(|c| c == name).unwrap();
+    rows[1..]
+        .iter()
+        .filter(|r| !r[i].is_empty())
+        .map(|r| r[i].parse().unwrap())
+        .collect()
+}
+
+/// Trains `algorithm` straight through, and again stopped at `pause_at` and
+/// resumed; asserts both runs logged the same rows and evaluated the same.
+fn resumes_exactly(algorithm: &str, extra: &[&str], pause_at: u64) -> Vec<Vec<String>> {
+    let dir = tempfile::tempdir().unwrap();
+    let (straight, split) = (dir.path().join("straight"), dir.path().join("split"));
+    let full = train(&config(algorithm, extra), &quiet(&straight))
+        .unwrap()
+        .into_summary()
+        .unwrap();
+
+    let stopped = train(
+        &config(algorithm, extra),
+        &TrainOptions {
+            pause_at: Some(pause_at),
+            ..quiet(&split)
+        },
+    )
+    .unwrap();
+    let Outcome::Stopped { step, checkpoint } = stopped else {
+        panic!("the run did not stop at {pause_at}");
+    };
+    assert_eq!(step, pause_at);
+    assert!(checkpoint.ends_with(format!("step_{pause_at:012}")));
+    assert!(!split.join("summary.json").exists());
+
+    let resumed = resume(&quiet(&split), &[]).unwrap().into_summary().unwrap();
+    let (a, b) = (
+        metrics_without_timing(&straight),
+        metrics_without_timing(&split),
+    );
+    assert_eq!(a.len(), b.len(), "{algorithm}: row count");
+    for (row_a, row_b) in a.iter().zip(&b) {
+        assert_eq!(row_a, row_b, "{algorithm}: rows differ");
+    }
+    assert_eq!(full.eval.return_mean, resumed.eval.return_mean);
+    assert_eq!(
+        full.eval.discounted_cost_mean,
+        resumed.eval.discounted_cost_mean
+    );
+    a
+}
+
+#[test]
+fn sac_resumed_mid_episode_and_mid_interval_logs_what_an_uninterrupted_run_logs() {
+    // 650: inside an episode (300-step episodes), inside a log interval,
+    // after the first periodic checkpoint and before the first evaluation.
+    let rows = resumes_exactly("sac", &[], 650);
+    assert!(column(&rows, "loss/actor").len() >= 12);
+}
+
+#[test]
+fn aecsac_resumes_exactly_with_aec_pid_and_first_c_buffer_state() {
+    // A tight limit, so that β must rise.
+    let extra = [SMALL_COST, &["env.cost.limit=0.5"]].concat();
+    let rows = resumes_exactly("aecsac", &extra, 1130);
+    // The stateful parts were really exercised: K moved, β rose from 0,
+    // probes ran on both sides of the stop.
+    let k = column(&rows, "aec/k");
+    assert!(k.iter().any(|v| *v != k[0]), "K never moved: {k:?}");
+    assert!(column(&rows, "constraint/beta").iter().any(|b| *b > 0.0));
+    assert!(column(&rows, "probe/c_bias").len() >= 4);
+}
+
+#[test]
+fn saclag_resumes_exactly_with_the_gradient_multiplier_and_replay_start_states() {
+    resumes_exactly(
+        "saclag",
+        &["agent.cost_critic.ensemble.hidden=[16, 16]"],
+        910,
+    );
+}
+
+#[test]
+fn a_truncated_newest_checkpoint_falls_back_to_the_previous_one_and_still_resumes_exactly() {
+    let dir = tempfile::tempdir().unwrap();
+    let (straight, split) = (dir.path().join("straight"), dir.path().join("split"));
+    train(&config("sac", &[]), &quiet(&straight)).unwrap();
+    train(
+        &config("sac", &[]),
+        &TrainOptions {
+            pause_at: Some(1000),
+            ..quiet(&split)
+        },
+    )
+    .unwrap();
+    let checkpoints = split.join("checkpoints");
+    let newest = checkpoints.join(format!("step_{:012}", 1000));
+    let replay = newest.join("replay.bin");
+    let len = std::fs::metadata(&replay).unwrap().len();
+    std::fs::OpenOptions::new()
+        .write(true)
+        .open(&replay)
+        .unwrap()
+        .set_len(len / 2)
+        .unwrap();
+    resume(&quiet(&split), &[]).unwrap().into_summary().unwrap();
+    assert_eq!(
+        metrics_without_timing(&straight),
+        metrics_without_timing(&split)
+    );
+}
+
+#[test]
+fn a_resumed_run_refuses_state_breaking_changes_and_accepts_a_longer_budget() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("run");
+    let short = config("sac", &["train.steps=600"]);
+    train(&short, &quiet(&run)).unwrap().into_summary().unwrap();
+
+    let err = resume(&quiet(&run), &[]).unwrap_err().to_string();
+    assert!(err.contains("nothing is left"), "{err}");
+    assert!(err.contains("train.steps=N"), "{err}");
+
+    let err = resume(
+        &quiet(&run),
+        &["agent.gamma=0.9".into(), "agent.batch_size=16".into()],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(err.contains("`agent.gamma` (0.95 → 0.9)"), "{err}");
+    assert!(err.contains("`agent.batch_size` (32 → 16)"), "{err}");
+    assert!(err.contains("train.steps"), "{err}");
+
+    let err = resume(&quiet(&dir.path().join("nowhere")), &[])
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("no config.yaml"), "{err}");
+
+    let longer = resume(&quiet(&run), &["train.steps=900".into()])
+        .unwrap()
+        .into_summary()
+        .unwrap();
+    assert_eq!(longer.steps, 900);
+    let rows = metrics_without_timing(&run);
+    let steps: Vec<u64> = rows[1..].iter().map(|r| r[0].parse().unwrap()).collect();
+    // Rows 100..600 of the first session, its final-evaluation row at 600
+    // dropped (it followed the final checkpoint), then 700..900 and the new
+    // final evaluation.
+    assert_eq!(
+        steps,
+        vec![100, 200, 300, 400, 500, 600, 700, 800, 900, 900]
+    );
+    let config = std::fs::read_to_string(run.join("config.yaml")).unwrap();
+    assert!(config.contains("steps: 900"), "{config}");
+}
+
+/// The mean of the members, until `after` calls; NaN from then on.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct NanAfterConfig {
+    after: usize,
+}
+
+#[typetag::serde(name = "nan_after")]
+impl TargetReducerConfig for NanAfterConfig {
+    fn build(&self, _spec: &ReducerSpec) -> Result<Box<dyn TargetReducer>> {
+        Ok(Box::new(NanAfter {
+            after: self.after,
+            calls: AtomicUsize::new(0),
+        }))
+    }
+}
+
+#[derive(Debug)]
+struct NanAfter {
+    after: usize,
+    calls: AtomicUsize,
+}
+
+impl Stateful for NanAfter {}
+
+impl TargetReducer for NanAfter {
+    fn reduce(&self, values: &Tensor) -> Tensor {
+        let mean = values.mean_dim([0i64].as_slice(), false, tch::Kind::Float);
+        if self.calls.fetch_add(1, Ordering::SeqCst) >= self.after {
+            mean * f64::NAN
+        } else {
+            mean
+        }
+    }
+}
+
+#[test]
+fn a_nan_loss_stops_the_run_naming_the_quantity_and_step_and_keeps_the_last_checkpoint() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("run");
+    // Updates start after the 200 warm-up steps, one per step: the reward
+    // critic's target turns NaN in the update of step 200 + 700 + 1 = 901.
+    let config = config(
+        "sac",
+        &[
+            "agent.reward_critic.reducer={type: nan_after, after: 700}",
+            "agent.actor_value=mean",
+        ],
+    );
+    let err = train(&config, &quiet(&run)).unwrap_err();
+    let message = err.to_string();
+    assert!(
+        matches!(err, aec_core::Error::NonFinite { step: 901, .. }),
+        "{message}"
+    );
+    assert!(
+        message.contains("`loss/reward_critic` is NaN at step 901"),
+        "{message}"
+    );
+    assert!(message.contains("step_000000000800"), "{message}");
+    assert!(message.contains("aec resume"), "{message}");
+    // The log holds every row before the fault, and nothing after it.
+    let steps: Vec<u64> = metrics_without_timing(&run)[1..]
+        .iter()
+        .map(|r| r[0].parse().unwrap())
+        .collect();
+    assert_eq!(steps, (1..=9).map(|k| 100 * k).collect::<Vec<_>>());
+    assert!(run
+        .join("checkpoints/step_000000000800/manifest.json")
+        .is_file());
+    assert!(!run.join("summary.json").exists());
+}
+
+#[test]
+fn the_book_lists_every_key_a_resumed_run_may_change() {
+    let page = std::fs::read_to_string(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../book/src/runs.md"),
+    )
+    .unwrap();
+    for key in aec_agents::trainer::RESUMABLE_KEYS {
+        assert!(page.contains(&format!("`{key}`")), "runs.md lacks `{key}`");
+    }
+}

@@ -1,0 +1,2 @@
+- seed
+- [env, agent]

@@ -1,0 +1,2 @@
+env:
+	type: point_run
