@@ -566,7 +566,14 @@ impl Run {
 
             cursor.step = done;
             if done < total {
-                let stop = stop_requested() || options.pause_at == Some(done);
+                let interrupted = stop_requested();
+                if interrupted {
+                    eprintln!(
+                        "\ninterrupted: writing a checkpoint of step {done} \
+                         (interrupt again to stop at once)"
+                    );
+                }
+                let stop = interrupted || options.pause_at == Some(done);
                 let periodic =
                     train.checkpoint_every > 0 && done % train.checkpoint_every as u64 == 0;
                 if stop || periodic {

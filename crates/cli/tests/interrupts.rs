@@ -286,3 +286,28 @@ fn eval_reports_the_newest_checkpoint_and_resume_explains_a_missing_one() {
     assert_eq!(out.status.code(), Some(1), "{stderr}");
     assert!(stderr.contains("no usable checkpoint"), "{stderr}");
 }
+
+#[test]
+fn a_second_interrupt_ends_the_process_at_once_without_crashing() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("run");
+    let child = start_training(&run, 0);
+    let csv = run.join("metrics.csv");
+    wait_until("a few log rows", || {
+        std::fs::read_to_string(&csv).is_ok_and(|t| t.lines().count() > 4)
+    });
+    signal(&child, "INT");
+    std::thread::sleep(Duration::from_millis(20));
+    signal(&child, "INT");
+    let out = finished(child);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    // 130 when the second signal came before the checkpoint was written; 0
+    // when both arrived together and counted as one. Never a crash: exit
+    // handlers racing libtorch once made this a segmentation fault.
+    assert!(
+        matches!(out.status.code(), Some(0 | 130)),
+        "{:?}: {stderr}",
+        out.status
+    );
+    assert!(!stderr.contains("panicked"), "{stderr}");
+}

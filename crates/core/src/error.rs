@@ -81,9 +81,10 @@ pub enum Error {
     #[error("cannot resume: {0}")]
     Resume(String),
 
-    /// libtorch reported an error.
+    /// libtorch reported an error. Its message is part of this one, not a
+    /// separate `source`, so that an error chain does not print it twice.
     #[error("libtorch: {0}")]
-    Torch(#[from] tch::TchError),
+    Torch(tch::TchError),
 
     /// A file could not be read or written. The cause is part of the
     /// message rather than a separate `source`, so that printing the error
@@ -97,6 +98,12 @@ pub enum Error {
 
 /// Result alias of the library crates.
 pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+impl From<tch::TchError> for Error {
+    fn from(e: tch::TchError) -> Self {
+        Error::Torch(e)
+    }
+}
 
 impl Error {
     /// Wraps an I/O error with the path it concerns.

@@ -2,7 +2,7 @@
 //! `aec eval RUN_DIR`.
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 use std::sync::{Arc, OnceLock};
 
 use aec_agents::{Outcome, TrainOptions};
@@ -76,29 +76,35 @@ fn options(run_dir: &Path, session: Session) -> TrainOptions {
     }
 }
 
-/// A flag that the first SIGINT or SIGTERM sets, so that the trainer writes
-/// a checkpoint and stops after the current step. A second signal ends the
-/// process at once: checkpoints are written atomically, so even that leaves
-/// the newest complete one intact.
+/// A flag that the first SIGINT, SIGTERM or SIGQUIT sets, so that the
+/// trainer writes a checkpoint and stops after the current step. A second
+/// signal ends the process at once, from the signal handler and without
+/// running exit handlers (libtorch's would race the training thread):
+/// checkpoints are written atomically, so the newest complete one survives.
 fn stop_flag() -> Arc<AtomicBool> {
     static FLAG: OnceLock<Arc<AtomicBool>> = OnceLock::new();
     FLAG.get_or_init(|| {
         let flag = Arc::new(AtomicBool::new(false));
-        let handler_flag = Arc::clone(&flag);
-        let installed = ctrlc::set_handler(move || {
-            if handler_flag.swap(true, Ordering::SeqCst) {
-                eprintln!("\nsecond interrupt: stopping now without a new checkpoint");
-                std::process::exit(130);
+        for &signal in signal_hook::consts::TERM_SIGNALS {
+            // The shutdown hook first: it sees the flag as it was before
+            // this signal set it, so only a second signal ends the process.
+            let installed = signal_hook::flag::register_conditional_shutdown(
+                signal,
+                EXIT_ON_SECOND_SIGNAL,
+                Arc::clone(&flag),
+            )
+            .and_then(|_| signal_hook::flag::register(signal, Arc::clone(&flag)));
+            if let Err(e) = installed {
+                eprintln!("warning: signal {signal} will not write a checkpoint: {e}");
             }
-            eprintln!("\ninterrupt: writing a checkpoint after this step (again to stop at once)");
-        });
-        if let Err(e) = installed {
-            eprintln!("warning: Ctrl-C will not write a checkpoint: {e}");
         }
         flag
     })
     .clone()
 }
+
+/// The exit status after a second interrupt, as shells report SIGINT.
+const EXIT_ON_SECOND_SIGNAL: i32 = 130;
 
 /// Prints the summary of a finished run, or how to continue a stopped one.
 fn report(run_dir: &Path, outcome: &Outcome) -> anyhow::Result<()> {
