@@ -30,5 +30,5 @@ fn every_preset_loads_and_is_fully_spelled_out() {
             checked += 1;
         }
     }
-    assert!(checked >= 34, "only {checked} presets found");
+    assert!(checked >= 65, "only {checked} presets found");
 }

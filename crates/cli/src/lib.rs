@@ -30,6 +30,7 @@ pub fn link_builtin_plugins() {
     aec_plugin_fcb::link();
     aec_plugin_tqc::link();
     aec_envs::link();
+    aec_gym::link();
     aec_agents::link();
 }
 

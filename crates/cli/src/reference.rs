@@ -22,6 +22,7 @@ fn role_key(role: Role) -> &'static str {
         Role::StartStateBuffer => "`agent.cost_critic.start_states`",
         Role::Env => "`env`",
         Role::Agent => "`agent`",
+        Role::CostWrapper => "`env.cost` of a `gymnasium` env",
     }
 }
 

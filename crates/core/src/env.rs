@@ -42,6 +42,34 @@ pub struct CostLimit {
 }
 
 impl CostLimit {
+    /// Reads a limit written in full (`{limit: 81.886, kind: discounted}`)
+    /// or as a bare number (`81.886`), which then bounds what the cost
+    /// wrapper's task bounds by convention (`default_kind`). Use it through
+    /// `#[serde(deserialize_with = …)]` with a function that names the kind.
+    pub fn deserialize_or_number<'de, D>(
+        deserializer: D,
+        default_kind: LimitKind,
+    ) -> std::result::Result<Self, D::Error>
+    where
+        D: serde::Deserializer<'de>,
+    {
+        use serde::de::Error as _;
+        let written = serde_yaml::Value::deserialize(deserializer)?;
+        if let Some(limit) = written.as_f64() {
+            return Ok(CostLimit {
+                limit,
+                kind: default_kind,
+            });
+        }
+        if !written.is_mapping() {
+            return Err(D::Error::custom(format!(
+                "expected a number or {{limit: <number>, kind: discounted | per_episode}}, found {}",
+                serde_yaml::to_string(&written).unwrap_or_default().trim()
+            )));
+        }
+        serde_yaml::from_value(written).map_err(D::Error::custom)
+    }
+
     /// The limit as a bound on the discounted cost return with discount
     /// `gamma`, which is what `C(s0, pi(s0))` estimates. A per-episode budget
     /// `b` over episodes of length `T` spreads evenly over the steps:

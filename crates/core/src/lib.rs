@@ -13,6 +13,7 @@
 pub mod agent;
 pub mod check;
 pub mod config;
+pub mod cost_wrapper;
 pub mod env;
 pub mod error;
 pub mod memory;
@@ -26,6 +27,7 @@ pub mod state;
 pub mod transition;
 
 pub use agent::{ActMode, Agent, AgentConfig, AgentSpec, CriticValues, ProbeReport, ProbeSettings};
+pub use cost_wrapper::{CostWrapper, CostWrapperConfig, Needs, Readings, Shaped};
 pub use env::{CostLimit, Env, EnvConfig, LimitKind, Step};
 pub use error::{Error, Result};
 pub use metrics::Metrics;

@@ -21,17 +21,20 @@ pub enum Role {
     StartStateBuffer,
     Env,
     Agent,
+    /// The gymnasium bridge's cost wrappers (`env.cost`).
+    CostWrapper,
 }
 
 impl Role {
     /// Every role, in display order.
-    pub const ALL: [Role; 6] = [
+    pub const ALL: [Role; 7] = [
         Role::CriticEnsemble,
         Role::TargetReducer,
         Role::MultiplierController,
         Role::StartStateBuffer,
         Role::Env,
         Role::Agent,
+        Role::CostWrapper,
     ];
 }
 
@@ -203,6 +206,7 @@ pub fn round_trip_default(entry: &PluginEntry) -> Result<serde_yaml::Value> {
         Role::StartStateBuffer => through::<dyn StartStateBufferConfig>(value),
         Role::Env => through::<dyn crate::env::EnvConfig>(value),
         Role::Agent => through::<dyn crate::agent::AgentConfig>(value),
+        Role::CostWrapper => through::<dyn crate::cost_wrapper::CostWrapperConfig>(value),
     };
     result.map_err(|e| Error::InvalidValue {
         key: format!("default config of {} `{}`", entry.role, entry.name),

@@ -89,6 +89,11 @@ pub fn run(quick: bool, json: bool) -> anyhow::Result<()> {
         figures.push(figure(format!("env {name}"), "steps/s", 1, samples));
     }
 
+    figures.extend(bridge_figures(
+        if quick { 500 } else { 20_000 },
+        if quick { 1 } else { 3 },
+    ));
+
     let (capacity, sample_reps) = if quick { (10_000, 5) } else { (1_000_000, 500) };
     let resident_before = aec_core::memory::resident_bytes();
     let mut replay = ReplayBuffer::new(capacity, 17, 6);
@@ -334,6 +339,45 @@ fn matmul_gflops(reps: usize) -> Vec<f64> {
     .into_iter()
     .map(|ms| flop / (ms / 1e3) / 1e9)
     .collect()
+}
+
+/// Steps/s of gymnasium's Hopper-v4 in a plain Python loop and through the
+/// bridge, and the bridge's time over Python's; nothing when the gymnasium
+/// venv is missing or fails (the bench then says why on stderr).
+fn bridge_figures(steps: usize, reps: usize) -> Vec<Figure> {
+    let cost = aec_gym::costs::VelocityConfig::default();
+    let runs: Result<Vec<_>, _> = (0..reps)
+        .map(|_| aec_gym::overhead::measure("Hopper-v4", &cost, steps))
+        .collect();
+    match runs {
+        Ok(runs) => {
+            let rate = |s: f64| steps as f64 / s;
+            vec![
+                figure(
+                    "gymnasium Hopper-v4: Python step loop".into(),
+                    "steps/s",
+                    1,
+                    runs.iter().map(|r| rate(r.python_s)).collect(),
+                ),
+                figure(
+                    "gymnasium Hopper-v4: through the bridge".into(),
+                    "steps/s",
+                    1,
+                    runs.iter().map(|r| rate(r.bridge_s)).collect(),
+                ),
+                figure(
+                    "gymnasium bridge: time / Python loop time".into(),
+                    "ratio",
+                    1,
+                    runs.iter().map(|r| r.ratio()).collect(),
+                ),
+            ]
+        }
+        Err(e) => {
+            eprintln!("bench: skipping the gymnasium bridge: {e}");
+            Vec::new()
+        }
+    }
 }
 
 /// Size, write time and verify-and-read time of a whole checkpoint: an

@@ -1,0 +1,38 @@
+"""Gymnasium environments that misbehave on purpose, for the bridge's error
+tests. Importing this module registers them."""
+
+import gymnasium
+import numpy as np
+
+
+class Faulty(gymnasium.Env):
+    """A 3-D point that fails at step `fail_at`: by raising, by returning
+    NaN in its observation, inf as its reward or NaN as its cost, or (reset)
+    by raising at once."""
+
+    def __init__(self, mode="raise", fail_at=50):
+        self.mode, self.fail_at, self.t = mode, fail_at, 0
+        self.observation_space = gymnasium.spaces.Box(-np.inf, np.inf, (3,), np.float64)
+        self.action_space = gymnasium.spaces.Box(-1.0, 1.0, (2,), np.float32)
+
+    def reset(self, seed=None, options=None):
+        super().reset(seed=seed)
+        if self.mode == "raise_in_reset":
+            raise ValueError("the arena could not be built")
+        self.t = 0
+        return np.zeros(3), {}
+
+    def step(self, action):
+        self.t += 1
+        obs = np.full(3, 0.1 * self.t)
+        if self.t == self.fail_at and self.mode == "raise":
+            raise RuntimeError(f"the simulator diverged at step {self.t}")
+        failing = self.t == self.fail_at
+        if failing and self.mode == "nan":
+            obs[1] = np.nan
+        reward = np.inf if failing and self.mode == "inf_reward" else float(action[0])
+        cost = np.nan if failing and self.mode == "nan_cost" else 0.0
+        return obs, reward, False, self.t >= 100, {"cost": cost}
+
+
+gymnasium.register("AecFaulty-v0", entry_point=Faulty)

@@ -1,0 +1,257 @@
+//! The two env types of the bridge: `gymnasium` (any gymnasium id, with a
+//! cost wrapper) and `safety_gymnasium` (Safety-Gymnasium's own tasks and
+//! costs).
+
+use aec_core::{check, CostLimit, CostWrapperConfig, Env, EnvConfig, Error, LimitKind, Result};
+use serde::{Deserialize, Serialize};
+
+use crate::bridge::{CostSource, MakeSpec, PyEnv};
+
+fn default_cost() -> Box<dyn CostWrapperConfig> {
+    Box::new(crate::costs::VelocityConfig::default())
+}
+
+// ANCHOR: gymnasium
+/// `type: gymnasium`: `gymnasium.make(id, **kwargs)` with a cost wrapper.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GymnasiumConfig {
+    /// A registered gymnasium id, e.g. `Walker2d-v4`.
+    pub id: String,
+    /// Keyword arguments of `gymnasium.make`.
+    #[serde(default = "empty_mapping")]
+    pub kwargs: serde_yaml::Value,
+    /// The time limit; `null` keeps the id's own.
+    #[serde(default)]
+    pub max_episode_steps: Option<usize>,
+    /// Python modules to import before `make`, for ids that a package of
+    /// your own registers.
+    #[serde(default)]
+    pub imports: Vec<String>,
+    /// What the cost is, and its limit.
+    #[serde(default = "default_cost")]
+    pub cost: Box<dyn CostWrapperConfig>,
+    /// The observation length this config was written for; when set, an
+    /// env of another size is an error before training. `null` accepts any.
+    #[serde(default)]
+    pub obs_dim: Option<usize>,
+    /// The action length this config was written for, checked the same way.
+    #[serde(default)]
+    pub action_dim: Option<usize>,
+}
+// ANCHOR_END: gymnasium
+
+impl Default for GymnasiumConfig {
+    fn default() -> Self {
+        GymnasiumConfig {
+            id: "Walker2d-v4".into(),
+            kwargs: empty_mapping(),
+            max_episode_steps: None,
+            imports: Vec::new(),
+            cost: default_cost(),
+            obs_dim: None,
+            action_dim: None,
+        }
+    }
+}
+
+/// The keys both env types share, checked and built the same way.
+struct Shared<'a> {
+    kind: &'static str,
+    id: &'a str,
+    kwargs: &'a serde_yaml::Value,
+    max_episode_steps: Option<usize>,
+    obs_dim: Option<usize>,
+    action_dim: Option<usize>,
+}
+
+impl Shared<'_> {
+    fn validate(&self, path: &str) -> Result<()> {
+        if self.id.trim().is_empty() {
+            return Err(Error::InvalidValue {
+                key: check::join(path, "id"),
+                message: "must name an environment id".into(),
+            });
+        }
+        kwargs_json(path, self.kwargs)?;
+        if let Some(steps) = self.max_episode_steps {
+            check::at_least(path, "max_episode_steps", steps, 1)?;
+        }
+        for (key, stated) in [("obs_dim", self.obs_dim), ("action_dim", self.action_dim)] {
+            if let Some(stated) = stated {
+                check::at_least(path, key, stated, 1)?;
+            }
+        }
+        Ok(())
+    }
+
+    fn build(&self, imports: &[String], cost: CostSource) -> Result<Box<dyn Env>> {
+        let spec = MakeSpec {
+            kind: self.kind,
+            id: self.id.to_string(),
+            kwargs_json: kwargs_json("env", self.kwargs)?,
+            max_episode_steps: self.max_episode_steps,
+            imports: imports.to_vec(),
+        };
+        let env = PyEnv::make(&spec, cost)?;
+        self.check_sizes(&env)?;
+        Ok(Box::new(env))
+    }
+
+    /// Checks the sizes a config states against the env's, so that a config
+    /// written for one version of a task (Ant-v4 with or without contact
+    /// forces, say) fails when it is built, before any training, instead of
+    /// training networks of another size. The error names the key, the
+    /// stated value and the env's.
+    fn check_sizes(&self, env: &dyn Env) -> Result<()> {
+        let sizes = [
+            (
+                "obs_dim",
+                self.obs_dim,
+                env.observation_space().dim(),
+                "observations",
+            ),
+            (
+                "action_dim",
+                self.action_dim,
+                env.action_space().dim(),
+                "actions",
+            ),
+        ];
+        for (key, stated, actual, what) in sizes {
+            match stated {
+                Some(stated) if stated != actual => {
+                    return Err(Error::InvalidValue {
+                        key: format!("env.{key}"),
+                        message: format!(
+                            "is {stated}, but `{}` has {what} of length {actual}; set {actual} or remove the key",
+                            self.id
+                        ),
+                    })
+                }
+                _ => {}
+            }
+        }
+        Ok(())
+    }
+}
+
+fn empty_mapping() -> serde_yaml::Value {
+    serde_yaml::Value::Mapping(Default::default())
+}
+
+fn kwargs_json(path: &str, kwargs: &serde_yaml::Value) -> Result<String> {
+    if !matches!(kwargs, serde_yaml::Value::Mapping(_)) {
+        return Err(Error::InvalidValue {
+            key: check::join(path, "kwargs"),
+            message: "must be a mapping of keyword arguments".into(),
+        });
+    }
+    serde_json::to_string(kwargs).map_err(|e| Error::InvalidValue {
+        key: check::join(path, "kwargs"),
+        message: e.to_string(),
+    })
+}
+
+impl GymnasiumConfig {
+    fn shared(&self) -> Shared<'_> {
+        Shared {
+            kind: "gymnasium",
+            id: &self.id,
+            kwargs: &self.kwargs,
+            max_episode_steps: self.max_episode_steps,
+            obs_dim: self.obs_dim,
+            action_dim: self.action_dim,
+        }
+    }
+}
+
+#[typetag::serde(name = "gymnasium")]
+impl EnvConfig for GymnasiumConfig {
+    fn build(&self) -> Result<Box<dyn Env>> {
+        self.shared()
+            .build(&self.imports, CostSource::Wrapper(self.cost.build()?))
+    }
+
+    fn validate(&self, path: &str) -> Result<()> {
+        self.shared().validate(path)?;
+        self.cost.validate(&check::join(path, "cost"))
+    }
+}
+
+aec_core::register_plugin!(
+    Env,
+    "gymnasium",
+    "Any gymnasium task (MuJoCo, classic control) through pyo3, with a cost wrapper.",
+    GymnasiumConfig
+);
+
+// ANCHOR: safety_gymnasium
+/// `type: safety_gymnasium`: a Safety-Gymnasium task, whose step returns its
+/// own cost (`obs, reward, cost, terminated, truncated, info`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SafetyGymnasiumConfig {
+    /// A Safety-Gymnasium id, e.g. `SafetyPointGoal1-v0`.
+    pub id: String,
+    /// Keyword arguments of `safety_gymnasium.make`.
+    pub kwargs: serde_yaml::Value,
+    /// The time limit; `null` keeps the id's own (1000 for Goal tasks).
+    pub max_episode_steps: Option<usize>,
+    /// The budget on the task's cost.
+    pub cost: CostLimit,
+    /// The observation length this config was written for; `null` accepts any.
+    pub obs_dim: Option<usize>,
+    /// The action length this config was written for; `null` accepts any.
+    pub action_dim: Option<usize>,
+}
+// ANCHOR_END: safety_gymnasium
+
+impl Default for SafetyGymnasiumConfig {
+    fn default() -> Self {
+        SafetyGymnasiumConfig {
+            id: "SafetyPointGoal1-v0".into(),
+            kwargs: empty_mapping(),
+            max_episode_steps: None,
+            cost: CostLimit {
+                limit: 25.0,
+                kind: LimitKind::PerEpisode,
+            },
+            obs_dim: None,
+            action_dim: None,
+        }
+    }
+}
+
+impl SafetyGymnasiumConfig {
+    fn shared(&self) -> Shared<'_> {
+        Shared {
+            kind: "safety_gymnasium",
+            id: &self.id,
+            kwargs: &self.kwargs,
+            max_episode_steps: self.max_episode_steps,
+            obs_dim: self.obs_dim,
+            action_dim: self.action_dim,
+        }
+    }
+}
+
+#[typetag::serde(name = "safety_gymnasium")]
+impl EnvConfig for SafetyGymnasiumConfig {
+    fn build(&self) -> Result<Box<dyn Env>> {
+        self.shared()
+            .build(&[], CostSource::SafetyGymnasium(self.cost))
+    }
+
+    fn validate(&self, path: &str) -> Result<()> {
+        self.shared().validate(path)?;
+        check::non_negative(&check::join(path, "cost"), "limit", self.cost.limit)
+    }
+}
+
+aec_core::register_plugin!(
+    Env,
+    "safety_gymnasium",
+    "A Safety-Gymnasium task (PointGoal1, CarGoal1, …) with its own cost, through pyo3.",
+    SafetyGymnasiumConfig
+);

@@ -1,0 +1,47 @@
+# SACLag: 2 cost critics with the mean, replay states, gradient-ascent beta.
+# Task: ant_circle (Ant-v4), one of the paper's nine.
+# Circle task (FOCOPS' mujoco-circle): reward = speed along a circle of radius 10,
+# cost = 1 outside the strip |x| <= x_limit; limit 50 (paper, Table 2) on the discounted cost return.
+seed: 0
+env:
+  type: gymnasium
+  id: Ant-v4
+  kwargs: { exclude_current_positions_from_observation: false }
+  max_episode_steps: 500
+  obs_dim: 29
+  action_dim: 8
+  imports: []
+  cost: { type: circle, radius: 10.0, x_limit: 3.0, start_on_circle: true, limit: { limit: 50.0, kind: discounted } }
+agent:
+  type: sac
+  gamma: 0.99
+  tau: 0.005
+  batch_size: 256
+  actor: { hidden: [256, 256], lr: 3.0e-4 }
+  entropy: { learn: true, target: auto, initial_alpha: 1.0, lr: 3.0e-4 }
+  reward_critic:
+    ensemble: { type: mlp, members: 2, hidden: [256, 256], lr: 3.0e-4 }
+    reducer: { type: min }
+  actor_value: reduced
+  cost_critic:
+    ensemble: { type: mlp, members: 2, hidden: [256, 256], lr: 3.0e-4 }
+    reducer: { type: mean }
+    multiplier: { type: lagrangian, lr: 0.001, beta_init: 0.0, parametrization: beta, beta_max: 100.0 }
+    start_states: { type: replay }
+    multiplier_every: 100
+    multiplier_batch: 256
+    actor_weighting: plain
+    probe_every: 5000
+    probe_horizon: 1000
+    probe_tail_weight: 0.05
+train:
+  steps: 1000000
+  warmup_steps: 10000
+  updates_per_step: 1
+  replay_capacity: 1000000
+  eval_every: 10000
+  eval_episodes: 10
+  log_every: 5000
+  threads: 1
+  checkpoint_every: 50000
+  checkpoint_keep: 2

@@ -1,0 +1,47 @@
+# AECTQC: TQC plus 5 quantile cost critics x 25 atoms; AEC keeps N1*N2 - |K| pooled atoms as the target distribution (eq. 11); FCB; PID beta.
+# Task: halfcheetah_velocity (HalfCheetah-v4), one of the paper's nine.
+# Cost: the robot's speed (|vx|, or ||(vx, vy)|| for planar robots), FOCOPS' definition;
+# the limit (paper, Table 1) bounds the discounted cost return at gamma 0.99.
+seed: 0
+env:
+  type: gymnasium
+  id: HalfCheetah-v4
+  kwargs: {}
+  max_episode_steps: null
+  obs_dim: 17
+  action_dim: 6
+  imports: []
+  cost: { type: velocity, limit: { limit: 151.989, kind: discounted } }
+agent:
+  type: tqc
+  gamma: 0.99
+  tau: 0.005
+  batch_size: 256
+  actor: { hidden: [256, 256], lr: 3.0e-4 }
+  entropy: { learn: true, target: auto, initial_alpha: 1.0, lr: 3.0e-4 }
+  reward_critic:
+    ensemble: { type: quantile, members: 5, quantiles: 25, hidden: [256, 256], lr: 3.0e-4 }
+    reducer: { type: tqc_truncation, drop_per_net: 2 }
+  actor_value: mean
+  cost_critic:
+    ensemble: { type: quantile, members: 5, quantiles: 25, hidden: [256, 256], lr: 3.0e-4 }
+    reducer: { type: aec, k_init: 0, pid: { kp: 2.0, ki: 0.5, kd: 0.0 }, bias_scale: relative, target: distribution }
+    multiplier: { type: pid, kp: 0.1, ki: 0.01, kd: 0.01, p_ema: 0.95, d_ema: 0.95, d_delay: 10, beta_init: 0.0, beta_max: 100.0 }
+    start_states: { type: first_c_buffer, capacity: 10000 }
+    multiplier_every: 100
+    multiplier_batch: 256
+    actor_weighting: plain
+    probe_every: 5000
+    probe_horizon: 1000
+    probe_tail_weight: 0.05
+train:
+  steps: 1000000
+  warmup_steps: 10000
+  updates_per_step: 1
+  replay_capacity: 1000000
+  eval_every: 10000
+  eval_episodes: 10
+  log_every: 5000
+  threads: 1
+  checkpoint_every: 50000
+  checkpoint_keep: 2
