@@ -1,25 +1,12 @@
 //! AECSAC and AECTQC keep the cost limit on `point_run`; the baselines and
 //! ablations built from the same parts, TD3Lag included, run to completion.
 
-use std::path::PathBuf;
-
 use aec_agents::{train, Summary, TrainOptions};
 use aec_core::config::{load, Source};
 
-fn link_plugins() {
-    aec_plugin_basic::link();
-    aec_plugin_aec::link();
-    aec_plugin_pid::link();
-    aec_plugin_fcb::link();
-    aec_plugin_tqc::link();
-    aec_envs::link();
-}
+mod common;
 
-fn preset(algorithm: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/configs/point_run")
-        .join(format!("{algorithm}.yaml"))
-}
+use common::{link_plugins, preset};
 
 fn run_preset(algorithm: &str, overrides: &[&str]) -> (Summary, String) {
     link_plugins();

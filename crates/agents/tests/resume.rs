@@ -12,20 +12,9 @@ use aec_core::{ReducerSpec, Result, Stateful, TargetReducer, TargetReducerConfig
 use serde::{Deserialize, Serialize};
 use tch::Tensor;
 
-fn link_plugins() {
-    aec_plugin_basic::link();
-    aec_plugin_aec::link();
-    aec_plugin_pid::link();
-    aec_plugin_fcb::link();
-    aec_plugin_tqc::link();
-    aec_envs::link();
-}
+mod common;
 
-fn preset(algorithm: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/configs/point_run")
-        .join(format!("{algorithm}.yaml"))
-}
+use common::{link_plugins, preset};
 
 /// A small, fast version of a point_run preset: 1500 steps on 300-step
 /// episodes, so that a run crosses episode ends, log rows, evaluations,

@@ -17,6 +17,16 @@ fn preset() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/configs/point_run/sac.yaml")
 }
 
+/// A run without periodic checkpoints, once it has written a few log rows.
+fn start_training_until_it_logs(run: &Path) -> Child {
+    let child = start_training(run, 0);
+    let csv = run.join("metrics.csv");
+    wait_until("a few log rows", || {
+        std::fs::read_to_string(&csv).is_ok_and(|t| t.lines().count() > 4)
+    });
+    child
+}
+
 /// A long, small SAC run that checkpoints every `every` steps.
 fn start_training(run: &Path, every: usize) -> Child {
     aec()
@@ -145,11 +155,7 @@ fn sigint_and_sigterm_write_a_checkpoint_exit_zero_and_say_how_to_resume() {
     for name in ["INT", "TERM"] {
         let dir = tempfile::tempdir().unwrap();
         let run = dir.path().join("run");
-        let child = start_training(&run, 0);
-        let csv = run.join("metrics.csv");
-        wait_until("a few log rows", || {
-            std::fs::read_to_string(&csv).is_ok_and(|t| t.lines().count() > 4)
-        });
+        let child = start_training_until_it_logs(&run);
         signal(&child, name);
         let out = finished(child);
         let stderr = String::from_utf8_lossy(&out.stderr);
@@ -291,11 +297,7 @@ fn eval_reports_the_newest_checkpoint_and_resume_explains_a_missing_one() {
 fn a_second_interrupt_ends_the_process_at_once_without_crashing() {
     let dir = tempfile::tempdir().unwrap();
     let run = dir.path().join("run");
-    let child = start_training(&run, 0);
-    let csv = run.join("metrics.csv");
-    wait_until("a few log rows", || {
-        std::fs::read_to_string(&csv).is_ok_and(|t| t.lines().count() > 4)
-    });
+    let child = start_training_until_it_logs(&run);
     signal(&child, "INT");
     std::thread::sleep(Duration::from_millis(20));
     signal(&child, "INT");
