@@ -344,7 +344,7 @@ impl Env for PyEnv {
                     .is_truthy()
                     .map_err(|e| env_error(py, &format!("{}: its step's {what}", self.label), &e))
             };
-            let (obs, reward, cost, terminated, truncated) = match (&mut self.cost, values.len()) {
+            let (obs, reward, cost, terminated, truncated) = match (&self.cost, values.len()) {
                 (CostSource::SafetyGymnasium(_), 6) => (
                     self.observation(py, &item(0)?)?,
                     number(1, "reward")?,
