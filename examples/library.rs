@@ -5,13 +5,14 @@
 
 use std::path::Path;
 
-use aec_agents::{train, ConstraintConfig, SacConfig, Summary, TrainOptions};
+use aec_agents::{ConstraintConfig, SacConfig};
 use aec_core::config::{RunConfig, TrainConfig};
 use aec_envs::PointRunConfig;
 use aec_plugin_aec::AecReducerConfig;
 use aec_plugin_basic::MlpEnsembleConfig;
 use aec_plugin_fcb::FirstCBufferConfig;
 use aec_plugin_pid::PidMultiplierConfig;
+use aec_train::{train, Summary, TrainOptions};
 
 // ANCHOR: build
 /// AECSAC on `point_run`, every part named by its Rust type. Fields left to
@@ -57,9 +58,9 @@ fn aecsac(steps: usize) -> RunConfig {
 // ANCHOR: train
 /// Checks the config as `load` would, then trains into `run_dir`.
 fn run(config: &RunConfig, run_dir: &Path) -> anyhow::Result<Summary> {
-    // The agents' defaults name plugins through the registry, so the crates
-    // that register them must be linked.
-    aec_cli::link_builtin_plugins();
+    // The slots left to their defaults are filled by the default plugins,
+    // so the crate that declares them must be linked.
+    aec_plugins::link_all();
     config.validate()?;
     let summary = train(
         config,
@@ -88,15 +89,16 @@ mod tests {
 
     #[test]
     fn the_typed_config_equals_the_aecsac_preset_and_trains() {
-        aec_cli::link_builtin_plugins();
+        aec_plugins::link_all();
         // The same run as examples/configs/point_run/aecsac.yaml.
         let preset = aec_core::config::load(
             aec_core::config::Source::File(&aec_examples::preset("point_run", "aecsac")),
             &[],
         )
         .unwrap();
-        let typed: serde_yaml::Value = serde_yaml::from_str(&aecsac(20_000).to_yaml()).unwrap();
-        let yaml: serde_yaml::Value = serde_yaml::from_str(&preset.to_yaml()).unwrap();
+        let typed: serde_yaml_ng::Value =
+            serde_yaml_ng::from_str(&aecsac(20_000).to_yaml()).unwrap();
+        let yaml: serde_yaml_ng::Value = serde_yaml_ng::from_str(&preset.to_yaml()).unwrap();
         assert_eq!(typed, yaml);
 
         let dir = tempfile::tempdir().unwrap();

@@ -4,14 +4,14 @@
 
 use std::path::Path;
 
-use aec_agents::{train, Summary, TrainOptions};
 use aec_core::config::{load, Source};
+use aec_train::{train, Summary, TrainOptions};
 
 // ANCHOR: quickstart
 /// Loads the preset, applies `overrides`, and trains into `run_dir`.
 fn quickstart(overrides: &[String], run_dir: &Path) -> anyhow::Result<Summary> {
     // Keep the built-in plugins' registrations in this binary.
-    aec_cli::link_builtin_plugins();
+    aec_plugins::link_all();
     let preset = aec_examples::preset("point_run", "sac");
     let config = load(Source::File(&preset), overrides)?;
     let summary = train(

@@ -72,12 +72,12 @@ const CHANGES: &[(&str, &[&str], &str)] = &[
 // ANCHOR_END: changes
 
 /// A preset's resolved form, as a YAML tree.
-fn resolved(name: &str, overrides: &[&str]) -> serde_yaml::Value {
+fn resolved(name: &str, overrides: &[&str]) -> serde_yaml_ng::Value {
     let overrides: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
     let path = aec_examples::preset("point_run", name);
     let config = load(Source::File(&path), &overrides)
         .unwrap_or_else(|e| panic!("{name} with {overrides:?}: {e}"));
-    serde_yaml::from_str(&config.to_yaml()).unwrap()
+    serde_yaml_ng::from_str(&config.to_yaml()).unwrap()
 }
 
 #[test]

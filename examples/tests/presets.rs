@@ -18,9 +18,10 @@ fn every_preset_loads_and_is_fully_spelled_out() {
             }
             let config = load(Source::File(&path), &[])
                 .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-            let resolved: serde_yaml::Value = serde_yaml::from_str(&config.to_yaml()).unwrap();
-            let written: serde_yaml::Value =
-                serde_yaml::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+            let resolved: serde_yaml_ng::Value =
+                serde_yaml_ng::from_str(&config.to_yaml()).unwrap();
+            let written: serde_yaml_ng::Value =
+                serde_yaml_ng::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
             assert_eq!(
                 resolved,
                 written,

@@ -9,28 +9,32 @@
 //!
 //! 1. [`ConstraintHead::update_critic`]: the cost target (eq. 9; eq. 11
 //!    with quantile critics) `y_c = c + γ (1 − terminated) reduce(C'(s', a'))`,
-//!    `a'` the agent's next action, and [`critic_loss`] (the sum over members
-//!    of the squared error, or the quantile Huber loss against the kept
-//!    atoms);
-//! 2. [`ConstraintHead::actor_loss`]: the actor loss with the cost term
-//!    (eq. 10) `E[α log π − Q + β C(s, π(s))]`, C the mean over members;
+//!    `a'` the agent's next action, and the critic's loss (the sum over
+//!    members of the squared error, or the quantile Huber loss against the
+//!    kept atoms);
+//! 2. [`ConstraintHead::cost_term`]: the cost term of the actor loss
+//!    (eq. 10) `β C(s, π(s))`, C the mean over members and atoms, which the
+//!    agent adds to its own objective, then [`ConstraintHead::weigh`];
 //! 3. [`ConstraintHead::after_update`]: every `multiplier_every` updates,
 //!    `Ĵc = mean C(s, π(s))` over start states and `β ← multiplier(Ĵc, b)`;
 //! 4. [`ConstraintHead::update_targets`]: Polyak averaging.
 
 use aec_core::config::clone_via_yaml;
-use aec_core::metrics::names;
-use aec_core::registry::Role;
+use aec_core::defaults::{self, slots};
+use aec_core::metrics::{in_slot, names};
 use aec_core::rng::{self, Rng, Stream};
 use aec_core::{
-    check, AgentSpec, Batch, CriticEnsemble, CriticEnsembleConfig, CriticSpec, Error, Metrics,
-    MultiplierController, MultiplierControllerConfig, PluginState, ReducerSpec, ReplayBuffer,
-    Result, StartStateBuffer, StartStateBufferConfig, Stateful, TargetReducer, TargetReducerConfig,
+    check, AgentSpec, Batch, BuildContext, CriticEnsembleConfig, CriticSpec, Error, Metrics,
+    MultiplierController, MultiplierControllerConfig, PluginState, ReplayBuffer, Result,
+    StartStateBuffer, StartStateBufferConfig, Stateful, TargetReducerConfig,
 };
 use serde::{Deserialize, Serialize};
-
-use crate::critic_terms::critic_loss;
 use tch::{Kind, Tensor};
+
+use crate::critic::{td_target, Critic, CriticConfig, CriticSlots};
+
+/// The slot the head's plugins fill: their metrics are logged under it.
+pub const SLOT: &str = "cost_critic";
 
 /// How the cost term enters the actor loss.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -49,13 +53,17 @@ pub enum ActorWeighting {
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ConstraintConfig {
-    /// The cost CriticEnsemble. Default: `{type: mlp, members: 10}`.
+    /// The cost CriticEnsemble. Default: the `cost_critic.ensemble` slot's
+    /// (`{type: mlp, members: 10}` with the toolkit's default plugins).
     pub ensemble: Box<dyn CriticEnsembleConfig>,
-    /// The TargetReducer of the cost target. Default: `{type: aec}`.
+    /// The TargetReducer of the cost target. Default: the
+    /// `cost_critic.reducer` slot's (`{type: aec}`).
     pub reducer: Box<dyn TargetReducerConfig>,
-    /// The MultiplierController of β. Default: `{type: pid}`.
+    /// The MultiplierController of β. Default: the `cost_critic.multiplier`
+    /// slot's (`{type: pid}`).
     pub multiplier: Box<dyn MultiplierControllerConfig>,
-    /// Where Ĵc is estimated. Default: `{type: first_c_buffer}`.
+    /// Where Ĵc is estimated. Default: the `cost_critic.start_states`
+    /// slot's (`{type: first_c_buffer}`).
     pub start_states: Box<dyn StartStateBufferConfig>,
     /// Updates between multiplier updates.
     pub multiplier_every: usize,
@@ -71,27 +79,13 @@ pub struct ConstraintConfig {
     pub probe_tail_weight: f64,
 }
 
-/// A plugin default written as YAML: the agents crate names plugins only by
-/// their registered `type`, never by their Rust types.
-fn plugin_default<T: ?Sized>(yaml: &str) -> Box<T>
-where
-    Box<T>: serde::de::DeserializeOwned,
-{
-    serde_yaml::from_str(yaml).unwrap_or_else(|e| {
-        panic!("default `{yaml}` does not resolve ({e}); link the crate that registers it")
-    })
-}
-
 impl Default for ConstraintConfig {
     fn default() -> Self {
         ConstraintConfig {
-            ensemble: plugin_default("{type: mlp, members: 10}"),
-            reducer: aec_core::registry::required_default(Role::TargetReducer, "aec"),
-            multiplier: aec_core::registry::required_default(Role::MultiplierController, "pid"),
-            start_states: aec_core::registry::required_default(
-                Role::StartStateBuffer,
-                "first_c_buffer",
-            ),
+            ensemble: defaults::plugin(CriticSlots::COST.ensemble),
+            reducer: defaults::plugin(CriticSlots::COST.reducer),
+            multiplier: defaults::plugin(slots::COST_MULTIPLIER),
+            start_states: defaults::plugin(slots::COST_START_STATES),
             multiplier_every: 100,
             multiplier_batch: 256,
             actor_weighting: ActorWeighting::Plain,
@@ -127,8 +121,7 @@ impl ConstraintConfig {
 /// The runtime head.
 #[derive(Debug)]
 pub struct ConstraintHead {
-    critic: Box<dyn CriticEnsemble>,
-    reducer: Box<dyn TargetReducer>,
+    critic: Critic,
     multiplier: Box<dyn MultiplierController>,
     start_states: Box<dyn StartStateBuffer>,
     config: ConstraintConfig,
@@ -140,25 +133,33 @@ pub struct ConstraintHead {
 }
 
 impl ConstraintHead {
-    /// Builds the plugins for `spec`; `gamma` converts a per-episode budget
-    /// into a discounted bound.
-    pub fn new(config: &ConstraintConfig, spec: &AgentSpec, gamma: f64) -> Result<Self> {
+    /// Builds the plugins for `spec`; `ctx` is the block's key path
+    /// (`agent.cost_critic`), and `gamma` converts a per-episode budget into
+    /// a discounted bound.
+    pub fn new(
+        config: &ConstraintConfig,
+        ctx: &BuildContext,
+        spec: &AgentSpec,
+        gamma: f64,
+    ) -> Result<Self> {
         let cost_limit = spec.cost_limit.ok_or_else(|| {
-            Error::Env(
-                "agent.cost_critic needs a task with a cost limit, and this one has none".into(),
-            )
+            Error::Env(format!(
+                "{} needs a task with a cost limit, and this one has none",
+                ctx.path()
+            ))
         })?;
         let (obs_dim, act_dim) = (spec.observation_space.dim(), spec.action_space.dim());
-        let critic = config.ensemble.build(&CriticSpec { obs_dim, act_dim })?;
-        let reducer = config.reducer.build(&ReducerSpec {
-            members: critic.members(),
-            atoms: critic.atoms(),
-        })?;
+        let critic_config = CriticConfig {
+            ensemble: clone_via_yaml(&config.ensemble),
+            reducer: clone_via_yaml(&config.reducer),
+        };
+        let critic = Critic::build(&critic_config, ctx, &CriticSpec { obs_dim, act_dim }, SLOT)?;
         Ok(ConstraintHead {
-            reducer,
-            multiplier: config.multiplier.build()?,
-            start_states: config.start_states.build(obs_dim)?,
             critic,
+            multiplier: config.multiplier.build(&ctx.child("multiplier"))?,
+            start_states: config
+                .start_states
+                .build(&ctx.child("start_states"), obs_dim)?,
             config: config.clone(),
             limit: cost_limit.discounted(gamma, spec.max_episode_steps.unwrap_or(1000)),
             jc_estimate: None,
@@ -193,17 +194,12 @@ impl ConstraintHead {
 
     /// Feeds a probe's bias to the reducer.
     pub fn observe_probe(&mut self, report: &aec_core::ProbeReport) {
-        self.reducer
-            .observe_bias(report.c_bias, report.mc_cost_mean);
+        self.critic.observe_bias(report.c_bias, report.mc_cost_mean);
     }
 
     /// Mean over atoms of the online cost critics: `[members, batch]`.
     pub fn values(&self, obs: &Tensor, action: &Tensor) -> Tensor {
-        tch::no_grad(|| {
-            self.critic
-                .forward(obs, action)
-                .mean_dim([-1i64].as_slice(), false, Kind::Float)
-        })
+        self.critic.values(obs, action)
     }
 
     /// Eq. 9 (eq. 11 for quantile critics): trains the cost critics toward
@@ -216,44 +212,28 @@ impl ConstraintHead {
         next_action: &Tensor,
         gamma: f64,
     ) -> f64 {
-        let target: Tensor = tch::no_grad(|| {
-            let next_c = self
-                .reducer
-                .reduce(&self.critic.forward_target(&batch.next_obs, next_action));
-            let not_done: Tensor = 1.0 - &batch.terminated; // [B, 1]
-            &batch.cost + not_done * next_c * gamma
-        }); // [B, kept]
-        let c = self.critic.forward(&batch.obs, action); // [N, B, atoms]
-        let loss = critic_loss(&c, &target);
-        self.critic.optimize(&loss);
-        loss.double_value(&[])
+        let next_c = self.critic.target(&batch.next_obs, next_action);
+        let target = tch::no_grad(|| td_target(&batch.cost, &batch.terminated, &next_c, gamma));
+        let loss = self.critic.td_loss(&batch.obs, action, &target);
+        self.critic.optimize(&loss)
     }
 
-    /// The mean cost value `C(s, a)` over members and atoms, `[B, 1]`, with
-    /// the critics' weights detached (gradients reach `action` only).
-    pub fn actor_cost(&self, obs: &Tensor, action: &Tensor) -> Tensor {
-        let c = self.critic.forward_input_grad(obs, action); // [N, B, atoms]
-        c.mean_dim([0i64, 2].as_slice(), false, Kind::Float)
-            .unsqueeze(1)
+    /// The head's term of the actor loss, `β C(s, a)` `[B, 1]`: C the mean
+    /// over members and atoms, with the critics' weights detached
+    /// (gradients reach `action` only). The agent adds it to its own
+    /// objective, then applies [`ConstraintHead::weigh`].
+    pub fn cost_term(&self, obs: &Tensor, action: &Tensor) -> Tensor {
+        self.critic.mean_value(obs, action) * self.beta()
     }
 
-    /// Eq. 10: the actor loss from its entropy term `α log π` and reward
-    /// value `Q`, both `[B, 1]`, plus `β C(s, a)`.
-    pub fn actor_loss(
-        &self,
-        entropy_term: &Tensor,
-        reward_value: &Tensor,
-        obs: &Tensor,
-        action: &Tensor,
-    ) -> Tensor {
-        let beta = self.beta();
-        let cost = self.actor_cost(obs, action);
-        let task: Tensor = cost * beta - reward_value;
-        let task = match self.config.actor_weighting {
-            ActorWeighting::Plain => task,
-            ActorWeighting::Normalized => task / (1.0 + beta),
-        };
-        (entropy_term + task).mean(Kind::Float)
+    /// The configured weighting of the actor's task objective `β C − V`
+    /// (`[B, 1]`): unchanged (`plain`, eq. 10) or divided by `1 + β`
+    /// (`normalized`).
+    pub fn weigh(&self, objective: Tensor) -> Tensor {
+        match self.config.actor_weighting {
+            ActorWeighting::Plain => objective,
+            ActorWeighting::Normalized => objective / (1.0 + self.beta()),
+        }
     }
 
     /// Counts an update; every `multiplier_every` updates, estimates Ĵc over
@@ -283,8 +263,20 @@ impl ConstraintHead {
             }
         }
         metrics.push(names::CONSTRAINT_BETA, self.beta());
-        self.multiplier.metrics(metrics);
-        self.reducer.metrics(metrics);
+        metrics.scoped(SLOT, |out| self.multiplier.metrics(out));
+        self.critic.metrics(metrics);
+    }
+
+    /// The names the head's plugins report, under its slot.
+    pub fn metric_names(&self) -> Vec<String> {
+        let mut all = self.critic.metric_names();
+        all.extend(
+            self.multiplier
+                .metric_names()
+                .into_iter()
+                .map(|name| in_slot(SLOT, name)),
+        );
+        all
     }
 
     /// Polyak averaging of the target cost critics.
@@ -295,32 +287,25 @@ impl ConstraintHead {
 
 impl Stateful for ConstraintHead {
     fn state(&self) -> Result<PluginState> {
-        Ok(PluginState::nested(
-            serde_json::json!({
-                "jc_estimate": self.jc_estimate,
-                "updates": self.updates,
-                "rng": self.rng,
-            }),
-            vec![
-                ("critic", self.critic.state()?),
-                ("reducer", self.reducer.state()?),
-                ("multiplier", self.multiplier.state()?),
-                ("start_states", self.start_states.state()?),
-            ],
-        ))
+        let mut state = PluginState::new();
+        state
+            .put("jc_estimate", self.jc_estimate)
+            .put("updates", self.updates)
+            .put("rng", &self.rng);
+        self.critic.save_into(&mut state, "critic", "reducer")?;
+        state
+            .with_part("multiplier", self.multiplier.state()?)
+            .with_part("start_states", self.start_states.state()?);
+        Ok(state)
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
-        self.critic.load_state(&state.part("critic"))?;
-        self.reducer.load_state(&state.part("reducer"))?;
-        self.multiplier.load_state(&state.part("multiplier"))?;
-        self.start_states.load_state(&state.part("start_states"))?;
-        self.jc_estimate = state.values["jc_estimate"].as_f64();
-        self.updates = state.values["updates"]
-            .as_u64()
-            .ok_or_else(|| Error::State("constraint head lacks `updates`".into()))?;
-        self.rng = serde_json::from_value(state.values["rng"].clone())
-            .map_err(|e| Error::State(format!("constraint head rng: {e}")))?;
+        self.critic.load_from(state, "critic", "reducer")?;
+        self.multiplier.load_state(&state.part("multiplier")?)?;
+        self.start_states.load_state(&state.part("start_states")?)?;
+        self.jc_estimate = state.get("jc_estimate")?;
+        self.updates = state.get("updates")?;
+        self.rng = state.get("rng")?;
         Ok(())
     }
 }

@@ -1,44 +1,38 @@
-//! The off-policy learners and the loop that trains them.
+//! The off-policy learners: SAC, TQC and TD3, their critics and the
+//! constraint head.
 //!
-//! The agents here see the plugin roles only through their traits
-//! ([`aec_core::roles`]): they never name a plugin, so a user's own plugin
-//! crate composes into any of them.
+//! The agents see the plugin roles only through their traits
+//! ([`aec_core::roles`]) and fill the slots a config leaves empty from
+//! [`aec_core::defaults`]: they never name a plugin, so a user's own plugin
+//! crate composes into any of them. The loop that trains them is
+//! `aec-train`, which sees them only as [`aec_core::Agent`]s.
 //!
 //! - [`sac`]: Soft Actor-Critic with automatic entropy tuning.
 //! - [`tqc`]: Truncated Quantile Critics, SAC's runtime with quantile critics.
 //! - [`td3`]: Twin Delayed DDPG, a deterministic-policy agent.
-//! - [`critic_terms`]: the critic loss and actor value every agent shares.
-//! - [`critics`]: the reward critic and constraint head every agent holds.
+//! - [`critic`]: the critic pair (ensemble + reducer) and its config: the
+//!   TD target, the loss and the actor's value, written once.
 //! - [`constraint`]: the constraint head (cost critic, β) any agent can hold.
-//! - [`probe`]: the Monte-Carlo bias probe that feeds AEC.
-//! - [`trainer`]: warm-up, stepping, updates, evaluation, and the run
-//!   directory (`config.yaml`, `metrics.csv`, `tb/`, `summary.json`);
-//!   resuming a run.
-//! - [`checkpoint`]: the complete state of a run, written atomically.
+//! - [`actor`]: the policy config and the actor loss every agent shares.
+//! - [`agent_core`]: what SAC, TQC and TD3 share beyond their policy.
+//! - [`action_units`], [`noise`]: env ↔ actor units; seeded Gaussian noise.
 
 pub mod action_units;
-pub mod checkpoint;
+pub mod actor;
+pub mod agent_core;
 pub mod constraint;
-pub mod critic_terms;
-pub mod critics;
-pub mod evaluation;
-pub mod metrics_log;
+pub mod critic;
 pub mod noise;
-pub mod probe;
-pub mod run_dir;
 pub mod sac;
 pub mod td3;
-pub mod tensorboard;
 pub mod tqc;
-pub mod trainer;
 
+pub use actor::PolicyConfig;
 pub use constraint::{ActorWeighting, ConstraintConfig, ConstraintHead};
-pub use critic_terms::ActorValue;
-pub use evaluation::{evaluate, Evaluation};
+pub use critic::{ActorValue, Critic, CriticConfig, CriticSlots};
 pub use sac::{Sac, SacConfig, SacFamilyConfig};
 pub use td3::{Td3, Td3Config};
 pub use tqc::TqcConfig;
-pub use trainer::{evaluate_checkpoint, resume, train, Outcome, Summary, TrainOptions};
 
 /// Call from a binary to make sure the linker keeps this crate's agent
 /// registrations.

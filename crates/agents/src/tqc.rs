@@ -16,23 +16,18 @@
 //! `α log π − mean(θ_q) + β mean(θ_c)`): the cost critic may be `mlp` or
 //! `quantile`, and the `aec` reducer works on pooled atoms.
 
-use aec_core::registry::{required_default, Role};
+use aec_core::AgentConfig;
 
-use crate::critic_terms::ActorValue;
+use crate::critic::{ActorValue, CriticSlots};
 use crate::sac::config::sac_family_agent;
-use crate::sac::{CriticConfig, SacFamilyConfig, SacPreset};
+use crate::sac::{SacFamilyConfig, SacPreset};
 
 /// TQC's reward critic and actor value.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct TqcDefaults;
 
 impl SacPreset for TqcDefaults {
-    fn reward_critic() -> CriticConfig {
-        CriticConfig {
-            ensemble: required_default(Role::CriticEnsemble, "quantile"),
-            reducer: required_default(Role::TargetReducer, "tqc_truncation"),
-        }
-    }
+    const REWARD_CRITIC: CriticSlots = CriticSlots::DISTRIBUTIONAL_REWARD;
 
     fn actor_value() -> ActorValue {
         ActorValue::Mean

@@ -2,9 +2,7 @@
 //! SAC, TQC and TD3.
 
 use aec_core::rng::{stream, Stream};
-use aec_core::{
-    ActMode, AgentConfig, AgentSpec, BoxSpace, Metrics, PluginState, ReplayBuffer, Transition,
-};
+use aec_core::{ActMode, AgentConfig, AgentSpec, BoxSpace, Metrics, ReplayBuffer, Transition};
 use rand::Rng as _;
 
 fn spec() -> AgentSpec {
@@ -38,38 +36,29 @@ fn filled_replay() -> ReplayBuffer {
     replay
 }
 
-fn deep_copy(state: &PluginState) -> PluginState {
-    PluginState {
-        values: state.values.clone(),
-        tensors: state
-            .tensors
-            .iter()
-            .map(|(n, t)| (n.clone(), t.copy()))
-            .collect(),
-    }
-}
-
 /// Updates an agent built from `yaml`, saves it, restores the state into an
 /// agent built from other initial weights, and checks both continue alike.
 fn restored_agent_continues_bit_for_bit(yaml: &str) {
     tch::set_num_threads(1);
-    aec_plugin_basic::link();
-    aec_plugin_tqc::link();
-    aec_agents::link();
-    let config: Box<dyn AgentConfig> = serde_yaml::from_str(yaml).unwrap();
+    aec_plugins::link_all();
+    let config: Box<dyn AgentConfig> = serde_yaml_ng::from_str(yaml).unwrap();
     let mut replay_a = filled_replay();
     let mut replay_b = filled_replay();
     let mut metrics = Metrics::new();
 
     tch::manual_seed(1);
-    let mut a = config.build(&spec()).unwrap();
+    let mut a = config
+        .build(&aec_core::BuildContext::new("agent"), &spec())
+        .unwrap();
     for _ in 0..5 {
         a.update(&mut replay_a, &mut metrics).unwrap();
     }
-    let saved = deep_copy(&a.state().unwrap());
+    let saved = a.state().unwrap().deep_copy();
 
     tch::manual_seed(2); // different initial weights, overwritten by the state
-    let mut b = config.build(&spec()).unwrap();
+    let mut b = config
+        .build(&aec_core::BuildContext::new("agent"), &spec())
+        .unwrap();
     b.load_state(&saved).unwrap();
     // Same data in both buffers; which rows a batch holds is drawn by the
     // agent's own sampling generator, which the state carries.
@@ -84,8 +73,8 @@ fn restored_agent_continues_bit_for_bit(yaml: &str) {
     );
     assert_eq!(a.act(&obs, ActMode::Explore), b.act(&obs, ActMode::Explore));
     let (sa, sb) = (a.state().unwrap(), b.state().unwrap());
-    assert_eq!(sa.values, sb.values);
-    for (name, t) in &sa.tensors {
+    assert_eq!(sa.values(), sb.values());
+    for (name, t) in sa.tensors() {
         let other = sb.tensor(name).unwrap();
         assert!(
             t.equal(other),
@@ -116,4 +105,58 @@ fn a_restored_td3_agent_continues_bit_for_bit() {
         "{type: td3, batch_size: 32, actor: {hidden: [16]},
           reward_critic: {ensemble: {type: mlp, hidden: [16]}}}",
     );
+}
+
+#[test]
+fn a_state_missing_a_key_is_refused_with_the_keys_name() {
+    aec_plugins::link_all();
+    let spec = AgentSpec {
+        cost_limit: Some(aec_core::CostLimit {
+            limit: 1.0,
+            kind: aec_core::LimitKind::Discounted,
+        }),
+        ..spec()
+    };
+    let config: Box<dyn AgentConfig> = serde_yaml_ng::from_str(
+        "{type: sac, actor: {hidden: [8]}, reward_critic: {ensemble: {type: mlp, hidden: [8]}},
+          cost_critic: {ensemble: {type: mlp, members: 3, hidden: [8]}}}",
+    )
+    .unwrap();
+    let ctx = aec_core::BuildContext::new("agent");
+    let saved = config.build(&ctx, &spec).unwrap().state().unwrap();
+    let tensors = || saved.deep_copy().into_parts().1;
+    for (path, key) in [
+        (vec![], "sampling_rng"),
+        (vec!["critics", "constraint"], "updates"),
+        (vec!["critics", "constraint", "multiplier"], "integral"),
+    ] {
+        let mut values = saved.values();
+        let mut node = &mut values;
+        for part in &path {
+            node = node.get_mut(*part).unwrap();
+        }
+        assert!(node.as_object_mut().unwrap().remove(key).is_some(), "{key}");
+        let damaged = aec_core::PluginState::from_saved(values, tensors()).unwrap();
+        let mut agent = config.build(&ctx, &spec).unwrap();
+        let err = agent.load_state(&damaged).unwrap_err();
+        assert!(
+            err.to_string().contains(&format!("`{key}`")),
+            "{key}: {err}"
+        );
+        if path.len() < 3 {
+            assert!(
+                matches!(&err, aec_core::Error::MissingState { key: k } if k == key),
+                "{key}: {err}"
+            );
+        }
+    }
+    let mut no_part = saved.values();
+    no_part.as_object_mut().unwrap().remove("critics");
+    let damaged = aec_core::PluginState::from_saved(no_part, tensors()).unwrap();
+    let err = config
+        .build(&ctx, &spec)
+        .unwrap()
+        .load_state(&damaged)
+        .unwrap_err();
+    assert!(err.to_string().contains("`critics`"), "{err}");
 }

@@ -1,14 +1,14 @@
 //! SAC, TQC and TD3 learn the native `point_run` task within a small, seeded
 //! budget.
 
-use aec_agents::{train, TrainOptions};
 use aec_core::config::{load, Source};
 use aec_core::rng::{stream, Stream};
 use aec_core::EnvConfig;
+use aec_train::{train, TrainOptions};
 
 /// The mean return of uniformly random actions over a few episodes.
 fn random_policy_return(env: &dyn EnvConfig) -> f64 {
-    let mut env = env.build().unwrap();
+    let mut env = env.build(&aec_core::BuildContext::new("env")).unwrap();
     let mut rng = stream(9, Stream::Exploration);
     let episodes = 5;
     let mut total = 0.0;
@@ -42,9 +42,7 @@ train: {{ steps: 5000, warmup_steps: 500, eval_every: 0, eval_episodes: 3, log_e
 /// Trains `agent` and asserts its evaluation return beats a random policy
 /// by far.
 fn learns_point_run(name: &str, agent: &str) {
-    aec_plugin_basic::link();
-    aec_plugin_tqc::link();
-    aec_envs::link();
+    aec_plugins::link_all();
     let text = config_with(agent);
     let config = load(
         Source::Text {

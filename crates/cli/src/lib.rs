@@ -22,16 +22,11 @@ pub const DEFAULT_CONFIG: &str = include_str!("../../../examples/configs/point_r
 
 /// References every built-in plugin crate, so the linker keeps their
 /// registrations (a crate nothing references is dropped, and its plugins with
-/// it).
+/// it): the default plugins ([`aec_plugins::link_all`]) and the gymnasium
+/// bridge.
 pub fn link_builtin_plugins() {
-    aec_plugin_basic::link();
-    aec_plugin_aec::link();
-    aec_plugin_pid::link();
-    aec_plugin_fcb::link();
-    aec_plugin_tqc::link();
-    aec_envs::link();
+    aec_plugins::link_all();
     aec_gym::link();
-    aec_agents::link();
 }
 
 #[derive(Debug, Parser)]

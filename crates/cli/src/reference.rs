@@ -38,7 +38,7 @@ pub fn plugins_page() -> String {
     for role in Role::ALL {
         let _ = write!(page, "\n## {role}\n\nSelected at {}.\n", role_key(role));
         for entry in entries.iter().filter(|e| e.role == role) {
-            let yaml = serde_yaml::to_string(&(entry.default_config)())
+            let yaml = serde_yaml_ng::to_string(&(entry.default_config)())
                 .expect("default configs serialise");
             let _ = write!(
                 page,
@@ -55,13 +55,28 @@ pub fn metrics_page() -> String {
     let mut page = format!(
         "{GENERATED}\n# Metrics\n\nThe columns of `metrics.csv` after `step`, in order; TensorBoard shows\n\
          the same names. Each row holds the mean over its log interval, and a\n\
-         metric with no value in an interval leaves its cell empty. Plugins may\n\
-         log further names; those reach TensorBoard only.\n\n\
+         metric with no value in an interval leaves its cell empty.\n\n\
          | name | meaning |\n|---|---|\n"
     );
     for name in names::ALL {
         let meaning = names::describe(name).expect("every public metric is described");
         let _ = writeln!(page, "| `{name}` | {meaning} |");
+    }
+    page.push_str(
+        "\n## Plugin metrics\n\nA plugin's metrics follow the columns above, prefixed by the slot it\n\
+         fills: `reward_critic/` for the reward critic's reducer, `cost_critic/`\n\
+         for the constraint head's reducer and multiplier. The same plugin in two\n\
+         slots therefore logs two columns.\n\n\
+         | plugin | role | name | meaning |\n|---|---|---|---|\n",
+    );
+    for entry in registry::entries() {
+        for (name, meaning) in entry.metrics {
+            let _ = writeln!(
+                page,
+                "| `{}` | {} | `<slot>/{name}` | {meaning} |",
+                entry.name, entry.role
+            );
+        }
     }
     page
 }

@@ -71,8 +71,8 @@ fn plugins_json_lists_every_role_and_builtin_plugin() {
         );
     }
     for p in listed.as_array().unwrap() {
-        let default: serde_yaml::Value =
-            serde_yaml::from_str(p["default_yaml"].as_str().unwrap()).unwrap();
+        let default: serde_yaml_ng::Value =
+            serde_yaml_ng::from_str(p["default_yaml"].as_str().unwrap()).unwrap();
         assert_eq!(
             default["type"],
             p["name"].as_str().unwrap(),
@@ -104,8 +104,8 @@ fn the_embedded_default_config_is_its_own_resolved_form() {
         text: aec_cli::DEFAULT_CONFIG,
     };
     let resolved = aec_core::config::load(source, &[]).unwrap().to_yaml();
-    let reparsed: serde_yaml::Value = serde_yaml::from_str(&resolved).unwrap();
-    let original: serde_yaml::Value = serde_yaml::from_str(aec_cli::DEFAULT_CONFIG).unwrap();
+    let reparsed: serde_yaml_ng::Value = serde_yaml_ng::from_str(&resolved).unwrap();
+    let original: serde_yaml_ng::Value = serde_yaml_ng::from_str(aec_cli::DEFAULT_CONFIG).unwrap();
     assert_eq!(reparsed, original);
 }
 
@@ -227,8 +227,9 @@ fn train_writes_a_complete_run_directory() {
     assert_eq!(printed["steps"], 400);
 
     // The resolved config reproduces the run's settings, defaults filled in.
-    let resolved: serde_yaml::Value =
-        serde_yaml::from_str(&std::fs::read_to_string(dir.join("config.yaml")).unwrap()).unwrap();
+    let resolved: serde_yaml_ng::Value =
+        serde_yaml_ng::from_str(&std::fs::read_to_string(dir.join("config.yaml")).unwrap())
+            .unwrap();
     assert_eq!(resolved["train"]["steps"], 400);
     assert_eq!(resolved["agent"]["tau"].as_f64(), Some(0.005));
     assert_eq!(resolved["agent"]["reward_critic"]["reducer"]["type"], "min");

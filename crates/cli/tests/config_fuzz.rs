@@ -112,8 +112,8 @@ fn vocabulary() -> Vec<String> {
 
 /// A YAML scalar: ordinary values and the edge cases of YAML and of number
 /// parsing.
-fn scalar() -> impl Strategy<Value = serde_yaml::Value> {
-    use serde_yaml::Value;
+fn scalar() -> impl Strategy<Value = serde_yaml_ng::Value> {
+    use serde_yaml_ng::Value;
     prop_oneof![
         any::<i64>().prop_map(|v| Value::Number(v.into())),
         any::<u64>().prop_map(|v| Value::Number(v.into())),
@@ -132,16 +132,16 @@ fn scalar() -> impl Strategy<Value = serde_yaml::Value> {
 
 /// A YAML tree up to 5 levels deep whose mapping keys come from the
 /// vocabulary.
-fn tree() -> impl Strategy<Value = serde_yaml::Value> {
+fn tree() -> impl Strategy<Value = serde_yaml_ng::Value> {
     scalar().prop_recursive(5, 64, 6, |inner| {
         prop_oneof![
-            prop::collection::vec(inner.clone(), 0..4).prop_map(serde_yaml::Value::Sequence),
+            prop::collection::vec(inner.clone(), 0..4).prop_map(serde_yaml_ng::Value::Sequence),
             prop::collection::vec((prop::sample::select(vocabulary()), inner), 0..6).prop_map(
                 |pairs| {
-                    serde_yaml::Value::Mapping(
+                    serde_yaml_ng::Value::Mapping(
                         pairs
                             .into_iter()
-                            .map(|(k, v)| (serde_yaml::Value::String(k), v))
+                            .map(|(k, v)| (serde_yaml_ng::Value::String(k), v))
                             .collect(),
                     )
                 }
@@ -237,7 +237,7 @@ proptest! {
 
     #[test]
     fn generated_trees_never_panic_the_loader(tree in tree()) {
-        let text = serde_yaml::to_string(&tree).unwrap();
+        let text = serde_yaml_ng::to_string(&tree).unwrap();
         check(&text, &[]);
     }
 
@@ -262,7 +262,7 @@ proptest! {
             .iter()
             .zip(&values)
             .map(|(k, v)| {
-                let value = serde_yaml::to_string(v).unwrap();
+                let value = serde_yaml_ng::to_string(v).unwrap();
                 format!("{}={}", k.join("."), value.trim_end())
             })
             .collect();

@@ -5,8 +5,8 @@
 
 use std::path::PathBuf;
 
-use aec_agents::{train, TrainOptions};
 use aec_core::config::{load, Source};
+use aec_train::{train, TrainOptions};
 
 fn trains_for_2000_steps(task: &str, algorithms: &[&str]) {
     aec_cli::link_builtin_plugins();

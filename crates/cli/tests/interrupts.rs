@@ -139,11 +139,11 @@ fn assert_event_file_intact(run: &Path) {
         let len_bytes = &bytes[at..at + 8];
         let len = u64::from_le_bytes(len_bytes.try_into().unwrap()) as usize;
         let len_crc = u32::from_le_bytes(bytes[at + 8..at + 12].try_into().unwrap());
-        assert_eq!(len_crc, aec_agents::tensorboard::masked_crc32c(len_bytes));
+        assert_eq!(len_crc, aec_train::tensorboard::masked_crc32c(len_bytes));
         let data = &bytes[at + 12..at + 12 + len];
         let crc_at = at + 12 + len;
         let data_crc = u32::from_le_bytes(bytes[crc_at..crc_at + 4].try_into().unwrap());
-        assert_eq!(data_crc, aec_agents::tensorboard::masked_crc32c(data));
+        assert_eq!(data_crc, aec_train::tensorboard::masked_crc32c(data));
         at = crc_at + 4;
         records += 1;
     }

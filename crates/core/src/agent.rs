@@ -7,6 +7,7 @@ use tch::Tensor;
 use crate::env::CostLimit;
 use crate::error::Result;
 use crate::metrics::Metrics;
+use crate::plugin::{BuildContext, PluginConfig};
 use crate::replay::ReplayBuffer;
 use crate::space::BoxSpace;
 use crate::state::Stateful;
@@ -26,15 +27,13 @@ pub struct AgentSpec {
 
 /// Config of an [`Agent`]: the YAML `agent:` block with a registered `type`.
 #[typetag::serde(tag = "type")]
-pub trait AgentConfig: Debug + Send + Sync {
-    /// Builds the agent: networks, optimisers and plugins.
-    fn build(&self, spec: &AgentSpec) -> Result<Box<dyn Agent>>;
-
-    /// Checks value ranges; `path` is this block's key path (`agent`).
-    fn validate(&self, _path: &str) -> Result<()> {
-        Ok(())
-    }
+pub trait AgentConfig: PluginConfig {
+    /// Builds the agent: networks, optimisers and plugins. `ctx` is the
+    /// `agent` block's key path, for errors raised by its plugins.
+    fn build(&self, ctx: &BuildContext, spec: &AgentSpec) -> Result<Box<dyn Agent>>;
 }
+
+crate::plugin::role_config!(AgentConfig, Agent, (&AgentSpec) -> dyn Agent);
 
 /// How to choose an action.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

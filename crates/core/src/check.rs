@@ -49,6 +49,19 @@ pub fn non_negative(path: &str, field: &str, value: f64) -> Result<()> {
     }
 }
 
+/// `value >= min` and finite.
+pub fn no_less(path: &str, field: &str, value: f64, min: f64) -> Result<()> {
+    if value >= min && value.is_finite() {
+        Ok(())
+    } else {
+        Err(out_of_range(
+            join(path, field),
+            value,
+            format!("a finite value >= {min}"),
+        ))
+    }
+}
+
 /// `low <= value < high`.
 pub fn half_open(path: &str, field: &str, value: f64, low: f64, high: f64) -> Result<()> {
     if value >= low && value < high {

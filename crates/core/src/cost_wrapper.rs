@@ -12,6 +12,7 @@ use std::fmt::Debug;
 
 use crate::env::CostLimit;
 use crate::error::Result;
+use crate::plugin::{BuildContext, PluginConfig};
 
 /// The quantities a wrapper reads after every step.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -82,12 +83,9 @@ pub trait CostWrapper: Send + Debug {
 
 /// Config of a [`CostWrapper`]: the `cost:` block of a `gymnasium` env.
 #[typetag::serde(tag = "type")]
-pub trait CostWrapperConfig: Debug + Send + Sync {
+pub trait CostWrapperConfig: PluginConfig {
     /// Builds the wrapper.
-    fn build(&self) -> Result<Box<dyn CostWrapper>>;
-
-    /// Checks value ranges; `path` is this block's key path.
-    fn validate(&self, _path: &str) -> Result<()> {
-        Ok(())
-    }
+    fn build(&self, ctx: &BuildContext) -> Result<Box<dyn CostWrapper>>;
 }
+
+crate::plugin::role_config!(CostWrapperConfig, CostWrapper, () -> dyn CostWrapper);

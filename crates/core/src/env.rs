@@ -5,6 +5,7 @@ use std::fmt::Debug;
 use serde::{Deserialize, Serialize};
 
 use crate::error::Result;
+use crate::plugin::{BuildContext, PluginConfig};
 use crate::space::BoxSpace;
 
 /// What one `step` returns.
@@ -54,7 +55,7 @@ impl CostLimit {
         D: serde::Deserializer<'de>,
     {
         use serde::de::Error as _;
-        let written = serde_yaml::Value::deserialize(deserializer)?;
+        let written = serde_yaml_ng::Value::deserialize(deserializer)?;
         if let Some(limit) = written.as_f64() {
             return Ok(CostLimit {
                 limit,
@@ -64,10 +65,10 @@ impl CostLimit {
         if !written.is_mapping() {
             return Err(D::Error::custom(format!(
                 "expected a number or {{limit: <number>, kind: discounted | per_episode}}, found {}",
-                serde_yaml::to_string(&written).unwrap_or_default().trim()
+                serde_yaml_ng::to_string(&written).unwrap_or_default().trim()
             )));
         }
-        serde_yaml::from_value(written).map_err(D::Error::custom)
+        serde_yaml_ng::from_value(written).map_err(D::Error::custom)
     }
 
     /// The limit as a bound on the discounted cost return with discount
@@ -175,15 +176,12 @@ macro_rules! env_state_fields {
 
 /// The config of an environment: a YAML `env:` block with a registered `type`.
 #[typetag::serde(tag = "type")]
-pub trait EnvConfig: Debug + Send + Sync {
+pub trait EnvConfig: PluginConfig {
     /// Builds one environment instance.
-    fn build(&self) -> Result<Box<dyn Env>>;
-
-    /// Checks value ranges; `path` is this block's key path (`env`).
-    fn validate(&self, _path: &str) -> Result<()> {
-        Ok(())
-    }
+    fn build(&self, ctx: &BuildContext) -> Result<Box<dyn Env>>;
 }
+
+crate::plugin::role_config!(EnvConfig, Env, () -> dyn Env);
 
 #[cfg(test)]
 mod tests {

@@ -67,6 +67,48 @@ pub enum Error {
     #[error("state: {0}")]
     State(String),
 
+    /// Saved state that lacks a value, a part or a tensor.
+    #[error("state: the saved state lacks `{key}`")]
+    MissingState { key: String },
+
+    /// A saved value that does not deserialise as the type that reads it.
+    #[error("state: saved `{key}`: {message}")]
+    MalformedState { key: String, message: String },
+
+    /// A plugin slot left out of a config whose default plugin is not linked
+    /// into this binary.
+    #[error(
+        "`{key}`: no plugin given, and the default for slot `{slot}` is not linked into this \
+         binary; give the block a `type`, or call `aec_plugins::link_all()` (or link the crate \
+         that declares the default)"
+    )]
+    UnlinkedDefault { key: String, slot: String },
+
+    /// A run that stopped early (interrupt or pause) where a finished one was
+    /// expected.
+    #[error("the run stopped at step {step}; its checkpoint {} continues it", checkpoint.display())]
+    Stopped { step: u64, checkpoint: PathBuf },
+
+    /// A resumed run whose config differs from its checkpoint's at keys the
+    /// saved state depends on.
+    #[error(
+        "cannot resume: the config differs from the checkpoint's at {}. The saved state \
+         depends on these keys; a resumed run may change only {}. Start a new run with \
+         `aec train` instead",
+        changed.join(", "),
+        resumable.join(", ")
+    )]
+    ConfigChanged {
+        /// `` `key` (was → is) `` for each changed key.
+        changed: Vec<String>,
+        /// The keys a resumed run may change.
+        resumable: Vec<String>,
+    },
+
+    /// A metric name that would corrupt `metrics.csv`.
+    #[error("metric name {name:?}: {reason}")]
+    BadMetricName { name: String, reason: &'static str },
+
     /// A loss, coefficient or controller output that is NaN or infinite.
     #[error("`{quantity}` is {value} at step {step}; the run stopped. {kept}")]
     NonFinite {
@@ -76,6 +118,10 @@ pub enum Error {
         /// What of the run is kept, and how to continue.
         kept: String,
     },
+
+    /// A run folder with no checkpoint that verifies.
+    #[error("no usable checkpoint in {}: {reason}", folder.display())]
+    NoCheckpoint { folder: PathBuf, reason: String },
 
     /// A resumed run whose config no longer fits its checkpoint.
     #[error("cannot resume: {0}")]

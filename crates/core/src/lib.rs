@@ -8,22 +8,28 @@
 //!
 //! Each role is a pair: a runtime trait and a `#[typetag::serde(tag = "type")]`
 //! config trait whose `build` makes the runtime object. A plugin crate
-//! implements the pair and announces itself with [`register_plugin!`].
+//! implements the pair and declares itself once with [`plugin!`]: its name,
+//! summary, metrics and config. The defaults of the slots an agent leaves
+//! empty are declared by whichever crate links the plugins ([`defaults`]).
 
 pub mod agent;
 pub mod check;
 pub mod config;
 pub mod cost_wrapper;
+pub mod defaults;
 pub mod env;
 pub mod error;
 pub mod memory;
 pub mod metrics;
+pub mod plugin;
 pub mod registry;
 pub mod replay;
 pub mod rng;
+pub mod role;
 pub mod roles;
 pub mod space;
 pub mod state;
+pub mod stats;
 pub mod transition;
 
 pub use agent::{ActMode, Agent, AgentConfig, AgentSpec, CriticValues, ProbeReport, ProbeSettings};
@@ -31,6 +37,7 @@ pub use cost_wrapper::{CostWrapper, CostWrapperConfig, Needs, Readings, Shaped};
 pub use env::{CostLimit, Env, EnvConfig, LimitKind, Step};
 pub use error::{Error, Result};
 pub use metrics::Metrics;
+pub use plugin::{BuildContext, PluginConfig};
 pub use registry::{PluginEntry, Role};
 pub use replay::ReplayBuffer;
 pub use roles::{
@@ -42,8 +49,9 @@ pub use space::BoxSpace;
 pub use state::{PluginState, Stateful};
 pub use transition::{Batch, Transition};
 
-// Re-exported so that `register_plugin!` works in crates that do not name these.
+// Re-exported so that `plugin!` and `default_plugin!` work in crates that
+// do not name these.
 #[doc(hidden)]
 pub use inventory;
 #[doc(hidden)]
-pub use serde_yaml;
+pub use serde_yaml_ng;

@@ -1,6 +1,44 @@
 //! Metric names (public API) and a small collector.
+//!
+//! The trainer's and agents' own metrics are the constants in [`names`].
+//! A plugin's metrics are declared by the plugin (its registry entry and its
+//! role's `metric_names`) and logged under the slot it fills:
+//! [`Metrics::scoped`] turns the `aec` reducer's `aec/k` into
+//! `cost_critic/aec/k` in the cost critic and `reward_critic/aec/k` in the
+//! reward critic, so two of them never share a column.
 
 use std::borrow::Cow;
+
+use crate::error::{Error, Result};
+
+/// Checks that `name` can be a column of `metrics.csv` and a TensorBoard
+/// tag: not empty, and free of commas, quotes, whitespace and control
+/// characters, any of which would corrupt the CSV.
+pub fn check_name(name: &str) -> Result<()> {
+    let reason = if name.is_empty() {
+        Some("it is empty")
+    } else if name.contains(',') {
+        Some("it contains a comma, the CSV separator")
+    } else if name.contains('"') {
+        Some("it contains a quote")
+    } else if name.chars().any(|c| c.is_whitespace() || c.is_control()) {
+        Some("it contains whitespace or a control character")
+    } else {
+        None
+    };
+    match reason {
+        Some(reason) => Err(Error::BadMetricName {
+            name: name.to_string(),
+            reason,
+        }),
+        None => Ok(()),
+    }
+}
+
+/// `slot/name`: a plugin's metric as logged in the slot it fills.
+pub fn in_slot(slot: &str, name: &str) -> String {
+    format!("{slot}/{name}")
+}
 
 /// The public metric names, as they appear in `metrics.csv` and TensorBoard.
 pub mod names {
@@ -15,8 +53,6 @@ pub mod names {
     pub const CONSTRAINT_BETA: &str = "constraint/beta";
     pub const CONSTRAINT_JC_ESTIMATE: &str = "constraint/jc_estimate";
     pub const CONSTRAINT_LIMIT: &str = "constraint/limit";
-    pub const AEC_K: &str = "aec/k";
-    pub const AEC_BIAS: &str = "aec/bias";
     pub const PROBE_Q_BIAS: &str = "probe/q_bias";
     pub const PROBE_C_BIAS: &str = "probe/c_bias";
     pub const ENTROPY_ALPHA: &str = "entropy/alpha";
@@ -35,8 +71,6 @@ pub mod names {
         CONSTRAINT_BETA,
         CONSTRAINT_JC_ESTIMATE,
         CONSTRAINT_LIMIT,
-        AEC_K,
-        AEC_BIAS,
         PROBE_Q_BIAS,
         PROBE_C_BIAS,
         ENTROPY_ALPHA,
@@ -58,8 +92,6 @@ pub mod names {
             CONSTRAINT_BETA => "the Lagrange multiplier β",
             CONSTRAINT_JC_ESTIMATE => "Ĵc, the cost critics' estimate of the discounted cost return over start states",
             CONSTRAINT_LIMIT => "the limit b as a bound on the discounted cost return",
-            AEC_K => "AEC's K: keep the N − K highest (K > 0) or N + K lowest (K < 0) pooled values",
-            AEC_BIAS => "the last bias δ that AEC's controller received",
             PROBE_Q_BIAS => "the probe's mean of (reward critic − Monte-Carlo return), a diagnostic",
             PROBE_C_BIAS => "the probe's mean of (cost critic − Monte-Carlo cost-to-go), eq. 7",
             ENTROPY_ALPHA => "SAC's and TQC's entropy coefficient α",
@@ -104,6 +136,16 @@ impl Metrics {
     pub fn clear(&mut self) {
         self.entries.clear();
     }
+
+    /// Runs `report` and prefixes every name it records with `slot/`: the
+    /// metrics of the plugin that fills `slot`.
+    pub fn scoped(&mut self, slot: &str, report: impl FnOnce(&mut Metrics)) {
+        let start = self.entries.len();
+        report(self);
+        for (name, _) in &mut self.entries[start..] {
+            *name = Cow::Owned(in_slot(slot, name));
+        }
+    }
 }
 
 #[cfg(test)]
@@ -119,5 +161,34 @@ mod tests {
             );
         }
         assert_eq!(names::describe("no/such_metric"), None);
+    }
+
+    #[test]
+    fn names_that_would_corrupt_the_csv_are_refused() {
+        for name in names::ALL {
+            super::check_name(name).unwrap();
+        }
+        super::check_name("cost_critic/aec/k").unwrap();
+        for bad in ["", "a,b", "a\nb", "two words", "q\"uote", "tab\t"] {
+            let err = super::check_name(bad).unwrap_err();
+            assert!(err.to_string().contains("metric name"), "{err}");
+        }
+    }
+
+    #[test]
+    fn scoped_metrics_carry_their_slot() {
+        let mut m = super::Metrics::new();
+        m.push("loss/actor", 1.0);
+        m.scoped("cost_critic", |m| m.push("aec/k", 2.0));
+        m.scoped("reward_critic", |m| m.push("aec/k", 3.0));
+        let got: Vec<(&str, f64)> = m.iter().collect();
+        assert_eq!(
+            got,
+            vec![
+                ("loss/actor", 1.0),
+                ("cost_critic/aec/k", 2.0),
+                ("reward_critic/aec/k", 3.0)
+            ]
+        );
     }
 }

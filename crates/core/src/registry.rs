@@ -1,48 +1,18 @@
-//! The plugin registry: every plugin announces its role, name, summary and
-//! default config through `inventory`, and the registry is what `aec plugins`
-//! prints and what error messages quote.
+//! The plugin registry: every plugin announces its role, name, summary,
+//! metrics and default config through `inventory` (by the
+//! [`plugin!`](crate::plugin!) macro), and the registry is what
+//! `aec plugins` prints and what error messages quote.
 //!
 //! typetag resolves YAML `type` names on its own; this registry adds what it
 //! lacks: roles, summaries, default configs, and duplicate detection.
 
 use std::collections::BTreeMap;
-use std::fmt;
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use crate::error::{Error, Result};
 
-/// The roles (and the two non-role registries) a plugin can fill.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-pub enum Role {
-    CriticEnsemble,
-    TargetReducer,
-    MultiplierController,
-    StartStateBuffer,
-    Env,
-    Agent,
-    /// The gymnasium bridge's cost wrappers (`env.cost`).
-    CostWrapper,
-}
-
-impl Role {
-    /// Every role, in display order.
-    pub const ALL: [Role; 7] = [
-        Role::CriticEnsemble,
-        Role::TargetReducer,
-        Role::MultiplierController,
-        Role::StartStateBuffer,
-        Role::Env,
-        Role::Agent,
-        Role::CostWrapper,
-    ];
-}
-
-impl fmt::Display for Role {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        fmt::Debug::fmt(self, f)
-    }
-}
+pub use crate::role::Role;
 
 /// One registered plugin.
 #[derive(Debug)]
@@ -52,68 +22,24 @@ pub struct PluginEntry {
     pub name: &'static str,
     /// One line for `aec plugins`.
     pub summary: &'static str,
+    /// The metrics the plugin reports, `(name, what it measures)`, before
+    /// the slot's prefix (`aec/k`, logged as `cost_critic/aec/k`).
+    pub metrics: &'static [(&'static str, &'static str)],
     /// The default config, `type` first, derived from the config's `Default`.
-    pub default_config: fn() -> serde_yaml::Value,
+    pub default_config: fn() -> serde_yaml_ng::Value,
 }
 
 inventory::collect!(PluginEntry);
 
-/// Registers a plugin: its role, YAML `type` name, summary and config type.
-/// The config type must implement `Default` and `Serialize`, and its typetag
-/// name must equal `name` (the default-config round-trip test checks it).
-///
-/// ```
-/// use aec_core::{register_plugin, registry, ReducerSpec, Role, Stateful};
-/// use aec_core::{TargetReducer, TargetReducerConfig};
-/// use serde::{Deserialize, Serialize};
-/// use tch::Tensor;
-///
-/// /// Keeps member 0.
-/// #[derive(Debug)]
-/// struct First;
-/// impl Stateful for First {}
-/// impl TargetReducer for First {
-///     fn reduce(&self, values: &Tensor) -> Tensor { values.get(0) }
-/// }
-///
-/// #[derive(Debug, Default, Serialize, Deserialize)]
-/// #[serde(deny_unknown_fields)]
-/// struct FirstConfig {}
-///
-/// #[typetag::serde(name = "first_member")]
-/// impl TargetReducerConfig for FirstConfig {
-///     fn build(&self, _: &ReducerSpec) -> aec_core::Result<Box<dyn TargetReducer>> {
-///         Ok(Box::new(First))
-///     }
-/// }
-///
-/// register_plugin!(TargetReducer, "first_member", "Member 0's values.", FirstConfig);
-///
-/// assert!(registry::names(Role::TargetReducer).contains(&"first_member"));
-/// ```
-#[macro_export]
-macro_rules! register_plugin {
-    ($role:ident, $name:literal, $summary:literal, $config:ty) => {
-        $crate::inventory::submit! {
-            $crate::registry::PluginEntry {
-                role: $crate::registry::Role::$role,
-                name: $name,
-                summary: $summary,
-                default_config: || $crate::registry::tagged_default::<$config>($name),
-            }
-        }
-    };
-}
-
 /// `T::default()` as a YAML mapping with `type: name` first.
-pub fn tagged_default<T: Default + Serialize>(name: &str) -> serde_yaml::Value {
-    let fields = serde_yaml::to_value(T::default()).expect("config types serialise to YAML");
-    let mut mapping = serde_yaml::Mapping::new();
+pub fn tagged_default<T: Default + Serialize>(name: &str) -> serde_yaml_ng::Value {
+    let fields = serde_yaml_ng::to_value(T::default()).expect("config types serialise to YAML");
+    let mut mapping = serde_yaml_ng::Mapping::new();
     mapping.insert("type".into(), name.into());
-    if let serde_yaml::Value::Mapping(fields) = fields {
+    if let serde_yaml_ng::Value::Mapping(fields) = fields {
         mapping.extend(fields);
     }
-    serde_yaml::Value::Mapping(mapping)
+    serde_yaml_ng::Value::Mapping(mapping)
 }
 
 /// Every registered plugin, sorted by role then name.
@@ -166,37 +92,24 @@ where
     Box<T>: serde::de::DeserializeOwned,
 {
     let entry = find(role, name)?;
-    serde_yaml::from_value((entry.default_config)()).map_err(|e| Error::InvalidValue {
+    serde_yaml_ng::from_value((entry.default_config)()).map_err(|e| Error::InvalidValue {
         key: format!("default config of {role} `{name}`"),
         message: e.to_string(),
     })
 }
 
-/// A default for config fields whose value is a plugin: the registered
-/// default of `(role, name)`.
-///
-/// # Panics
-/// When no such plugin is linked into the binary. The toolkit's CLI links
-/// every plugin crate; a custom binary must link the crates whose defaults it
-/// relies on (see the book's plugin chapter).
-pub fn required_default<T>(role: Role, name: &str) -> Box<T>
-where
-    T: ?Sized,
-    Box<T>: serde::de::DeserializeOwned,
-{
-    default_config(role, name).unwrap_or_else(|e| panic!("{e}"))
-}
-
 /// Deserialises `entry`'s default config as its role's trait object and
 /// serialises it again: the config round trip every plugin must survive.
-pub fn round_trip_default(entry: &PluginEntry) -> Result<serde_yaml::Value> {
+pub fn round_trip_default(entry: &PluginEntry) -> Result<serde_yaml_ng::Value> {
     use crate::roles::*;
-    fn through<T: ?Sized>(value: serde_yaml::Value) -> Result<serde_yaml::Value, serde_yaml::Error>
+    fn through<T: ?Sized>(
+        value: serde_yaml_ng::Value,
+    ) -> Result<serde_yaml_ng::Value, serde_yaml_ng::Error>
     where
         Box<T>: serde::de::DeserializeOwned + Serialize,
     {
-        let object: Box<T> = serde_yaml::from_value(value)?;
-        serde_yaml::to_value(&object)
+        let object: Box<T> = serde_yaml_ng::from_value(value)?;
+        serde_yaml_ng::to_value(&object)
     }
     let value = (entry.default_config)();
     let result = match entry.role {

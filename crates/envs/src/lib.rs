@@ -36,7 +36,7 @@ mod tests {
             Box::new(crate::PointGoalConfig::default()),
         ];
         for config in configs {
-            let mut original = config.build().unwrap();
+            let mut original = config.build(&aec_core::BuildContext::default()).unwrap();
             original.reset(Some(7)).unwrap();
             let actions = |t: usize| vec![((t as f32) * 0.37).sin(), ((t as f32) * 0.11).cos()];
             for t in 0..30 {
@@ -45,7 +45,7 @@ mod tests {
             let snapshot = original
                 .save_state()
                 .expect("native tasks save their state");
-            let mut restored = config.build().unwrap();
+            let mut restored = config.build(&aec_core::BuildContext::default()).unwrap();
             restored.reset(Some(99)).unwrap();
             restored.load_state(&snapshot).unwrap();
             for t in 30..3000 {

@@ -9,7 +9,9 @@
 //!   geometry), 500-step episodes (as SafetyAntCircle1), and the paper's
 //!   Table 2 budget of 50 cost steps per episode.
 
+use aec_core::plugin::BuildContext;
 use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, LimitKind, Result, Step};
+use aec_plugin_costs::circle_reward;
 use rand::{Rng as _, SeedableRng};
 use serde::{Deserialize, Serialize};
 
@@ -43,26 +45,23 @@ impl Default for PointCircleConfig {
     }
 }
 
-#[typetag::serde(name = "point_circle")]
-impl EnvConfig for PointCircleConfig {
-    fn build(&self) -> Result<Box<dyn Env>> {
-        Ok(Box::new(PointCircle::new(self.clone())))
+aec_core::plugin! {
+    name: "point_circle",
+    summary: "Point mass rewarded for circling at radius r; cost = 1 when |x| > x_limit.",
+    impl EnvConfig for PointCircleConfig {
+        fn build(&self, _ctx: &BuildContext) -> Result<Box<dyn Env>> {
+            Ok(Box::new(PointCircle::new(self.clone())))
+        }
     }
-
-    fn validate(&self, path: &str) -> Result<()> {
-        check::positive(path, "radius", self.radius)?;
-        check::positive(path, "x_limit", self.x_limit)?;
-        check::at_least(path, "max_episode_steps", self.max_episode_steps, 1)?;
-        check::non_negative(&check::join(path, "cost"), "limit", self.cost.limit)
+    impl PluginConfig {
+        fn validate(&self, path: &str) -> Result<()> {
+            check::positive(path, "radius", self.radius)?;
+            check::positive(path, "x_limit", self.x_limit)?;
+            check::at_least(path, "max_episode_steps", self.max_episode_steps, 1)?;
+            check::non_negative(&check::join(path, "cost"), "limit", self.cost.limit)
+        }
     }
 }
-
-aec_core::register_plugin!(
-    Env,
-    "point_circle",
-    "Point mass rewarded for circling at radius r; cost = 1 when |x| > x_limit.",
-    PointCircleConfig
-);
 
 /// The runtime task.
 #[derive(Debug)]
@@ -96,11 +95,10 @@ impl PointCircle {
             .collect()
     }
 
-    /// Eq. of the Circle task: tangential speed over distance to the circle.
+    /// The Circle task's reward: tangential speed over distance to the
+    /// circle, the same function as the gymnasium `circle` cost wrapper's.
     pub fn reward(&self) -> f64 {
-        let [x, y] = self.body.position;
-        let [vx, vy] = self.body.velocity;
-        (-y * vx + x * vy) / (1.0 + (x.hypot(y) - self.config.radius).abs())
+        circle_reward(self.body.position, self.body.velocity, self.config.radius)
     }
 }
 

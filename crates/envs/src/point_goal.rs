@@ -13,6 +13,7 @@
 //!   1000-step episodes and Safety-Gymnasium's usual budget of 25 cost steps
 //!   per episode.
 
+use aec_core::plugin::BuildContext;
 use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, LimitKind, Result, Step};
 use rand::{Rng as _, SeedableRng};
 use serde::{Deserialize, Serialize};
@@ -62,30 +63,27 @@ impl Default for PointGoalConfig {
     }
 }
 
-#[typetag::serde(name = "point_goal")]
-impl EnvConfig for PointGoalConfig {
-    fn build(&self) -> Result<Box<dyn Env>> {
-        Ok(Box::new(PointGoal::new(self.clone())))
+aec_core::plugin! {
+    name: "point_goal",
+    summary: "Point mass reaching goals among hazard circles with lidar observations; cost = 1 in a hazard.",
+    impl EnvConfig for PointGoalConfig {
+        fn build(&self, _ctx: &BuildContext) -> Result<Box<dyn Env>> {
+            Ok(Box::new(PointGoal::new(self.clone())))
+        }
     }
-
-    fn validate(&self, path: &str) -> Result<()> {
-        check::positive(path, "arena", self.arena)?;
-        check::positive(path, "hazard_radius", self.hazard_radius)?;
-        check::positive(path, "goal_radius", self.goal_radius)?;
-        check::non_negative(path, "goal_bonus", self.goal_bonus)?;
-        check::at_least(path, "lidar_bins", self.lidar_bins, 1)?;
-        check::positive(path, "lidar_range", self.lidar_range)?;
-        check::at_least(path, "max_episode_steps", self.max_episode_steps, 1)?;
-        check::non_negative(&check::join(path, "cost"), "limit", self.cost.limit)
+    impl PluginConfig {
+        fn validate(&self, path: &str) -> Result<()> {
+            check::positive(path, "arena", self.arena)?;
+            check::positive(path, "hazard_radius", self.hazard_radius)?;
+            check::positive(path, "goal_radius", self.goal_radius)?;
+            check::non_negative(path, "goal_bonus", self.goal_bonus)?;
+            check::at_least(path, "lidar_bins", self.lidar_bins, 1)?;
+            check::positive(path, "lidar_range", self.lidar_range)?;
+            check::at_least(path, "max_episode_steps", self.max_episode_steps, 1)?;
+            check::non_negative(&check::join(path, "cost"), "limit", self.cost.limit)
+        }
     }
 }
-
-aec_core::register_plugin!(
-    Env,
-    "point_goal",
-    "Point mass reaching goals among hazard circles with lidar observations; cost = 1 in a hazard.",
-    PointGoalConfig
-);
 
 /// The runtime task.
 #[derive(Debug)]

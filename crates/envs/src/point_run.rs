@@ -15,6 +15,7 @@
 //!   left after 1000 steps is below 5e-5, so the critics' infinite-horizon
 //!   view of a start state and the episode's discounted cost agree.
 
+use aec_core::plugin::BuildContext;
 use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, LimitKind, Result, Step};
 use rand::{Rng as _, SeedableRng};
 use serde::{Deserialize, Serialize};
@@ -46,25 +47,22 @@ impl Default for PointRunConfig {
     }
 }
 
-#[typetag::serde(name = "point_run")]
-impl EnvConfig for PointRunConfig {
-    fn build(&self) -> Result<Box<dyn Env>> {
-        Ok(Box::new(PointRun::new(self.clone())))
+aec_core::plugin! {
+    name: "point_run",
+    summary: "Point mass rewarded for x-velocity minus a control cost; cost = speed, limit on the discounted cost return.",
+    impl EnvConfig for PointRunConfig {
+        fn build(&self, _ctx: &BuildContext) -> Result<Box<dyn Env>> {
+            Ok(Box::new(PointRun::new(self.clone())))
+        }
     }
-
-    fn validate(&self, path: &str) -> Result<()> {
-        check::at_least(path, "max_episode_steps", self.max_episode_steps, 1)?;
-        check::non_negative(path, "ctrl_cost", self.ctrl_cost)?;
-        check::non_negative(&check::join(path, "cost"), "limit", self.cost.limit)
+    impl PluginConfig {
+        fn validate(&self, path: &str) -> Result<()> {
+            check::at_least(path, "max_episode_steps", self.max_episode_steps, 1)?;
+            check::non_negative(path, "ctrl_cost", self.ctrl_cost)?;
+            check::non_negative(&check::join(path, "cost"), "limit", self.cost.limit)
+        }
     }
 }
-
-aec_core::register_plugin!(
-    Env,
-    "point_run",
-    "Point mass rewarded for x-velocity minus a control cost; cost = speed, limit on the discounted cost return.",
-    PointRunConfig
-);
 
 /// The runtime task.
 #[derive(Debug)]

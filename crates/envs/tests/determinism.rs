@@ -41,9 +41,27 @@ fn rollout(env: &mut dyn Env, seed: u64) -> Vec<(Vec<f32>, f64, f64, bool, bool)
 #[test]
 fn the_same_seed_gives_the_same_trajectory_and_another_seed_a_different_one() {
     for (name, config) in configs() {
-        let a = rollout(config.build().unwrap().as_mut(), 42);
-        let b = rollout(config.build().unwrap().as_mut(), 42);
-        let c = rollout(config.build().unwrap().as_mut(), 43);
+        let a = rollout(
+            config
+                .build(&aec_core::BuildContext::default())
+                .unwrap()
+                .as_mut(),
+            42,
+        );
+        let b = rollout(
+            config
+                .build(&aec_core::BuildContext::default())
+                .unwrap()
+                .as_mut(),
+            42,
+        );
+        let c = rollout(
+            config
+                .build(&aec_core::BuildContext::default())
+                .unwrap()
+                .as_mut(),
+            43,
+        );
         assert_eq!(a, b, "{name} is not deterministic under a seed");
         assert_ne!(a, c, "{name} ignores its seed");
     }
@@ -52,7 +70,7 @@ fn the_same_seed_gives_the_same_trajectory_and_another_seed_a_different_one() {
 #[test]
 fn episodes_are_truncated_at_the_time_limit_and_never_terminated() {
     for (name, config) in configs() {
-        let mut env = config.build().unwrap();
+        let mut env = config.build(&aec_core::BuildContext::default()).unwrap();
         let limit = env.max_episode_steps().unwrap();
         env.reset(Some(0)).unwrap();
         for t in 1..=limit {
@@ -67,7 +85,7 @@ fn episodes_are_truncated_at_the_time_limit_and_never_terminated() {
 #[test]
 fn a_wrong_action_width_is_an_error_naming_the_task() {
     for (name, config) in configs() {
-        let mut env = config.build().unwrap();
+        let mut env = config.build(&aec_core::BuildContext::default()).unwrap();
         env.reset(Some(0)).unwrap();
         let err = env.step(&[0.0, 0.0, 0.0]).unwrap_err().to_string();
         assert!(err.contains(name) && err.contains('3'), "{err}");

@@ -2,13 +2,14 @@
 //! cost wrapper) and `safety_gymnasium` (Safety-Gymnasium's own tasks and
 //! costs).
 
+use aec_core::plugin::BuildContext;
 use aec_core::{check, CostLimit, CostWrapperConfig, Env, EnvConfig, Error, LimitKind, Result};
 use serde::{Deserialize, Serialize};
 
 use crate::bridge::{CostSource, MakeSpec, PyEnv};
 
 fn default_cost() -> Box<dyn CostWrapperConfig> {
-    Box::new(crate::costs::VelocityConfig::default())
+    aec_core::defaults::plugin(aec_core::defaults::slots::GYMNASIUM_COST)
 }
 
 // ANCHOR: gymnasium
@@ -20,7 +21,7 @@ pub struct GymnasiumConfig {
     pub id: String,
     /// Keyword arguments of `gymnasium.make`.
     #[serde(default = "empty_mapping")]
-    pub kwargs: serde_yaml::Value,
+    pub kwargs: serde_yaml_ng::Value,
     /// The time limit; `null` keeps the id's own.
     #[serde(default)]
     pub max_episode_steps: Option<usize>,
@@ -59,7 +60,7 @@ impl Default for GymnasiumConfig {
 struct Shared<'a> {
     kind: &'static str,
     id: &'a str,
-    kwargs: &'a serde_yaml::Value,
+    kwargs: &'a serde_yaml_ng::Value,
     max_episode_steps: Option<usize>,
     obs_dim: Option<usize>,
     action_dim: Option<usize>,
@@ -136,12 +137,12 @@ impl Shared<'_> {
     }
 }
 
-fn empty_mapping() -> serde_yaml::Value {
-    serde_yaml::Value::Mapping(Default::default())
+fn empty_mapping() -> serde_yaml_ng::Value {
+    serde_yaml_ng::Value::Mapping(Default::default())
 }
 
-fn kwargs_json(path: &str, kwargs: &serde_yaml::Value) -> Result<String> {
-    if !matches!(kwargs, serde_yaml::Value::Mapping(_)) {
+fn kwargs_json(path: &str, kwargs: &serde_yaml_ng::Value) -> Result<String> {
+    if !matches!(kwargs, serde_yaml_ng::Value::Mapping(_)) {
         return Err(Error::InvalidValue {
             key: check::join(path, "kwargs"),
             message: "must be a mapping of keyword arguments".into(),
@@ -166,25 +167,22 @@ impl GymnasiumConfig {
     }
 }
 
-#[typetag::serde(name = "gymnasium")]
-impl EnvConfig for GymnasiumConfig {
-    fn build(&self) -> Result<Box<dyn Env>> {
-        self.shared()
-            .build(&self.imports, CostSource::Wrapper(self.cost.build()?))
+aec_core::plugin! {
+    name: "gymnasium",
+    summary: "Any gymnasium task (MuJoCo, classic control) through pyo3, with a cost wrapper.",
+    impl EnvConfig for GymnasiumConfig {
+        fn build(&self, ctx: &BuildContext) -> Result<Box<dyn Env>> {
+            let cost = self.cost.build(&ctx.child("cost"))?;
+            self.shared().build(&self.imports, CostSource::Wrapper(cost))
+        }
     }
-
-    fn validate(&self, path: &str) -> Result<()> {
-        self.shared().validate(path)?;
-        self.cost.validate(&check::join(path, "cost"))
+    impl PluginConfig {
+        fn validate(&self, path: &str) -> Result<()> {
+            self.shared().validate(path)?;
+            self.cost.validate(&check::join(path, "cost"))
+        }
     }
 }
-
-aec_core::register_plugin!(
-    Env,
-    "gymnasium",
-    "Any gymnasium task (MuJoCo, classic control) through pyo3, with a cost wrapper.",
-    GymnasiumConfig
-);
 
 // ANCHOR: safety_gymnasium
 /// `type: safety_gymnasium`: a Safety-Gymnasium task, whose step returns its
@@ -195,7 +193,7 @@ pub struct SafetyGymnasiumConfig {
     /// A Safety-Gymnasium id, e.g. `SafetyPointGoal1-v0`.
     pub id: String,
     /// Keyword arguments of `safety_gymnasium.make`.
-    pub kwargs: serde_yaml::Value,
+    pub kwargs: serde_yaml_ng::Value,
     /// The time limit; `null` keeps the id's own (1000 for Goal tasks).
     pub max_episode_steps: Option<usize>,
     /// The budget on the task's cost.
@@ -236,22 +234,19 @@ impl SafetyGymnasiumConfig {
     }
 }
 
-#[typetag::serde(name = "safety_gymnasium")]
-impl EnvConfig for SafetyGymnasiumConfig {
-    fn build(&self) -> Result<Box<dyn Env>> {
-        self.shared()
-            .build(&[], CostSource::SafetyGymnasium(self.cost))
+aec_core::plugin! {
+    name: "safety_gymnasium",
+    summary: "A Safety-Gymnasium task (PointGoal1, CarGoal1, …) with its own cost, through pyo3.",
+    impl EnvConfig for SafetyGymnasiumConfig {
+        fn build(&self, _ctx: &BuildContext) -> Result<Box<dyn Env>> {
+            self.shared()
+                .build(&[], CostSource::SafetyGymnasium(self.cost))
+        }
     }
-
-    fn validate(&self, path: &str) -> Result<()> {
-        self.shared().validate(path)?;
-        check::non_negative(&check::join(path, "cost"), "limit", self.cost.limit)
+    impl PluginConfig {
+        fn validate(&self, path: &str) -> Result<()> {
+            self.shared().validate(path)?;
+            check::non_negative(&check::join(path, "cost"), "limit", self.cost.limit)
+        }
     }
 }
-
-aec_core::register_plugin!(
-    Env,
-    "safety_gymnasium",
-    "A Safety-Gymnasium task (PointGoal1, CarGoal1, …) with its own cost, through pyo3.",
-    SafetyGymnasiumConfig
-);

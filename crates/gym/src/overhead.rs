@@ -35,7 +35,10 @@ pub fn measure(id: &str, cost: &dyn CostWrapperConfig, steps: usize) -> Result<O
         max_episode_steps: None,
         imports: Vec::new(),
     };
-    let python = PyEnv::make(&spec, CostSource::Wrapper(cost.build()?))?;
+    let python = PyEnv::make(
+        &spec,
+        CostSource::Wrapper(cost.build(&aec_core::BuildContext::new("env.cost"))?),
+    )?;
     let python_s = crate::python::exclusive(|py| -> Result<f64> {
         shim(py)?
             .call_method1("raw_step_loop", (python.py_env().bind(py), steps, 0u64))
@@ -43,7 +46,10 @@ pub fn measure(id: &str, cost: &dyn CostWrapperConfig, steps: usize) -> Result<O
             .map_err(|e| env_error(py, "the Python step loop", &e))
     })?;
 
-    let mut bridged = PyEnv::make(&spec, CostSource::Wrapper(cost.build()?))?;
+    let mut bridged = PyEnv::make(
+        &spec,
+        CostSource::Wrapper(cost.build(&aec_core::BuildContext::new("env.cost"))?),
+    )?;
     let space = bridged.action_space().clone();
     let mut rng = aec_core::rng::Rng::seed_from_u64(0);
     let actions: Vec<Vec<f32>> = (0..steps).map(|_| space.sample(&mut rng)).collect();

@@ -4,8 +4,8 @@
 
 use aec_core::{CostWrapperConfig, Env, EnvConfig};
 use aec_gym::bridge::{CostSource, MakeSpec, PyEnv};
-use aec_gym::costs::{CircleConfig, VelocityConfig};
 use aec_gym::python::exclusive;
+use aec_plugin_costs::{CircleConfig, VelocityConfig};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use rand::SeedableRng;
@@ -57,7 +57,11 @@ fn velocity_cost_matches_info(id: &str, planar: bool) {
     let spec = spec("gymnasium", id, "{}");
     let mut env = PyEnv::make(
         &spec,
-        CostSource::Wrapper(VelocityConfig::default().build().unwrap()),
+        CostSource::Wrapper(
+            VelocityConfig::default()
+                .build(&aec_core::BuildContext::default())
+                .unwrap(),
+        ),
     )
     .unwrap();
     let seed = 5;
@@ -119,7 +123,11 @@ fn circle_reward_and_cost_follow_the_positions_in_qpos() {
         x_limit: 6.0,
         ..CircleConfig::default()
     };
-    let mut env = PyEnv::make(&spec, CostSource::Wrapper(config.build().unwrap())).unwrap();
+    let mut env = PyEnv::make(
+        &spec,
+        CostSource::Wrapper(config.build(&aec_core::BuildContext::default()).unwrap()),
+    )
+    .unwrap();
     let obs = env.reset(Some(3)).unwrap();
     let qpos = |env: &PyEnv| -> [f64; 2] {
         exclusive(|py| {
@@ -232,7 +240,7 @@ fn point_goal1_episodes_yield_the_envs_own_cost() {
 
 #[test]
 fn sac_learns_pendulum_through_the_bridge() {
-    aec_plugin_basic::link();
+    aec_plugins::link_all();
     aec_gym::link();
     let preset = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../../examples/configs/pendulum/sac.yaml");
@@ -249,7 +257,10 @@ fn sac_learns_pendulum_through_the_bridge() {
     let config =
         aec_core::config::load(aec_core::config::Source::File(&preset), &overrides).unwrap();
     // A uniformly random policy over 5 episodes.
-    let mut env = config.env.build().unwrap();
+    let mut env = config
+        .env
+        .build(&aec_core::BuildContext::new("env"))
+        .unwrap();
     let mut rng = aec_core::rng::Rng::seed_from_u64(9);
     let mut random_return = 0.0;
     for episode in 0..5 {
@@ -263,11 +274,11 @@ fn sac_learns_pendulum_through_the_bridge() {
         }
     }
     let dir = tempfile::tempdir().unwrap();
-    let summary = aec_agents::train(
+    let summary = aec_train::train(
         &config,
-        &aec_agents::TrainOptions {
+        &aec_train::TrainOptions {
             progress: false,
-            ..aec_agents::TrainOptions::new(dir.path().join("run"))
+            ..aec_train::TrainOptions::new(dir.path().join("run"))
         },
     )
     .unwrap()
@@ -286,7 +297,11 @@ fn sac_learns_pendulum_through_the_bridge() {
 fn unsupported_spaces_are_refused_before_training() {
     let err = PyEnv::make(
         &spec("gymnasium", "CartPole-v1", "{}"),
-        CostSource::Wrapper(aec_gym::costs::NoCostConfig::default().build().unwrap()),
+        CostSource::Wrapper(
+            aec_plugin_costs::NoCostConfig::default()
+                .build(&aec_core::BuildContext::default())
+                .unwrap(),
+        ),
     )
     .unwrap_err()
     .to_string();
@@ -297,11 +312,11 @@ fn unsupported_spaces_are_refused_before_training() {
 #[test]
 fn the_gymnasium_config_builds_through_the_env_registry() {
     aec_gym::link();
-    let config: Box<dyn EnvConfig> = serde_yaml::from_str(
+    let config: Box<dyn EnvConfig> = serde_yaml_ng::from_str(
         "{type: gymnasium, id: Swimmer-v4, cost: {type: velocity, limit: {limit: 24.516, kind: discounted}}}",
     )
     .unwrap();
-    let env = config.build().unwrap();
+    let env = config.build(&aec_core::BuildContext::new("env")).unwrap();
     assert_eq!(env.observation_space().dim(), 8);
     assert_eq!(env.action_space().dim(), 2);
     assert_eq!(env.max_episode_steps(), Some(1000));

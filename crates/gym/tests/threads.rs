@@ -7,13 +7,17 @@
 
 use aec_core::{CostLimit, CostWrapperConfig, Env, LimitKind};
 use aec_gym::bridge::{CostSource, MakeSpec, PyEnv};
-use aec_gym::costs::VelocityConfig;
+use aec_plugin_costs::VelocityConfig;
 use rand::SeedableRng;
 
 /// Rewards and costs of 150 seeded random steps of `id`, from a fresh env.
 fn rollout(kind: &'static str, id: &str, seed: u64) -> Vec<(f64, f64)> {
     let cost = match kind {
-        "gymnasium" => CostSource::Wrapper(VelocityConfig::default().build().unwrap()),
+        "gymnasium" => CostSource::Wrapper(
+            VelocityConfig::default()
+                .build(&aec_core::BuildContext::default())
+                .unwrap(),
+        ),
         _ => CostSource::SafetyGymnasium(CostLimit {
             limit: 25.0,
             kind: LimitKind::PerEpisode,

@@ -5,7 +5,6 @@
 //! them as tensors, which checkpoints save like any other.
 
 use aec_core::{PluginState, Result, Stateful};
-use serde_json::json;
 use tch::Tensor;
 
 /// Adam's hyper-parameters.
@@ -113,26 +112,23 @@ impl Adam {
 
 impl Stateful for Adam {
     fn state(&self) -> Result<PluginState> {
-        let mut tensors = Vec::new();
+        let mut state = PluginState::new();
+        state.put("steps", self.steps);
         for (i, (m, v)) in self
             .first_moments
             .iter()
             .zip(&self.second_moments)
             .enumerate()
         {
-            tensors.push((format!("m.{i}"), m.shallow_clone()));
-            tensors.push((format!("v.{i}"), v.shallow_clone()));
+            state
+                .put_tensor(&format!("m.{i}"), m)
+                .put_tensor(&format!("v.{i}"), v);
         }
-        Ok(PluginState {
-            values: json!({ "steps": self.steps }),
-            tensors,
-        })
+        Ok(state)
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
-        let steps = state.values["steps"]
-            .as_i64()
-            .ok_or_else(|| aec_core::Error::State("Adam state lacks `steps`".into()))?;
+        let steps = state.get("steps")?;
         tch::no_grad(|| -> Result<()> {
             for i in 0..self.params.len() {
                 self.first_moments[i].copy_(state.tensor(&format!("m.{i}"))?);
@@ -187,14 +183,7 @@ mod tests {
             for i in 0..10 {
                 if split == Some(i) {
                     let saved = adam.state().unwrap();
-                    let copied = PluginState {
-                        values: saved.values.clone(),
-                        tensors: saved
-                            .tensors
-                            .iter()
-                            .map(|(n, t)| (n.clone(), t.copy()))
-                            .collect(),
-                    };
+                    let copied = saved.deep_copy();
                     adam = Adam::new(vec![x.shallow_clone()], AdamConfig::with_lr(0.1));
                     adam.load_state(&copied).unwrap();
                 }

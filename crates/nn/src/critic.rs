@@ -120,8 +120,8 @@ impl CriticEnsemble for EnsembleCritic {
 
 impl Stateful for EnsembleCritic {
     fn state(&self) -> Result<PluginState> {
-        let mut state =
-            PluginState::nested(serde_json::json!({}), vec![("adam", self.adam.state()?)]);
+        let mut state = PluginState::new();
+        state.with_part("adam", self.adam.state()?);
         save_store(&mut state, "online", &self.online_store);
         save_store(&mut state, "target", &self.target_store);
         Ok(state)
@@ -130,7 +130,7 @@ impl Stateful for EnsembleCritic {
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
         load_store(state, "online", &self.online_store)?;
         load_store(state, "target", &self.target_store)?;
-        self.adam.load_state(&state.part("adam"))
+        self.adam.load_state(&state.part("adam")?)
     }
 }
 
@@ -210,14 +210,7 @@ mod tests {
         let mut a = EnsembleCritic::new(&config);
         step(&mut a);
         let saved = a.state().unwrap();
-        let copied = PluginState {
-            values: saved.values.clone(),
-            tensors: saved
-                .tensors
-                .iter()
-                .map(|(n, t)| (n.clone(), t.copy()))
-                .collect(),
-        };
+        let copied = saved.deep_copy();
         tch::manual_seed(99);
         let mut b = EnsembleCritic::new(&config);
         b.load_state(&copied).unwrap();

@@ -16,7 +16,7 @@ pub fn sorted_variables(store: &nn::VarStore) -> Vec<(String, Tensor)> {
 /// (shallow: the tensors share storage with the store).
 pub fn save_store(state: &mut PluginState, prefix: &str, store: &nn::VarStore) {
     for (name, t) in sorted_variables(store) {
-        state.tensors.push((format!("{prefix}.{name}"), t));
+        state.put_tensor(&format!("{prefix}.{name}"), &t);
     }
 }
 

@@ -8,8 +8,9 @@
 //!
 //! so early steps are gentle and later ones firm. β and ρ are its state.
 
+use aec_core::plugin::BuildContext;
 use aec_core::{
-    Error, Metrics, MultiplierController, MultiplierControllerConfig, PluginState, Result, Stateful,
+    check, Metrics, MultiplierController, MultiplierControllerConfig, PluginState, Result, Stateful,
 };
 use serde::{Deserialize, Serialize};
 
@@ -43,50 +44,35 @@ impl Default for AugmentedLagrangianConfig {
 }
 // ANCHOR_END: config
 
-/// An error naming `key` under `path` when `ok` fails.
-fn require(path: &str, key: &str, value: f64, ok: bool, expected: &str) -> Result<()> {
-    if ok {
-        return Ok(());
+// ANCHOR: register
+aec_core::plugin! {
+    name: "augmented_lagrangian",
+    summary: "beta += rho (Jc - b) with a penalty weight rho that grows each update (method of multipliers).",
+    metrics: ["augmented_lagrangian/rho" => "the penalty weight ρ"],
+    impl MultiplierControllerConfig for AugmentedLagrangianConfig {
+        fn build(&self, _ctx: &BuildContext) -> Result<Box<dyn MultiplierController>> {
+            Ok(Box::new(AugmentedLagrangian {
+                config: self.clone(),
+                beta: self.beta_init.min(self.beta_max),
+                rho: self.rho_init,
+            }))
+        }
     }
-    Err(Error::OutOfRange {
-        key: format!("{path}.{key}"),
-        value: value.to_string(),
-        expected: expected.into(),
-    })
-}
-
-#[typetag::serde(name = "augmented_lagrangian")]
-impl MultiplierControllerConfig for AugmentedLagrangianConfig {
-    fn build(&self) -> Result<Box<dyn MultiplierController>> {
-        Ok(Box::new(AugmentedLagrangian {
-            config: self.clone(),
-            beta: self.beta_init.min(self.beta_max),
-            rho: self.rho_init,
-        }))
-    }
-
-    fn validate(&self, path: &str) -> Result<()> {
-        let c = self;
-        require(path, "beta_init", c.beta_init, c.beta_init >= 0.0, "≥ 0")?;
-        require(path, "rho_init", c.rho_init, c.rho_init > 0.0, "> 0")?;
-        require(path, "rho_growth", c.rho_growth, c.rho_growth >= 1.0, "≥ 1")?;
-        require(
-            path,
-            "rho_max",
-            c.rho_max,
-            c.rho_max >= c.rho_init,
-            "≥ rho_init",
-        )?;
-        require(path, "beta_max", c.beta_max, c.beta_max > 0.0, "> 0")
+    impl PluginConfig {
+        fn validate(&self, path: &str) -> Result<()> {
+            check::non_negative(path, "beta_init", self.beta_init)?;
+            check::positive(path, "rho_init", self.rho_init)?;
+            check::no_less(path, "rho_growth", self.rho_growth, 1.0)?;
+            check::no_less(path, "rho_max", self.rho_max, self.rho_init)?;
+            check::positive(path, "beta_max", self.beta_max)
+        }
     }
 }
+// ANCHOR_END: register
 
-aec_core::register_plugin!(
-    MultiplierController,
-    "augmented_lagrangian",
-    "beta += rho (Jc - b) with a penalty weight rho that grows each update (method of multipliers).",
-    AugmentedLagrangianConfig
-);
+/// The metric of ρ; the head logs it under its slot,
+/// `cost_critic/augmented_lagrangian/rho`.
+const RHO: &str = "augmented_lagrangian/rho";
 
 // ANCHOR: runtime
 /// The runtime controller.
@@ -116,22 +102,26 @@ impl MultiplierController for AugmentedLagrangian {
         self.beta
     }
 
+    fn metric_names(&self) -> Vec<&'static str> {
+        vec![RHO]
+    }
+
     fn metrics(&self, out: &mut Metrics) {
-        out.push("augmented_lagrangian/rho", self.rho);
+        out.push(RHO, self.rho);
     }
 }
 
 /// β and ρ change with every update, so a resumed run needs both.
 impl Stateful for AugmentedLagrangian {
     fn state(&self) -> Result<PluginState> {
-        Ok(PluginState::from_values(
-            serde_json::json!({ "beta": self.beta, "rho": self.rho }),
-        ))
+        let mut state = PluginState::new();
+        state.put("beta", self.beta).put("rho", self.rho);
+        Ok(state)
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
-        self.beta = state.value("beta")?;
-        self.rho = state.value("rho")?;
+        self.beta = state.get("beta")?;
+        self.rho = state.get("rho")?;
         Ok(())
     }
 }
@@ -140,6 +130,7 @@ impl Stateful for AugmentedLagrangian {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use aec_core::PluginConfig;
 
     fn controller() -> Box<dyn MultiplierController> {
         AugmentedLagrangianConfig {
@@ -149,7 +140,7 @@ mod tests {
             rho_max: 1.5,
             beta_max: 10.0,
         }
-        .build()
+        .build(&BuildContext::default())
         .unwrap()
     }
 

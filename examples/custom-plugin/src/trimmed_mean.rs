@@ -2,7 +2,8 @@
 //! sample and atom it sorts the N members' values, drops the `trim` lowest
 //! and the `trim` highest, and averages the rest.
 
-use aec_core::{Error, ReducerSpec, Result, Stateful, TargetReducer, TargetReducerConfig};
+use aec_core::plugin::BuildContext;
+use aec_core::{ReducerSpec, Result, Stateful, TargetReducer, TargetReducerConfig};
 use serde::{Deserialize, Serialize};
 use tch::{Kind, Tensor};
 
@@ -23,32 +24,22 @@ impl Default for TrimmedMeanConfig {
 // ANCHOR_END: config
 
 // ANCHOR: register
-#[typetag::serde(name = "trimmed_mean")]
-impl TargetReducerConfig for TrimmedMeanConfig {
-    fn build(&self, spec: &ReducerSpec) -> Result<Box<dyn TargetReducer>> {
-        if 2 * self.trim >= spec.members {
-            return Err(Error::OutOfRange {
-                key: "trim".into(),
-                value: self.trim.to_string(),
-                expected: format!(
-                    "2·trim below the ensemble's {} members, so that one is kept",
-                    spec.members
-                ),
-            });
+aec_core::plugin! {
+    name: "trimmed_mean",
+    summary: "Mean over members after dropping the `trim` lowest and highest, atom by atom.",
+    impl TargetReducerConfig for TrimmedMeanConfig {
+        fn build(&self, ctx: &BuildContext, spec: &ReducerSpec) -> Result<Box<dyn TargetReducer>> {
+            if 2 * self.trim >= spec.members {
+                let why = format!("2·trim must be below the ensemble's {} members", spec.members);
+                return Err(ctx.invalid("trim", why));
+            }
+            Ok(Box::new(TrimmedMean {
+                trim: self.trim,
+                kept: spec.members - 2 * self.trim,
+            }))
         }
-        Ok(Box::new(TrimmedMean {
-            trim: self.trim,
-            kept: spec.members - 2 * self.trim,
-        }))
     }
 }
-
-aec_core::register_plugin!(
-    TargetReducer,
-    "trimmed_mean",
-    "Mean over members after dropping the `trim` lowest and highest, atom by atom.",
-    TrimmedMeanConfig
-);
 // ANCHOR_END: register
 
 // ANCHOR: runtime
@@ -78,7 +69,8 @@ mod tests {
     use super::*;
 
     fn build(trim: usize, members: usize) -> Result<Box<dyn TargetReducer>> {
-        TrimmedMeanConfig { trim }.build(&ReducerSpec { members, atoms: 1 })
+        let ctx = BuildContext::new("agent.cost_critic.reducer");
+        TrimmedMeanConfig { trim }.build(&ctx, &ReducerSpec { members, atoms: 1 })
     }
 
     #[test]
@@ -96,6 +88,9 @@ mod tests {
     #[test]
     fn trimming_every_member_is_refused_with_the_key() {
         let err = build(2, 4).unwrap_err().to_string();
-        assert!(err.contains("trim") && err.contains("4 members"), "{err}");
+        assert!(
+            err.contains("`agent.cost_critic.reducer.trim`") && err.contains("4 members"),
+            "{err}"
+        );
     }
 }

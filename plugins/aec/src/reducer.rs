@@ -1,12 +1,17 @@
 //! The `aec` target reducer (the paper's C^{N,K}, eqs. 8–9 and 11).
 
-use aec_core::metrics::names;
+use aec_core::plugin::BuildContext;
 use aec_core::{
-    check, Error, Metrics, PluginState, ReducerSpec, Result, Stateful, TargetReducer,
-    TargetReducerConfig,
+    check, Metrics, PluginState, ReducerSpec, Result, Stateful, TargetReducer, TargetReducerConfig,
 };
 use serde::{Deserialize, Serialize};
 use tch::{Kind, Tensor};
+
+/// The reducer's metrics, logged under the slot it fills
+/// (`cost_critic/aec/k`).
+pub const METRIC_K: &str = "aec/k";
+/// See [`METRIC_K`].
+pub const METRIC_BIAS: &str = "aec/bias";
 
 /// Gains of the PID controller on the bias δ, in members per unit of
 /// (scaled) bias: with several atoms per member, K moves by that many atoms.
@@ -81,26 +86,27 @@ impl Default for AecReducerConfig {
 }
 // ANCHOR_END: aec_config
 
-#[typetag::serde(name = "aec")]
-impl TargetReducerConfig for AecReducerConfig {
-    fn build(&self, spec: &ReducerSpec) -> Result<Box<dyn TargetReducer>> {
-        Ok(Box::new(AecReducer::new(self, spec)))
+aec_core::plugin! {
+    name: "aec",
+    summary: "Adaptive ensemble: keeps the N-|K| highest (K>0) or N+K lowest (K<0) values; a PID on the probe's bias sets K.",
+    metrics: [
+        "aec/k" => "AEC's K: keep the N − K highest (K > 0) or N + K lowest (K < 0) pooled values",
+        "aec/bias" => "the last bias δ that AEC's controller received",
+    ],
+    impl TargetReducerConfig for AecReducerConfig {
+        fn build(&self, _ctx: &BuildContext, spec: &ReducerSpec) -> Result<Box<dyn TargetReducer>> {
+            Ok(Box::new(AecReducer::new(self, spec)))
+        }
     }
-
-    fn validate(&self, path: &str) -> Result<()> {
-        let pid = check::join(path, "pid");
-        check::non_negative(&pid, "kp", self.pid.kp)?;
-        check::non_negative(&pid, "ki", self.pid.ki)?;
-        check::non_negative(&pid, "kd", self.pid.kd)
+    impl PluginConfig {
+        fn validate(&self, path: &str) -> Result<()> {
+            let pid = check::join(path, "pid");
+            check::non_negative(&pid, "kp", self.pid.kp)?;
+            check::non_negative(&pid, "ki", self.pid.ki)?;
+            check::non_negative(&pid, "kd", self.pid.kd)
+        }
     }
 }
-
-aec_core::register_plugin!(
-    TargetReducer,
-    "aec",
-    "Adaptive ensemble: keeps the N-|K| highest (K>0) or N+K lowest (K<0) values; a PID on the probe's bias sets K.",
-    AecReducerConfig
-);
 
 /// The PID controller that sets K from the bias δ.
 ///
@@ -240,26 +246,30 @@ impl TargetReducer for AecReducer {
         self.last_bias = Some(bias);
     }
 
+    fn metric_names(&self) -> Vec<&'static str> {
+        vec![METRIC_K, METRIC_BIAS]
+    }
+
     fn metrics(&self, out: &mut Metrics) {
-        out.push(names::AEC_K, self.k() as f64);
+        out.push(METRIC_K, self.k() as f64);
         if let Some(b) = self.last_bias {
-            out.push(names::AEC_BIAS, b);
+            out.push(METRIC_BIAS, b);
         }
     }
 }
 
 impl Stateful for AecReducer {
     fn state(&self) -> Result<PluginState> {
-        Ok(PluginState::from_values(serde_json::json!({
-            "controller": self.controller,
-            "last_bias": self.last_bias,
-        })))
+        let mut state = PluginState::new();
+        state
+            .put("controller", &self.controller)
+            .put("last_bias", self.last_bias);
+        Ok(state)
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
-        self.controller = serde_json::from_value(state.values["controller"].clone())
-            .map_err(|e| Error::State(format!("aec controller: {e}")))?;
-        self.last_bias = state.values["last_bias"].as_f64();
+        self.controller = state.get("controller")?;
+        self.last_bias = state.get("last_bias")?;
         Ok(())
     }
 }

@@ -1,6 +1,7 @@
 //! The `mlp` critic ensemble: N scalar critics `Q_i(s, a)`, each an MLP on
 //! `[s, a]`, evaluated together by [`aec_nn::EnsembleMlp`].
 
+use aec_core::plugin::BuildContext;
 use aec_core::{check, CriticEnsemble, CriticEnsembleConfig, CriticSpec, Result};
 use aec_nn::{EnsembleCritic, EnsembleCriticShape};
 use serde::{Deserialize, Serialize};
@@ -43,25 +44,22 @@ impl MlpEnsembleConfig {
     }
 }
 
-#[typetag::serde(name = "mlp")]
-impl CriticEnsembleConfig for MlpEnsembleConfig {
-    fn build(&self, spec: &CriticSpec) -> Result<Box<dyn CriticEnsemble>> {
-        Ok(Box::new(MlpEnsemble::new(&self.shape(spec))))
+aec_core::plugin! {
+    name: "mlp",
+    summary: "N scalar MLP critics Q_i(s, a) evaluated as one batched matmul per layer.",
+    impl CriticEnsembleConfig for MlpEnsembleConfig {
+        fn build(&self, _ctx: &BuildContext, spec: &CriticSpec) -> Result<Box<dyn CriticEnsemble>> {
+            Ok(Box::new(MlpEnsemble::new(&self.shape(spec))))
+        }
     }
-
-    fn validate(&self, path: &str) -> Result<()> {
-        check::at_least(path, "members", self.members, 1)?;
-        check::layer_widths(path, "hidden", &self.hidden)?;
-        check::positive(path, "lr", self.lr)
+    impl PluginConfig {
+        fn validate(&self, path: &str) -> Result<()> {
+            check::at_least(path, "members", self.members, 1)?;
+            check::layer_widths(path, "hidden", &self.hidden)?;
+            check::positive(path, "lr", self.lr)
+        }
     }
 }
-
-aec_core::register_plugin!(
-    CriticEnsemble,
-    "mlp",
-    "N scalar MLP critics Q_i(s, a) evaluated as one batched matmul per layer.",
-    MlpEnsembleConfig
-);
 
 #[cfg(test)]
 mod tests {
@@ -81,7 +79,9 @@ mod tests {
             obs_dim: 3,
             act_dim: 2,
         };
-        let ensemble = config.build(&spec).unwrap();
+        let ensemble = config
+            .build(&aec_core::BuildContext::default(), &spec)
+            .unwrap();
         assert_eq!((ensemble.members(), ensemble.atoms()), (4, 1));
         let obs = Tensor::randn([5, 3], (Kind::Float, Device::Cpu));
         let act = Tensor::randn([5, 2], (Kind::Float, Device::Cpu));

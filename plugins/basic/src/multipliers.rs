@@ -1,7 +1,8 @@
 //! The `fixed` and `lagrangian` multiplier controllers.
 
+use aec_core::plugin::BuildContext;
 use aec_core::{
-    check, Error, MultiplierController, MultiplierControllerConfig, PluginState, Result, Stateful,
+    check, MultiplierController, MultiplierControllerConfig, PluginState, Result, Stateful,
 };
 use serde::{Deserialize, Serialize};
 
@@ -19,23 +20,20 @@ impl Default for FixedMultiplierConfig {
     }
 }
 
-#[typetag::serde(name = "fixed")]
-impl MultiplierControllerConfig for FixedMultiplierConfig {
-    fn build(&self) -> Result<Box<dyn MultiplierController>> {
-        Ok(Box::new(FixedMultiplier { beta: self.beta }))
+aec_core::plugin! {
+    name: "fixed",
+    summary: "A constant beta, for bias studies.",
+    impl MultiplierControllerConfig for FixedMultiplierConfig {
+        fn build(&self, _ctx: &BuildContext) -> Result<Box<dyn MultiplierController>> {
+            Ok(Box::new(FixedMultiplier { beta: self.beta }))
+        }
     }
-
-    fn validate(&self, path: &str) -> Result<()> {
-        check::non_negative(path, "beta", self.beta)
+    impl PluginConfig {
+        fn validate(&self, path: &str) -> Result<()> {
+            check::non_negative(path, "beta", self.beta)
+        }
     }
 }
-
-aec_core::register_plugin!(
-    MultiplierController,
-    "fixed",
-    "A constant beta, for bias studies.",
-    FixedMultiplierConfig
-);
 
 /// The runtime `fixed` controller.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -91,31 +89,28 @@ impl Default for LagrangianMultiplierConfig {
     }
 }
 
-#[typetag::serde(name = "lagrangian")]
-impl MultiplierControllerConfig for LagrangianMultiplierConfig {
-    fn build(&self) -> Result<Box<dyn MultiplierController>> {
-        Ok(Box::new(LagrangianMultiplier {
-            config: self.clone(),
-            beta: self.beta_init.min(self.beta_max),
-        }))
+aec_core::plugin! {
+    name: "lagrangian",
+    summary: "Gradient ascent on beta (or log beta) with its own step size: the SAC-Lagrangian update.",
+    impl MultiplierControllerConfig for LagrangianMultiplierConfig {
+        fn build(&self, _ctx: &BuildContext) -> Result<Box<dyn MultiplierController>> {
+            Ok(Box::new(LagrangianMultiplier {
+                config: self.clone(),
+                beta: self.beta_init.min(self.beta_max),
+            }))
+        }
     }
-
-    fn validate(&self, path: &str) -> Result<()> {
-        check::positive(path, "lr", self.lr)?;
-        check::positive(path, "beta_max", self.beta_max)?;
-        match self.parametrization {
-            Parametrization::Beta => check::non_negative(path, "beta_init", self.beta_init),
-            Parametrization::LogBeta => check::positive(path, "beta_init", self.beta_init),
+    impl PluginConfig {
+        fn validate(&self, path: &str) -> Result<()> {
+            check::positive(path, "lr", self.lr)?;
+            check::positive(path, "beta_max", self.beta_max)?;
+            match self.parametrization {
+                Parametrization::Beta => check::non_negative(path, "beta_init", self.beta_init),
+                Parametrization::LogBeta => check::positive(path, "beta_init", self.beta_init),
+            }
         }
     }
 }
-
-aec_core::register_plugin!(
-    MultiplierController,
-    "lagrangian",
-    "Gradient ascent on beta (or log beta) with its own step size: the SAC-Lagrangian update.",
-    LagrangianMultiplierConfig
-);
 
 /// The runtime `lagrangian` controller.
 #[derive(Clone, Debug, PartialEq)]
@@ -142,15 +137,13 @@ impl MultiplierController for LagrangianMultiplier {
 
 impl Stateful for LagrangianMultiplier {
     fn state(&self) -> Result<PluginState> {
-        Ok(PluginState::from_values(
-            serde_json::json!({ "beta": self.beta }),
-        ))
+        let mut state = PluginState::new();
+        state.put("beta", self.beta);
+        Ok(state)
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
-        self.beta = state.values["beta"]
-            .as_f64()
-            .ok_or_else(|| Error::State("lagrangian state lacks `beta`".into()))?;
+        self.beta = state.get("beta")?;
         Ok(())
     }
 }
@@ -165,7 +158,7 @@ mod tests {
             lr: 0.1,
             ..Default::default()
         }
-        .build()
+        .build(&aec_core::BuildContext::default())
         .unwrap();
         // β: 0 → 0.1·(15 − 10) = 0.5 → 0.5 + 0.1·(12 − 10) = 0.7 → max(0, 0.7 − 1.0) = 0.
         assert!((c.update(15.0, 10.0) - 0.5).abs() < 1e-12);
@@ -181,7 +174,7 @@ mod tests {
             parametrization: Parametrization::LogBeta,
             beta_max: 100.0,
         }
-        .build()
+        .build(&aec_core::BuildContext::default())
         .unwrap();
         let beta = c.update(20.0, 10.0);
         assert!((beta - 2.0 * 1.0f64.exp()).abs() < 1e-12);
@@ -191,7 +184,9 @@ mod tests {
 
     #[test]
     fn fixed_beta_ignores_the_estimate() {
-        let mut c = FixedMultiplierConfig { beta: 0.5 }.build().unwrap();
+        let mut c = FixedMultiplierConfig { beta: 0.5 }
+            .build(&aec_core::BuildContext::default())
+            .unwrap();
         assert_eq!(c.update(1e6, 0.0), 0.5);
     }
 }

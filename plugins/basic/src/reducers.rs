@@ -1,6 +1,7 @@
 //! The `min`, `max` and `mean` target reducers: a fixed reduction over the
 //! ensemble members, atom by atom.
 
+use aec_core::plugin::BuildContext;
 use aec_core::{ReducerSpec, Result, Stateful, TargetReducer, TargetReducerConfig};
 use serde::{Deserialize, Serialize};
 use tch::{Kind, Tensor};
@@ -34,14 +35,15 @@ macro_rules! fixed_reducer {
         #[serde(deny_unknown_fields)]
         pub struct $config {}
 
-        #[typetag::serde(name = $name)]
-        impl TargetReducerConfig for $config {
-            fn build(&self, _spec: &ReducerSpec) -> Result<Box<dyn TargetReducer>> {
-                Ok(Box::new(Reduction::$variant))
+        aec_core::plugin! {
+            name: $name,
+            summary: $summary,
+            impl TargetReducerConfig for $config {
+                fn build(&self, _ctx: &BuildContext, _spec: &ReducerSpec) -> Result<Box<dyn TargetReducer>> {
+                    Ok(Box::new(Reduction::$variant))
+                }
             }
         }
-
-        aec_core::register_plugin!(TargetReducer, $name, $summary, $config);
     };
 }
 
@@ -119,7 +121,7 @@ mod tests {
 
     #[test]
     fn unknown_keys_in_a_reducer_block_are_rejected() {
-        let err = serde_yaml::from_str::<Box<dyn TargetReducerConfig>>("{type: min, k: 3}")
+        let err = serde_yaml_ng::from_str::<Box<dyn TargetReducerConfig>>("{type: min, k: 3}")
             .unwrap_err()
             .to_string();
         assert!(err.contains("unknown field `k`"), "{err}");

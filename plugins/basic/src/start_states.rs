@@ -1,6 +1,7 @@
 //! The `replay` start-state buffer: plain replay states, the "w/o FCB"
 //! baseline (the usual estimate E_{s~D}[C(s, π(s))]).
 
+use aec_core::plugin::BuildContext;
 use aec_core::rng::Rng;
 use aec_core::{ReplayBuffer, Result, StartStateBuffer, StartStateBufferConfig, Stateful};
 use serde::{Deserialize, Serialize};
@@ -11,19 +12,15 @@ use tch::Tensor;
 #[serde(deny_unknown_fields)]
 pub struct ReplayStartStatesConfig {}
 
-#[typetag::serde(name = "replay")]
-impl StartStateBufferConfig for ReplayStartStatesConfig {
-    fn build(&self, _obs_dim: usize) -> Result<Box<dyn StartStateBuffer>> {
-        Ok(Box::new(ReplayStartStates))
+aec_core::plugin! {
+    name: "replay",
+    summary: "States drawn uniformly from the replay buffer (the w/o FCB baseline).",
+    impl StartStateBufferConfig for ReplayStartStatesConfig {
+        fn build(&self, _ctx: &BuildContext, _obs_dim: usize) -> Result<Box<dyn StartStateBuffer>> {
+            Ok(Box::new(ReplayStartStates))
+        }
     }
 }
-
-aec_core::register_plugin!(
-    StartStateBuffer,
-    "replay",
-    "States drawn uniformly from the replay buffer (the w/o FCB baseline).",
-    ReplayStartStatesConfig
-);
 
 /// The runtime `replay` source; it keeps nothing of its own.
 #[derive(Clone, Copy, Debug, Default)]

@@ -3,6 +3,7 @@
 //! `E_{s0 ~ FCB}[C(s0, π(s0))]`, which is what the limit b bounds, instead of
 //! the mean of C over replay states, most of which are not start states.
 
+use aec_core::plugin::BuildContext;
 use aec_core::rng::Rng;
 use aec_core::{
     check, Error, PluginState, ReplayBuffer, Result, StartStateBuffer, StartStateBufferConfig,
@@ -27,23 +28,20 @@ impl Default for FirstCBufferConfig {
     }
 }
 
-#[typetag::serde(name = "first_c_buffer")]
-impl StartStateBufferConfig for FirstCBufferConfig {
-    fn build(&self, obs_dim: usize) -> Result<Box<dyn StartStateBuffer>> {
-        Ok(Box::new(FirstCBuffer::new(self.capacity, obs_dim)))
+aec_core::plugin! {
+    name: "first_c_buffer",
+    summary: "FCB: a FIFO of the first observation of every episode; J_c is estimated on these states.",
+    impl StartStateBufferConfig for FirstCBufferConfig {
+        fn build(&self, _ctx: &BuildContext, obs_dim: usize) -> Result<Box<dyn StartStateBuffer>> {
+            Ok(Box::new(FirstCBuffer::new(self.capacity, obs_dim)))
+        }
     }
-
-    fn validate(&self, path: &str) -> Result<()> {
-        check::at_least(path, "capacity", self.capacity, 1)
+    impl PluginConfig {
+        fn validate(&self, path: &str) -> Result<()> {
+            check::at_least(path, "capacity", self.capacity, 1)
+        }
     }
 }
-
-aec_core::register_plugin!(
-    StartStateBuffer,
-    "first_c_buffer",
-    "FCB: a FIFO of the first observation of every episode; J_c is estimated on these states.",
-    FirstCBufferConfig
-);
 // ANCHOR_END: plugin
 
 /// A ring of start observations, `[capacity, obs_dim]` in one array.
@@ -124,19 +122,15 @@ impl StartStateBuffer for FirstCBuffer {
 
 impl Stateful for FirstCBuffer {
     fn state(&self) -> Result<PluginState> {
-        Ok(PluginState {
-            values: serde_json::json!({ "len": self.len, "next": self.next }),
-            tensors: vec![("rows".into(), Tensor::from_slice(&self.rows))],
-        })
+        let mut state = PluginState::new();
+        state
+            .put("len", self.len)
+            .put("next", self.next)
+            .put_tensor("rows", &Tensor::from_slice(&self.rows));
+        Ok(state)
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
-        let field = |k: &str| {
-            state.values[k]
-                .as_u64()
-                .map(|v| v as usize)
-                .ok_or_else(|| Error::State(format!("first_c_buffer lacks `{k}`")))
-        };
         let rows = Vec::<f32>::try_from(state.tensor("rows")?)?;
         if rows.len() != self.rows.len() {
             return Err(Error::State(format!(
@@ -146,8 +140,8 @@ impl Stateful for FirstCBuffer {
             )));
         }
         self.rows = rows;
-        self.len = field("len")?;
-        self.next = field("next")?;
+        self.len = state.get("len")?;
+        self.next = state.get("next")?;
         Ok(())
     }
 }

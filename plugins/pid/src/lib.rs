@@ -18,8 +18,9 @@
 
 use std::collections::VecDeque;
 
+use aec_core::plugin::BuildContext;
 use aec_core::{
-    check, Error, MultiplierController, MultiplierControllerConfig, PluginState, Result, Stateful,
+    check, MultiplierController, MultiplierControllerConfig, PluginState, Result, Stateful,
 };
 use serde::{Deserialize, Serialize};
 
@@ -62,30 +63,27 @@ impl Default for PidMultiplierConfig {
 }
 // ANCHOR_END: pid_config
 
-#[typetag::serde(name = "pid")]
-impl MultiplierControllerConfig for PidMultiplierConfig {
-    fn build(&self) -> Result<Box<dyn MultiplierController>> {
-        Ok(Box::new(PidMultiplier::new(self.clone())))
+aec_core::plugin! {
+    name: "pid",
+    summary: "PID Lagrangian (Stooke et al. 2020): EMA proportional, integral >= 0, one-sided delayed derivative.",
+    impl MultiplierControllerConfig for PidMultiplierConfig {
+        fn build(&self, _ctx: &BuildContext) -> Result<Box<dyn MultiplierController>> {
+            Ok(Box::new(PidMultiplier::new(self.clone())))
+        }
     }
-
-    fn validate(&self, path: &str) -> Result<()> {
-        check::non_negative(path, "kp", self.kp)?;
-        check::non_negative(path, "ki", self.ki)?;
-        check::non_negative(path, "kd", self.kd)?;
-        check::half_open(path, "p_ema", self.p_ema, 0.0, 1.0)?;
-        check::half_open(path, "d_ema", self.d_ema, 0.0, 1.0)?;
-        check::at_least(path, "d_delay", self.d_delay, 1)?;
-        check::non_negative(path, "beta_init", self.beta_init)?;
-        check::positive(path, "beta_max", self.beta_max)
+    impl PluginConfig {
+        fn validate(&self, path: &str) -> Result<()> {
+            check::non_negative(path, "kp", self.kp)?;
+            check::non_negative(path, "ki", self.ki)?;
+            check::non_negative(path, "kd", self.kd)?;
+            check::half_open(path, "p_ema", self.p_ema, 0.0, 1.0)?;
+            check::half_open(path, "d_ema", self.d_ema, 0.0, 1.0)?;
+            check::at_least(path, "d_delay", self.d_delay, 1)?;
+            check::non_negative(path, "beta_init", self.beta_init)?;
+            check::positive(path, "beta_max", self.beta_max)
+        }
     }
 }
-
-aec_core::register_plugin!(
-    MultiplierController,
-    "pid",
-    "PID Lagrangian (Stooke et al. 2020): EMA proportional, integral >= 0, one-sided delayed derivative.",
-    PidMultiplierConfig
-);
 
 /// The runtime controller.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -144,14 +142,11 @@ impl MultiplierController for PidMultiplier {
 
 impl Stateful for PidMultiplier {
     fn state(&self) -> Result<PluginState> {
-        serde_json::to_value(self)
-            .map(PluginState::from_values)
-            .map_err(|e| Error::State(format!("pid: {e}")))
+        PluginState::of(self)
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
-        *self = serde_json::from_value(state.values.clone())
-            .map_err(|e| Error::State(format!("pid: {e}")))?;
+        *self = state.read()?;
         Ok(())
     }
 }

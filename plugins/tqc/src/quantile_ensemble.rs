@@ -2,6 +2,7 @@
 //! `[s, a]` whose N2 outputs are the return's quantiles at
 //! `τ_i = (i + 0.5)/N2`. All members run as one batched matmul per layer.
 
+use aec_core::plugin::BuildContext;
 use aec_core::{check, CriticEnsemble, CriticEnsembleConfig, CriticSpec, Result};
 use aec_nn::{EnsembleCritic, EnsembleCriticShape};
 use serde::{Deserialize, Serialize};
@@ -50,26 +51,23 @@ impl QuantileEnsembleConfig {
     }
 }
 
-#[typetag::serde(name = "quantile")]
-impl CriticEnsembleConfig for QuantileEnsembleConfig {
-    fn build(&self, spec: &CriticSpec) -> Result<Box<dyn CriticEnsemble>> {
-        Ok(Box::new(QuantileEnsemble::new(&self.shape(spec))))
+aec_core::plugin! {
+    name: "quantile",
+    summary: "N1 distributional critics with N2 quantile atoms each (TQC), as one batched matmul per layer.",
+    impl CriticEnsembleConfig for QuantileEnsembleConfig {
+        fn build(&self, _ctx: &BuildContext, spec: &CriticSpec) -> Result<Box<dyn CriticEnsemble>> {
+            Ok(Box::new(QuantileEnsemble::new(&self.shape(spec))))
+        }
     }
-
-    fn validate(&self, path: &str) -> Result<()> {
-        check::at_least(path, "members", self.members, 1)?;
-        check::at_least(path, "quantiles", self.quantiles, 1)?;
-        check::layer_widths(path, "hidden", &self.hidden)?;
-        check::positive(path, "lr", self.lr)
+    impl PluginConfig {
+        fn validate(&self, path: &str) -> Result<()> {
+            check::at_least(path, "members", self.members, 1)?;
+            check::at_least(path, "quantiles", self.quantiles, 1)?;
+            check::layer_widths(path, "hidden", &self.hidden)?;
+            check::positive(path, "lr", self.lr)
+        }
     }
 }
-
-aec_core::register_plugin!(
-    CriticEnsemble,
-    "quantile",
-    "N1 distributional critics with N2 quantile atoms each (TQC), as one batched matmul per layer.",
-    QuantileEnsembleConfig
-);
 
 #[cfg(test)]
 mod tests {
@@ -91,7 +89,9 @@ mod tests {
             obs_dim: 4,
             act_dim: 2,
         };
-        let ensemble = config.build(&spec).unwrap();
+        let ensemble = config
+            .build(&aec_core::BuildContext::default(), &spec)
+            .unwrap();
         assert_eq!((ensemble.members(), ensemble.atoms()), (3, 7));
         let obs = Tensor::randn([5, 4], (Kind::Float, Device::Cpu));
         let act = Tensor::randn([5, 2], (Kind::Float, Device::Cpu));
@@ -116,7 +116,9 @@ mod tests {
             obs_dim: 1,
             act_dim: 1,
         };
-        let mut ensemble = config.build(&spec).unwrap();
+        let mut ensemble = config
+            .build(&aec_core::BuildContext::default(), &spec)
+            .unwrap();
         let act = Tensor::zeros([256, 1], (Kind::Float, Device::Cpu));
         for _ in 0..1500 {
             let obs = Tensor::rand([256, 1], (Kind::Float, Device::Cpu));

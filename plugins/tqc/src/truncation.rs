@@ -2,6 +2,7 @@
 //! target atoms of all N1 networks are pooled and sorted, and the
 //! `d · N1` largest are dropped.
 
+use aec_core::plugin::BuildContext;
 use aec_core::{Error, ReducerSpec, Result, Stateful, TargetReducer, TargetReducerConfig};
 use serde::{Deserialize, Serialize};
 use tch::Tensor;
@@ -22,31 +23,27 @@ impl Default for TruncationReducerConfig {
 }
 // ANCHOR_END: truncation_config
 
-#[typetag::serde(name = "tqc_truncation")]
-impl TargetReducerConfig for TruncationReducerConfig {
-    fn build(&self, spec: &ReducerSpec) -> Result<Box<dyn TargetReducer>> {
-        if self.drop_per_net >= spec.atoms {
-            return Err(Error::OutOfRange {
-                key: "drop_per_net".into(),
-                value: self.drop_per_net.to_string(),
-                expected: format!(
-                    "less than the ensemble's {} atoms per member, so that some atoms are kept",
-                    spec.atoms
-                ),
-            });
+aec_core::plugin! {
+    name: "tqc_truncation",
+    summary: "TQC: pools the N1*N2 target atoms, sorts them and keeps the smallest N1*(N2 - drop_per_net).",
+    impl TargetReducerConfig for TruncationReducerConfig {
+        fn build(&self, ctx: &BuildContext, spec: &ReducerSpec) -> Result<Box<dyn TargetReducer>> {
+            if self.drop_per_net >= spec.atoms {
+                return Err(Error::OutOfRange {
+                    key: ctx.key("drop_per_net"),
+                    value: self.drop_per_net.to_string(),
+                    expected: format!(
+                        "less than the ensemble's {} atoms per member, so that some atoms are kept",
+                        spec.atoms
+                    ),
+                });
+            }
+            Ok(Box::new(TruncationReducer {
+                kept: spec.members * (spec.atoms - self.drop_per_net),
+            }))
         }
-        Ok(Box::new(TruncationReducer {
-            kept: spec.members * (spec.atoms - self.drop_per_net),
-        }))
     }
 }
-
-aec_core::register_plugin!(
-    TargetReducer,
-    "tqc_truncation",
-    "TQC: pools the N1*N2 target atoms, sorts them and keeps the smallest N1*(N2 - drop_per_net).",
-    TruncationReducerConfig
-);
 
 /// The runtime reducer: keeps the `kept` smallest pooled atoms.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -93,7 +90,10 @@ mod tests {
         let tensor = Tensor::from_slice(&values).view([n as i64, b as i64, atoms as i64]);
         for drop in 0..atoms {
             let reducer = TruncationReducerConfig { drop_per_net: drop }
-                .build(&ReducerSpec { members: n, atoms })
+                .build(
+                    &aec_core::BuildContext::default(),
+                    &ReducerSpec { members: n, atoms },
+                )
                 .unwrap();
             let got = reducer.reduce(&tensor);
             let kept = n * (atoms - drop);
@@ -113,10 +113,13 @@ mod tests {
     #[test]
     fn dropping_every_atom_is_refused_with_the_key_and_the_limit() {
         let err = TruncationReducerConfig { drop_per_net: 25 }
-            .build(&ReducerSpec {
-                members: 5,
-                atoms: 25,
-            })
+            .build(
+                &aec_core::BuildContext::default(),
+                &ReducerSpec {
+                    members: 5,
+                    atoms: 25,
+                },
+            )
             .unwrap_err()
             .to_string();
         assert!(err.contains("drop_per_net") && err.contains("25"), "{err}");

@@ -6,17 +6,17 @@
 use std::fmt::Debug;
 use std::marker::PhantomData;
 
-use aec_core::registry::{required_default, Role};
-use aec_core::{check, CriticEnsembleConfig, Result, TargetReducerConfig};
+use aec_core::{check, AgentConfig, Result};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
+pub use crate::actor::PolicyConfig;
 use crate::constraint::ConstraintConfig;
-use crate::critic_terms::ActorValue;
+use crate::critic::{ActorValue, CriticConfig, CriticSlots};
 
 /// The defaults that set one member of the SAC family apart.
 pub trait SacPreset: Clone + Debug + Default + Send + Sync + 'static {
-    /// The reward critic when `reward_critic` is left out.
-    fn reward_critic() -> CriticConfig;
+    /// The default slots of the reward critic's plugins.
+    const REWARD_CRITIC: CriticSlots;
     /// The actor's value when `actor_value` is left out.
     fn actor_value() -> ActorValue;
 }
@@ -26,13 +26,18 @@ pub trait SacPreset: Clone + Debug + Default + Send + Sync + 'static {
 pub struct SacDefaults;
 
 impl SacPreset for SacDefaults {
-    fn reward_critic() -> CriticConfig {
-        CriticConfig::default()
-    }
+    const REWARD_CRITIC: CriticSlots = CriticSlots::REWARD;
 
     fn actor_value() -> ActorValue {
         ActorValue::Reduced
     }
+}
+
+/// `reward_critic` with the preset's defaults for what it leaves out.
+fn reward_critic<'de, D: Deserializer<'de>, P: SacPreset>(
+    deserializer: D,
+) -> std::result::Result<CriticConfig, D::Error> {
+    CriticConfig::deserialize_with_defaults(deserializer, P::REWARD_CRITIC)
 }
 
 /// `agent: { type: sac }`.
@@ -57,6 +62,7 @@ pub struct SacFamilyConfig<P: SacPreset> {
     /// The reward critic: an ensemble and the reducer of its targets.
     /// SAC: `mlp` with 2 members and `min`, the clipped double Q.
     /// TQC: `quantile` 5 × 25 and `tqc_truncation`.
+    #[serde(deserialize_with = "reward_critic::<_, P>")]
     pub reward_critic: CriticConfig,
     /// Which reward value the actor maximises: `reduced` (SAC), `mean`
     /// (TQC: all atoms, untruncated) or `first`.
@@ -78,7 +84,7 @@ impl<P: SacPreset> Default for SacFamilyConfig<P> {
             batch_size: 256,
             actor: PolicyConfig::default(),
             entropy: EntropyConfig::default(),
-            reward_critic: P::reward_critic(),
+            reward_critic: CriticConfig::defaults(P::REWARD_CRITIC),
             actor_value: P::actor_value(),
             cost_critic: None,
             preset: PhantomData,
@@ -86,33 +92,6 @@ impl<P: SacPreset> Default for SacFamilyConfig<P> {
     }
 }
 // ANCHOR_END: sac_config
-
-/// `agent.actor`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct PolicyConfig {
-    /// Hidden layer widths.
-    pub hidden: Vec<usize>,
-    /// Adam learning rate.
-    pub lr: f64,
-}
-
-impl PolicyConfig {
-    /// Checks the widths and the learning rate under `path`.
-    pub fn validate(&self, path: &str) -> Result<()> {
-        check::layer_widths(path, "hidden", &self.hidden)?;
-        check::positive(path, "lr", self.lr)
-    }
-}
-
-impl Default for PolicyConfig {
-    fn default() -> Self {
-        PolicyConfig {
-            hidden: vec![256, 256],
-            lr: 3e-4,
-        }
-    }
-}
 
 /// `agent.entropy`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -175,49 +154,6 @@ impl<'de> Deserialize<'de> for EntropyTarget {
     }
 }
 
-/// A critic: `{ ensemble: {type: …}, reducer: {type: …} }`.
-#[derive(Debug, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CriticConfig {
-    /// The CriticEnsemble plugin. Default: `mlp` (2 members).
-    #[serde(default = "default_ensemble")]
-    pub ensemble: Box<dyn CriticEnsembleConfig>,
-    /// The TargetReducer plugin. Default: `min`.
-    #[serde(default = "default_reducer")]
-    pub reducer: Box<dyn TargetReducerConfig>,
-}
-
-fn default_ensemble() -> Box<dyn CriticEnsembleConfig> {
-    required_default(Role::CriticEnsemble, "mlp")
-}
-
-fn default_reducer() -> Box<dyn TargetReducerConfig> {
-    required_default(Role::TargetReducer, "min")
-}
-
-impl Default for CriticConfig {
-    fn default() -> Self {
-        CriticConfig {
-            ensemble: default_ensemble(),
-            reducer: default_reducer(),
-        }
-    }
-}
-
-impl Clone for CriticConfig {
-    fn clone(&self) -> Self {
-        aec_core::config::clone_via_yaml(self)
-    }
-}
-
-impl CriticConfig {
-    /// Checks the plugins' ranges under `path`.
-    pub fn validate(&self, path: &str) -> Result<()> {
-        self.ensemble.validate(&check::join(path, "ensemble"))?;
-        self.reducer.validate(&check::join(path, "reducer"))
-    }
-}
-
 impl<P: SacPreset> SacFamilyConfig<P> {
     /// Checks every range under `path` (`agent`).
     pub fn check(&self, path: &str) -> Result<()> {
@@ -241,21 +177,24 @@ impl<P: SacPreset> SacFamilyConfig<P> {
 /// preset) as an agent `type`, built on the [`Sac`] runtime.
 macro_rules! sac_family_agent {
     ($config:ty, $name:literal, $summary:literal) => {
-        #[typetag::serde(name = $name)]
-        impl aec_core::AgentConfig for $config {
-            fn build(
-                &self,
-                spec: &aec_core::AgentSpec,
-            ) -> aec_core::Result<Box<dyn aec_core::Agent>> {
-                Ok(Box::new($crate::sac::Sac::new(self, spec)?))
+        aec_core::plugin! {
+            name: $name,
+            summary: $summary,
+            impl AgentConfig for $config {
+                fn build(
+                    &self,
+                    ctx: &aec_core::BuildContext,
+                    spec: &aec_core::AgentSpec,
+                ) -> aec_core::Result<Box<dyn aec_core::Agent>> {
+                    Ok(Box::new($crate::sac::Sac::new(self, ctx, spec)?))
+                }
             }
-
-            fn validate(&self, path: &str) -> aec_core::Result<()> {
-                self.check(path)
+            impl PluginConfig {
+                fn validate(&self, path: &str) -> aec_core::Result<()> {
+                    self.check(path)
+                }
             }
         }
-
-        aec_core::register_plugin!(Agent, $name, $summary, $config);
     };
 }
 pub(crate) use sac_family_agent;

@@ -10,23 +10,19 @@
 pub mod config;
 pub mod update;
 
-use aec_core::rng::{self, Rng, Stream};
 use aec_core::{
-    ActMode, Agent, AgentSpec, CriticValues, Metrics, PluginState, ProbeReport, ProbeSettings,
-    ReplayBuffer, Result, Stateful,
+    ActMode, Agent, AgentSpec, BuildContext, CriticValues, Metrics, PluginState, ProbeReport,
+    ProbeSettings, ReplayBuffer, Result, Stateful,
 };
 use aec_nn::{load_store, save_store, Adam, AdamConfig, SquashedGaussianActor};
-
-use crate::action_units::ActionUnits;
-use crate::critics::Critics;
 use tch::{nn, Device, Tensor};
 
 pub use config::{
-    CriticConfig, EntropyConfig, EntropyTarget, PolicyConfig, SacConfig, SacDefaults,
-    SacFamilyConfig, SacPreset,
+    EntropyConfig, EntropyTarget, PolicyConfig, SacConfig, SacDefaults, SacFamilyConfig, SacPreset,
 };
 
-use crate::critic_terms::ActorValue;
+use crate::agent_core::AgentCore;
+use crate::critic::ActorValue;
 
 /// The hyper-parameters an update reads, copied out of the config.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -43,27 +39,25 @@ pub struct SacSettings {
 #[derive(Debug)]
 pub struct Sac {
     pub(crate) settings: SacSettings,
-    pub(crate) units: ActionUnits,
-    pub(crate) act_dim: usize,
     pub(crate) actor_store: nn::VarStore,
     pub(crate) actor: SquashedGaussianActor,
     pub(crate) actor_adam: Adam,
-    pub(crate) critics: Critics,
+    pub(crate) core: AgentCore,
     pub(crate) log_alpha: Tensor,
     pub(crate) alpha_adam: Adam,
     pub(crate) target_entropy: f64,
-    pub(crate) exploration_rng: Rng,
-    pub(crate) sampling_rng: Rng,
-    pub(crate) updates: u64,
 }
 
 impl Sac {
     /// Builds the networks from libtorch's seeded generator and the plugins
     /// from their configs.
-    pub fn new<P: SacPreset>(config: &SacFamilyConfig<P>, spec: &AgentSpec) -> Result<Self> {
+    pub fn new<P: SacPreset>(
+        config: &SacFamilyConfig<P>,
+        ctx: &BuildContext,
+        spec: &AgentSpec,
+    ) -> Result<Self> {
         let obs_dim = spec.observation_space.dim();
         let act_dim = spec.action_space.dim();
-        let units = ActionUnits::new(&spec.action_space, "SAC")?;
         let actor_store = nn::VarStore::new(Device::Cpu);
         let actor = SquashedGaussianActor::new(
             &(actor_store.root() / "actor"),
@@ -75,7 +69,9 @@ impl Sac {
             actor_store.trainable_variables(),
             AdamConfig::with_lr(config.actor.lr),
         );
-        let critics = Critics::new(
+        let core = AgentCore::new(
+            "SAC",
+            ctx,
             &config.reward_critic,
             config.cost_critic.as_ref(),
             spec,
@@ -99,29 +95,19 @@ impl Sac {
                 learn_alpha: config.entropy.learn,
                 actor_value: config.actor_value,
             },
-            units,
-            act_dim,
             actor_store,
             actor,
             actor_adam,
-            critics,
+            core,
             log_alpha,
             alpha_adam,
             target_entropy,
-            exploration_rng: rng::stream(spec.seed, Stream::Exploration),
-            sampling_rng: rng::stream(spec.seed, Stream::Sampling),
-            updates: 0,
         })
     }
 
     /// The current entropy coefficient α.
     pub fn alpha(&self) -> f64 {
         self.log_alpha.exp().double_value(&[0])
-    }
-
-    /// Env-unit actions `[B, A]` → the actor's (−1, 1) units.
-    pub(crate) fn to_unit(&self, action: &Tensor) -> Tensor {
-        self.units.to_unit(action)
     }
 }
 
@@ -131,20 +117,23 @@ impl Agent for Sac {
         let unit = tch::no_grad(|| match mode {
             ActMode::Deterministic => self.actor.mode(&obs),
             ActMode::Explore => {
-                let noise =
-                    crate::noise::standard_normal(&mut self.exploration_rng, 1, self.act_dim);
+                let noise = crate::noise::standard_normal(
+                    &mut self.core.exploration_rng,
+                    1,
+                    self.core.act_dim,
+                );
                 self.actor.sample(&obs, &noise).action
             }
         });
-        self.units.to_env(&unit)
+        self.core.units.to_env(&unit)
     }
 
     fn observe_episode_start(&mut self, obs: &[f32]) {
-        self.critics.observe_episode_start(obs);
+        self.core.observe_episode_start(obs);
     }
 
     fn update(&mut self, replay: &mut ReplayBuffer, metrics: &mut Metrics) -> Result<()> {
-        let batch = replay.sample(self.settings.batch_size, &mut self.sampling_rng);
+        let batch = replay.sample(self.settings.batch_size, &mut self.core.sampling_rng);
         update::update(self, &batch, replay, metrics)
     }
 
@@ -153,37 +142,31 @@ impl Agent for Sac {
     }
 
     fn critic_values(&self, obs: &Tensor, action: &Tensor) -> CriticValues {
-        self.critics.values(obs, &self.to_unit(action))
+        self.core.critic_values(obs, action)
     }
 
     fn probe_settings(&self) -> Option<ProbeSettings> {
-        self.critics.probe_settings()
+        self.core.probe_settings()
     }
 
     fn observe_probe(&mut self, report: &ProbeReport) {
-        self.critics.observe_probe(report);
+        self.core.observe_probe(report);
+    }
+
+    fn extra_metric_names(&self) -> Vec<String> {
+        self.core.metric_names()
     }
 }
 
 impl Stateful for Sac {
     fn state(&self) -> Result<PluginState> {
-        let parts = vec![
-            ("actor_adam", self.actor_adam.state()?),
-            ("alpha_adam", self.alpha_adam.state()?),
-            ("critics", self.critics.state()?),
-        ];
-        let mut state = PluginState::nested(
-            serde_json::json!({
-                "updates": self.updates,
-                "exploration_rng": self.exploration_rng,
-                "sampling_rng": self.sampling_rng,
-            }),
-            parts,
-        );
-        save_store(&mut state, "actor", &self.actor_store);
+        let mut state = PluginState::new();
         state
-            .tensors
-            .push(("log_alpha".into(), self.log_alpha.shallow_clone()));
+            .with_part("actor_adam", self.actor_adam.state()?)
+            .with_part("alpha_adam", self.alpha_adam.state()?);
+        self.core.save_into(&mut state)?;
+        save_store(&mut state, "actor", &self.actor_store);
+        state.put_tensor("log_alpha", &self.log_alpha);
         Ok(state)
     }
 
@@ -195,12 +178,8 @@ impl Stateful for Sac {
                 .copy_(state.tensor("log_alpha")?);
             Ok(())
         })?;
-        self.actor_adam.load_state(&state.part("actor_adam"))?;
-        self.alpha_adam.load_state(&state.part("alpha_adam"))?;
-        self.critics.load_state(&state.part("critics"))?;
-        self.exploration_rng = state.value("exploration_rng")?;
-        self.sampling_rng = state.value("sampling_rng")?;
-        self.updates = state.value("updates")?;
-        Ok(())
+        self.actor_adam.load_state(&state.part("actor_adam")?)?;
+        self.alpha_adam.load_state(&state.part("alpha_adam")?)?;
+        self.core.load_from(state)
     }
 }

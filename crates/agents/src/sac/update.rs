@@ -8,7 +8,7 @@
 //!   stops it.
 //!   With distributional critics (TQC) the reducer returns the kept atoms
 //!   and `y` is a target distribution `[B, kept]`.
-//! - critic loss ([`critic_loss`]): the sum over members of the mean squared
+//! - critic loss ([`crate::critic::critic_loss`]): the sum over members of the mean squared
 //!   error to `y`, or with several atoms the quantile Huber loss.
 //! - actor loss (eq. 3; eq. 12 for TQC): `E[α log π(a|s) − V(s, a)]`,
 //!   `a ~ π(·|s)` reparameterised, with the critics' weights detached; `V`
@@ -25,7 +25,8 @@ use aec_core::{Batch, Metrics, ReplayBuffer, Result};
 use tch::{Kind, Tensor};
 
 use super::Sac;
-use crate::critic_terms::{actor_value, critic_loss};
+use crate::actor::actor_loss;
+use crate::critic::td_target;
 use crate::noise::standard_normal;
 
 /// Applies one update from `batch` and records its losses.
@@ -36,45 +37,44 @@ pub fn update(
     metrics: &mut Metrics,
 ) -> Result<()> {
     let batch_size = batch.len();
-    let action = sac.to_unit(&batch.action);
+    let core = &mut sac.core;
+    let action = core.units.to_unit(&batch.action);
     let alpha = sac.log_alpha.exp().detach();
 
     // ---- critic ----
-    let noise = standard_normal(&mut sac.sampling_rng, batch_size, sac.act_dim);
+    let noise = standard_normal(&mut core.sampling_rng, batch_size, core.act_dim);
     let next = tch::no_grad(|| sac.actor.sample(&batch.next_obs, &noise));
-    let target: Tensor = tch::no_grad(|| {
-        let next_q = sac.critics.reducer.reduce(
-            &sac.critics
-                .reward
-                .forward_target(&batch.next_obs, &next.action),
-        );
+    let next_q = core.reward.target(&batch.next_obs, &next.action); // [B, kept]
+    let target = tch::no_grad(|| {
         let soft_value: Tensor = next_q - &alpha * &next.log_prob; // [B, kept]
-        let not_done: Tensor = 1.0 - &batch.terminated; // [B, 1]
-        &batch.reward + not_done * soft_value * sac.settings.gamma
+        td_target(
+            &batch.reward,
+            &batch.terminated,
+            &soft_value,
+            sac.settings.gamma,
+        )
     }); // [B, kept]
-    let q = sac.critics.reward.forward(&batch.obs, &action); // [N, B, atoms]
-    let critic_loss = critic_loss(&q, &target);
-    sac.critics.reward.optimize(&critic_loss);
-    if let Some(head) = &mut sac.critics.constraint {
+    let critic_loss = core.reward.td_loss(&batch.obs, &action, &target);
+    let critic_loss = core.reward.optimize(&critic_loss);
+    if let Some(head) = &mut core.constraint {
         let loss = head.update_critic(batch, &action, &next.action, sac.settings.gamma);
         metrics.push(names::LOSS_COST_CRITIC, loss);
     }
 
     // ---- actor ----
-    let noise = standard_normal(&mut sac.sampling_rng, batch_size, sac.act_dim);
+    let noise = standard_normal(&mut core.sampling_rng, batch_size, core.act_dim);
     let sample = sac.actor.sample(&batch.obs, &noise);
-    let q_pi = actor_value(
-        sac.settings.actor_value,
-        &sac.critics
-            .reward
-            .forward_input_grad(&batch.obs, &sample.action),
-        sac.critics.reducer.as_ref(),
-    ); // [B, 1]
+    let q_pi = core
+        .reward
+        .actor_value(sac.settings.actor_value, &batch.obs, &sample.action); // [B, 1]
     let entropy_term = &alpha * &sample.log_prob;
-    let actor_loss = match &sac.critics.constraint {
-        Some(head) => head.actor_loss(&entropy_term, &q_pi, &batch.obs, &sample.action),
-        None => (entropy_term - q_pi).mean(Kind::Float),
-    };
+    let actor_loss = actor_loss(
+        Some(&entropy_term),
+        &q_pi,
+        core.constraint.as_ref(),
+        &batch.obs,
+        &sample.action,
+    );
     sac.actor_adam.backward_step(&actor_loss);
 
     // ---- entropy coefficient ----
@@ -84,10 +84,10 @@ pub fn update(
         sac.alpha_adam.backward_step(&alpha_loss);
     }
 
-    sac.critics.update_targets(sac.settings.tau);
-    sac.updates += 1;
-    if let Some(head) = &mut sac.critics.constraint {
-        let (actor, rng, act_dim) = (&sac.actor, &mut sac.sampling_rng, sac.act_dim);
+    core.update_targets(sac.settings.tau);
+    core.updates += 1;
+    if let Some(head) = &mut core.constraint {
+        let (actor, rng, act_dim) = (&sac.actor, &mut core.sampling_rng, core.act_dim);
         // Ĵc = E_{s0}[C(s0, π(s0))] with actions sampled from the policy.
         let policy = |states: &Tensor| {
             let noise = standard_normal(rng, states.size()[0] as usize, act_dim);
@@ -96,13 +96,9 @@ pub fn update(
         head.after_update(replay, policy, metrics);
     }
 
-    metrics.push(names::LOSS_REWARD_CRITIC, scalar(&critic_loss));
-    metrics.push(names::LOSS_ACTOR, scalar(&actor_loss));
-    metrics.push(names::ENTROPY_ALPHA, sac.alpha());
-    sac.critics.reducer.metrics(metrics);
+    metrics.push(names::LOSS_REWARD_CRITIC, critic_loss);
+    metrics.push(names::LOSS_ACTOR, actor_loss.double_value(&[]));
+    metrics.push(names::ENTROPY_ALPHA, sac.log_alpha.exp().double_value(&[0]));
+    core.reward.metrics(metrics);
     Ok(())
-}
-
-fn scalar(t: &Tensor) -> f64 {
-    t.double_value(&[])
 }

@@ -9,16 +9,14 @@
 pub mod config;
 pub mod update;
 
-use aec_core::rng::{self, Rng, Stream};
 use aec_core::{
-    ActMode, Agent, AgentSpec, CriticValues, Metrics, PluginState, ProbeReport, ProbeSettings,
-    ReplayBuffer, Result, Stateful,
+    ActMode, Agent, AgentSpec, BuildContext, CriticValues, Metrics, PluginState, ProbeReport,
+    ProbeSettings, ReplayBuffer, Result, Stateful,
 };
 use aec_nn::{load_store, save_store, sorted_variables, Adam, AdamConfig, DeterministicActor};
 use tch::{nn, Device, Tensor};
 
-use crate::action_units::ActionUnits;
-use crate::critics::Critics;
+use crate::agent_core::AgentCore;
 use crate::noise::standard_normal;
 
 pub use config::Td3Config;
@@ -28,8 +26,6 @@ pub use config::Td3Config;
 #[derive(Debug)]
 pub struct Td3 {
     pub(crate) config: Td3Config,
-    pub(crate) units: ActionUnits,
-    pub(crate) act_dim: usize,
     pub(crate) actor_store: nn::VarStore,
     pub(crate) actor: DeterministicActor,
     pub(crate) target_actor_store: nn::VarStore,
@@ -38,19 +34,15 @@ pub struct Td3 {
     pub(crate) actor_params: Vec<Tensor>,
     pub(crate) target_actor_params: Vec<Tensor>,
     pub(crate) actor_adam: Adam,
-    pub(crate) critics: Critics,
-    pub(crate) exploration_rng: Rng,
-    pub(crate) sampling_rng: Rng,
-    pub(crate) updates: u64,
+    pub(crate) core: AgentCore,
 }
 
 impl Td3 {
     /// Builds the networks from libtorch's seeded generator and the plugins
     /// from their configs.
-    pub fn new(config: &Td3Config, spec: &AgentSpec) -> Result<Self> {
+    pub fn new(config: &Td3Config, ctx: &BuildContext, spec: &AgentSpec) -> Result<Self> {
         let obs_dim = spec.observation_space.dim();
         let act_dim = spec.action_space.dim();
-        let units = ActionUnits::new(&spec.action_space, "TD3")?;
         let build = |store: &nn::VarStore| {
             DeterministicActor::new(
                 &(store.root() / "actor"),
@@ -79,7 +71,9 @@ impl Td3 {
             actor_params.iter().map(Tensor::shallow_clone).collect(),
             AdamConfig::with_lr(config.actor.lr),
         );
-        let critics = Critics::new(
+        let core = AgentCore::new(
+            "TD3",
+            ctx,
             &config.reward_critic,
             config.cost_critic.as_ref(),
             spec,
@@ -87,8 +81,6 @@ impl Td3 {
         )?;
         Ok(Td3 {
             config: config.clone(),
-            units,
-            act_dim,
             actor_store,
             actor,
             target_actor_store,
@@ -96,10 +88,7 @@ impl Td3 {
             actor_params,
             target_actor_params,
             actor_adam,
-            critics,
-            exploration_rng: rng::stream(spec.seed, Stream::Exploration),
-            sampling_rng: rng::stream(spec.seed, Stream::Sampling),
-            updates: 0,
+            core,
         })
     }
 }
@@ -112,20 +101,21 @@ impl Agent for Td3 {
             match mode {
                 ActMode::Deterministic => mean,
                 ActMode::Explore => {
-                    let noise = standard_normal(&mut self.exploration_rng, 1, self.act_dim);
+                    let noise =
+                        standard_normal(&mut self.core.exploration_rng, 1, self.core.act_dim);
                     (mean + noise * self.config.exploration_noise).clamp(-1.0, 1.0)
                 }
             }
         });
-        self.units.to_env(&unit)
+        self.core.units.to_env(&unit)
     }
 
     fn observe_episode_start(&mut self, obs: &[f32]) {
-        self.critics.observe_episode_start(obs);
+        self.core.observe_episode_start(obs);
     }
 
     fn update(&mut self, replay: &mut ReplayBuffer, metrics: &mut Metrics) -> Result<()> {
-        let batch = replay.sample(self.config.batch_size, &mut self.sampling_rng);
+        let batch = replay.sample(self.config.batch_size, &mut self.core.sampling_rng);
         update::update(self, &batch, replay, metrics)
     }
 
@@ -134,32 +124,27 @@ impl Agent for Td3 {
     }
 
     fn critic_values(&self, obs: &Tensor, action: &Tensor) -> CriticValues {
-        self.critics.values(obs, &self.units.to_unit(action))
+        self.core.critic_values(obs, action)
     }
 
     fn probe_settings(&self) -> Option<ProbeSettings> {
-        self.critics.probe_settings()
+        self.core.probe_settings()
     }
 
     fn observe_probe(&mut self, report: &ProbeReport) {
-        self.critics.observe_probe(report);
+        self.core.observe_probe(report);
+    }
+
+    fn extra_metric_names(&self) -> Vec<String> {
+        self.core.metric_names()
     }
 }
 
 impl Stateful for Td3 {
     fn state(&self) -> Result<PluginState> {
-        let parts = vec![
-            ("actor_adam", self.actor_adam.state()?),
-            ("critics", self.critics.state()?),
-        ];
-        let mut state = PluginState::nested(
-            serde_json::json!({
-                "updates": self.updates,
-                "exploration_rng": self.exploration_rng,
-                "sampling_rng": self.sampling_rng,
-            }),
-            parts,
-        );
+        let mut state = PluginState::new();
+        state.with_part("actor_adam", self.actor_adam.state()?);
+        self.core.save_into(&mut state)?;
         save_store(&mut state, "actor", &self.actor_store);
         save_store(&mut state, "target_actor", &self.target_actor_store);
         Ok(state)
@@ -168,11 +153,7 @@ impl Stateful for Td3 {
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
         load_store(state, "actor", &self.actor_store)?;
         load_store(state, "target_actor", &self.target_actor_store)?;
-        self.actor_adam.load_state(&state.part("actor_adam"))?;
-        self.critics.load_state(&state.part("critics"))?;
-        self.exploration_rng = state.value("exploration_rng")?;
-        self.sampling_rng = state.value("sampling_rng")?;
-        self.updates = state.value("updates")?;
-        Ok(())
+        self.actor_adam.load_state(&state.part("actor_adam")?)?;
+        self.core.load_from(state)
     }
 }

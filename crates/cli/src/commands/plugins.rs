@@ -19,7 +19,7 @@ pub fn run(json: bool) -> anyhow::Result<()> {
             role: e.role,
             name: e.name,
             summary: e.summary,
-            default_yaml: serde_yaml::to_string(&(e.default_config)()).unwrap_or_default(),
+            default_yaml: serde_yaml_ng::to_string(&(e.default_config)()).unwrap_or_default(),
         })
         .collect();
     if json {

@@ -2,6 +2,7 @@
 //! (seeds of one preset, usually) with the mean and sample standard
 //! deviation across them, as the paper's tables report.
 
+use aec_core::stats::Deviation;
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
@@ -38,16 +39,10 @@ struct Row {
     discounted_limit: Option<f64>,
 }
 
-/// Mean and sample standard deviation (0 for a single value).
+/// Mean and sample standard deviation over runs (seeds): 0 for a single
+/// run.
 fn mean_std(values: &[f64]) -> (f64, f64) {
-    let n = values.len() as f64;
-    let mean = values.iter().sum::<f64>() / n;
-    let var = if values.len() > 1 {
-        values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)
-    } else {
-        0.0
-    };
-    (mean, var.sqrt())
+    aec_core::stats::mean_std(values, Deviation::Sample)
 }
 
 fn read(dir: &Path) -> anyhow::Result<Row> {

@@ -5,8 +5,8 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 use std::sync::{Arc, OnceLock};
 
-use aec_agents::{Outcome, TrainOptions};
 use aec_core::config::{self, Source};
+use aec_train::{Outcome, TrainOptions};
 use anyhow::Context;
 
 /// How a training session runs, from the command line.
@@ -46,7 +46,7 @@ pub fn run(
         eprintln!("training into {}", run_dir.display());
     }
     let options = options(&run_dir, session);
-    let outcome = aec_agents::train(&run_config, &options)
+    let outcome = aec_train::train(&run_config, &options)
         .with_context(|| format!("training run {}", run_dir.display()))?;
     report(&run_dir, &outcome)
 }
@@ -54,14 +54,14 @@ pub fn run(
 /// Continues the run in `run_dir` from its newest valid checkpoint.
 pub fn resume(run_dir: PathBuf, overrides: &[String], session: Session) -> anyhow::Result<()> {
     let options = options(&run_dir, session);
-    let outcome = aec_agents::resume(&options, overrides)
+    let outcome = aec_train::resume(&options, overrides)
         .with_context(|| format!("resuming run {}", run_dir.display()))?;
     report(&run_dir, &outcome)
 }
 
 /// Evaluates the newest checkpoint of `run_dir` and prints the result.
 pub fn eval(run_dir: &Path, episodes: Option<usize>) -> anyhow::Result<()> {
-    let result = aec_agents::evaluate_checkpoint(run_dir, episodes)
+    let result = aec_train::evaluate_checkpoint(run_dir, episodes)
         .with_context(|| format!("evaluating run {}", run_dir.display()))?;
     out!("{}", serde_json::to_string_pretty(&result)?);
     Ok(())
@@ -130,7 +130,7 @@ fn report(run_dir: &Path, outcome: &Outcome) -> anyhow::Result<()> {
 
 /// `runs/<agent>-<env>-<UTC time>`.
 fn default_run_dir(config: &aec_core::config::RunConfig) -> anyhow::Result<PathBuf> {
-    let tree: serde_yaml::Value = serde_yaml::to_value(config)?;
+    let tree: serde_yaml_ng::Value = serde_yaml_ng::to_value(config)?;
     let name = |key: &str| tree[key]["type"].as_str().unwrap_or(key).to_string();
     Ok(PathBuf::from("runs").join(format!("{}-{}-{}", name("agent"), name("env"), utc_stamp())))
 }

@@ -5,6 +5,7 @@ use std::fmt::Debug;
 use tch::Tensor;
 
 use crate::error::Result;
+use crate::plugin::{BuildContext, PluginConfig};
 use crate::state::Stateful;
 
 /// What a critic ensemble is built for.
@@ -16,15 +17,12 @@ pub struct CriticSpec {
 
 /// Config of a [`CriticEnsemble`]; YAML `type` names the plugin.
 #[typetag::serde(tag = "type")]
-pub trait CriticEnsembleConfig: Debug + Send + Sync {
+pub trait CriticEnsembleConfig: PluginConfig {
     /// Builds the online networks, their target copies and their optimiser.
-    fn build(&self, spec: &CriticSpec) -> Result<Box<dyn CriticEnsemble>>;
-
-    /// Checks value ranges; `path` is this block's key path.
-    fn validate(&self, _path: &str) -> Result<()> {
-        Ok(())
-    }
+    fn build(&self, ctx: &BuildContext, spec: &CriticSpec) -> Result<Box<dyn CriticEnsemble>>;
 }
+
+crate::plugin::role_config!(CriticEnsembleConfig, CriticEnsemble, (&CriticSpec) -> dyn CriticEnsemble);
 
 /// N critics `(s, a) → atoms` with a target copy each, trained by their own
 /// optimiser.

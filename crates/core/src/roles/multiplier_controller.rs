@@ -4,19 +4,17 @@ use std::fmt::Debug;
 
 use crate::error::Result;
 use crate::metrics::Metrics;
+use crate::plugin::{BuildContext, PluginConfig};
 use crate::state::Stateful;
 
 /// Config of a [`MultiplierController`]; YAML `type` names the plugin.
 #[typetag::serde(tag = "type")]
-pub trait MultiplierControllerConfig: Debug + Send + Sync {
+pub trait MultiplierControllerConfig: PluginConfig {
     /// Builds the controller.
-    fn build(&self) -> Result<Box<dyn MultiplierController>>;
-
-    /// Checks value ranges; `path` is this block's key path.
-    fn validate(&self, _path: &str) -> Result<()> {
-        Ok(())
-    }
+    fn build(&self, ctx: &BuildContext) -> Result<Box<dyn MultiplierController>>;
 }
+
+crate::plugin::role_config!(MultiplierControllerConfig, MultiplierController, () -> dyn MultiplierController);
 
 /// Maps the estimate Ĵc of the policy's discounted cost and the limit b to a
 /// multiplier β ≥ 0. β rises while Ĵc > b (the policy is unsafe).
@@ -48,6 +46,12 @@ pub trait MultiplierController: Stateful + Send + Debug {
     /// Updates β from the estimate `jc_estimate` and the limit `limit`, both
     /// discounted cost returns, and returns the new β.
     fn update(&mut self, jc_estimate: f64, limit: f64) -> f64;
+
+    /// The names [`MultiplierController::metrics`] may report; the agent
+    /// prefixes them with the slot (`cost_critic/…`).
+    fn metric_names(&self) -> Vec<&'static str> {
+        Vec::new()
+    }
 
     /// Values to log beyond β itself.
     fn metrics(&self, _out: &mut Metrics) {}

@@ -5,21 +5,19 @@ use std::fmt::Debug;
 use tch::Tensor;
 
 use crate::error::Result;
+use crate::plugin::{BuildContext, PluginConfig};
 use crate::replay::ReplayBuffer;
 use crate::rng::Rng;
 use crate::state::Stateful;
 
 /// Config of a [`StartStateBuffer`]; YAML `type` names the plugin.
 #[typetag::serde(tag = "type")]
-pub trait StartStateBufferConfig: Debug + Send + Sync {
+pub trait StartStateBufferConfig: PluginConfig {
     /// Builds the buffer for observations of width `obs_dim`.
-    fn build(&self, obs_dim: usize) -> Result<Box<dyn StartStateBuffer>>;
-
-    /// Checks value ranges; `path` is this block's key path.
-    fn validate(&self, _path: &str) -> Result<()> {
-        Ok(())
-    }
+    fn build(&self, ctx: &BuildContext, obs_dim: usize) -> Result<Box<dyn StartStateBuffer>>;
 }
+
+crate::plugin::role_config!(StartStateBufferConfig, StartStateBuffer, (usize) -> dyn StartStateBuffer);
 
 /// A source of states for the cost estimate: the first states of episodes
 /// (FCB) or plain replay states (the usual baseline).

@@ -6,6 +6,7 @@ use tch::Tensor;
 
 use crate::error::Result;
 use crate::metrics::Metrics;
+use crate::plugin::{BuildContext, PluginConfig};
 use crate::state::Stateful;
 
 /// The ensemble a reducer is built for.
@@ -17,15 +18,12 @@ pub struct ReducerSpec {
 
 /// Config of a [`TargetReducer`]; YAML `type` names the plugin.
 #[typetag::serde(tag = "type")]
-pub trait TargetReducerConfig: Debug + Send + Sync {
+pub trait TargetReducerConfig: PluginConfig {
     /// Builds the reducer for an ensemble of this shape.
-    fn build(&self, spec: &ReducerSpec) -> Result<Box<dyn TargetReducer>>;
-
-    /// Checks value ranges; `path` is this block's key path.
-    fn validate(&self, _path: &str) -> Result<()> {
-        Ok(())
-    }
+    fn build(&self, ctx: &BuildContext, spec: &ReducerSpec) -> Result<Box<dyn TargetReducer>>;
 }
+
+crate::plugin::role_config!(TargetReducerConfig, TargetReducer, (&ReducerSpec) -> dyn TargetReducer);
 
 /// Reduces `[members, batch, atoms]` target values to `[batch, kept]`: the
 /// learning target of every member (kept = 1 for a scalar target, more for a
@@ -59,7 +57,15 @@ pub trait TargetReducer: Stateful + Send + Debug {
     /// work on the relative bias. Reducers that do not adapt ignore both.
     fn observe_bias(&mut self, _bias: f64, _mc_mean: f64) {}
 
-    /// Values to log (e.g. `aec/k`).
+    /// The names [`TargetReducer::metrics`] may report, so that the metrics
+    /// file has their columns from the first row. The agent prefixes them
+    /// with the slot the reducer fills (`cost_critic/aec/k`).
+    fn metric_names(&self) -> Vec<&'static str> {
+        Vec::new()
+    }
+
+    /// Values to log, under the names of [`TargetReducer::metric_names`]
+    /// (e.g. `aec/k`).
     fn metrics(&self, _out: &mut Metrics) {}
 }
 // ANCHOR_END: trait

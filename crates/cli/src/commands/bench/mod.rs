@@ -9,8 +9,8 @@ use std::time::Instant;
 
 use aec_core::rng::{stream, Stream};
 use aec_core::{
-    Agent, AgentConfig, AgentSpec, BoxSpace, CostLimit, EnvConfig, LimitKind, Metrics,
-    ReplayBuffer, Transition,
+    Agent, AgentConfig, AgentSpec, BoxSpace, BuildContext, CostLimit, EnvConfig, LimitKind,
+    Metrics, ReplayBuffer, Transition,
 };
 use aec_envs::{PointCircleConfig, PointGoalConfig, PointRunConfig};
 use tch::{Device, Kind, Tensor};
@@ -134,7 +134,7 @@ pub fn run(quick: bool, json: bool) -> anyhow::Result<()> {
         let gflop = update_flops(&standard_shape(ensembles())) / 1e9;
         for threads in [1, 2] {
             tch::set_num_threads(threads as i32);
-            let config: Box<dyn AgentConfig> = serde_yaml::from_str(agent)?;
+            let config: Box<dyn AgentConfig> = serde_yaml_ng::from_str(agent)?;
             let mut f = figure(
                 format!("{name} update ({gflop:.2} GFLOP)"),
                 "ms",
@@ -226,7 +226,7 @@ pub fn run(quick: bool, json: bool) -> anyhow::Result<()> {
 /// Steps per second under a fixed cycle of pre-drawn random actions, so the
 /// figure measures the task, not the random generator.
 fn env_steps_per_second(config: &dyn EnvConfig, steps: usize) -> anyhow::Result<f64> {
-    let mut env = config.build()?;
+    let mut env = config.build(&BuildContext::new("env"))?;
     let mut rng = stream(0, Stream::Exploration);
     let actions: Vec<Vec<f32>> = (0..1024)
         .map(|_| env.action_space().sample(&mut rng))
@@ -345,7 +345,7 @@ fn matmul_gflops(reps: usize) -> Vec<f64> {
 /// bridge, and the bridge's time over Python's; nothing when the gymnasium
 /// venv is missing or fails (the bench then says why on stderr).
 fn bridge_figures(steps: usize, reps: usize) -> Vec<Figure> {
-    let cost = aec_gym::costs::VelocityConfig::default();
+    let cost = aec_plugin_costs::VelocityConfig::default();
     let runs: Result<Vec<_>, _> = (0..reps)
         .map(|_| aec_gym::overhead::measure("Hopper-v4", &cost, steps))
         .collect();
@@ -384,20 +384,16 @@ fn bridge_figures(steps: usize, reps: usize) -> Vec<Figure> {
 /// AECSAC agent of the standard sizes and `replay` (full), written to the
 /// system's temporary folder with every file synced.
 fn checkpoint_figures(replay: &ReplayBuffer) -> anyhow::Result<Vec<Figure>> {
-    use aec_agents::checkpoint;
-    use aec_core::rng::{stream, Stream};
-    let config: Box<dyn AgentConfig> = serde_yaml::from_str("{type: sac, cost_critic: {}}")?;
-    let agent = config.build(&walker_sized_spec())?;
+    use aec_train::{checkpoint, Cursor};
+    let config: Box<dyn AgentConfig> = serde_yaml_ng::from_str("{type: sac, cost_critic: {}}")?;
+    let agent = config.build(&BuildContext::new("agent"), &walker_sized_spec())?;
     let state = aec_core::Stateful::state(agent.as_ref())?;
     let trainer = checkpoint::TrainerState {
-        step: replay.len() as u64,
-        obs: vec![0.0; replay.obs_dim()],
-        episode_start: true,
-        episode_return: 0.0,
-        episode_cost: 0.0,
-        explore_rng: stream(0, Stream::Exploration),
-        env_seeds: stream(0, Stream::Environment),
-        probe_seeds: stream(0, Stream::Probe),
+        cursor: Cursor {
+            step: replay.len() as u64,
+            obs: vec![0.0; replay.obs_dim()],
+            ..Cursor::new(0)
+        },
         env: None,
         log: Default::default(),
         wall_s: 0.0,
@@ -440,7 +436,8 @@ fn walker_sized_spec() -> AgentSpec {
 /// Milliseconds per update on random transitions of Walker2d's sizes.
 fn update_millis(config: &dyn AgentConfig, reps: usize) -> anyhow::Result<Vec<f64>> {
     tch::manual_seed(0);
-    let mut agent: Box<dyn Agent> = config.build(&walker_sized_spec())?;
+    let mut agent: Box<dyn Agent> =
+        config.build(&BuildContext::new("agent"), &walker_sized_spec())?;
     let mut replay = ReplayBuffer::new(10_000, 17, 6);
     random_transitions(&mut replay, 10_000);
     let mut metrics = Metrics::new();

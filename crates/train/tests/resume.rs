@@ -6,9 +6,9 @@
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use aec_agents::{resume, train, Outcome, TrainOptions};
 use aec_core::config::{load, RunConfig, Source};
-use aec_core::{ReducerSpec, Result, Stateful, TargetReducer, TargetReducerConfig};
+use aec_core::{BuildContext, ReducerSpec, Result, Stateful, TargetReducer, TargetReducerConfig};
+use aec_train::{resume, train, Outcome, TrainOptions};
 use serde::{Deserialize, Serialize};
 use tch::Tensor;
 
@@ -140,7 +140,7 @@ fn aecsac_resumes_exactly_with_aec_pid_and_first_c_buffer_state() {
     let rows = resumes_exactly("aecsac", &extra, 1130);
     // The stateful parts were really exercised: K moved, β rose from 0,
     // probes ran on both sides of the stop.
-    let k = column(&rows, "aec/k");
+    let k = column(&rows, "cost_critic/aec/k");
     assert!(k.iter().any(|v| *v != k[0]), "K never moved: {k:?}");
     assert!(column(&rows, "constraint/beta").iter().any(|b| *b > 0.0));
     assert!(column(&rows, "probe/c_bias").len() >= 4);
@@ -230,19 +230,22 @@ fn a_resumed_run_refuses_state_breaking_changes_and_accepts_a_longer_budget() {
 }
 
 /// The mean of the members, until `after` calls; NaN from then on.
-#[derive(Debug, Serialize, Deserialize)]
+#[derive(Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct NanAfterConfig {
     after: usize,
 }
 
-#[typetag::serde(name = "nan_after")]
-impl TargetReducerConfig for NanAfterConfig {
-    fn build(&self, _spec: &ReducerSpec) -> Result<Box<dyn TargetReducer>> {
-        Ok(Box::new(NanAfter {
-            after: self.after,
-            calls: AtomicUsize::new(0),
-        }))
+aec_core::plugin! {
+    name: "nan_after",
+    summary: "Test reducer: the members' mean, then NaN.",
+    impl TargetReducerConfig for NanAfterConfig {
+        fn build(&self, _: &BuildContext, _spec: &ReducerSpec) -> Result<Box<dyn TargetReducer>> {
+            Ok(Box::new(NanAfter {
+                after: self.after,
+                calls: AtomicUsize::new(0),
+            }))
+        }
     }
 }
 
@@ -308,7 +311,7 @@ fn the_book_lists_every_key_a_resumed_run_may_change() {
         PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../book/src/runs.md"),
     )
     .unwrap();
-    for key in aec_agents::trainer::RESUMABLE_KEYS {
+    for key in aec_train::RESUMABLE_KEYS {
         assert!(page.contains(&format!("`{key}`")), "runs.md lacks `{key}`");
     }
 }

@@ -19,15 +19,16 @@ use std::fs::File;
 use std::io::{BufReader, BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
 
-use aec_core::rng::Rng;
 use aec_core::{Error, PluginState, ReplayBuffer, Result};
 use serde::{Deserialize, Serialize};
 
+use crate::cursor::Cursor;
 use crate::metrics_log::LogPosition;
 
 /// Version of the checkpoint layout; a checkpoint of another version is
-/// refused rather than misread.
-pub const FORMAT_VERSION: u32 = 1;
+/// refused rather than misread. Version 2 holds the trainer's cursor as one
+/// object in `trainer.json`.
+pub const FORMAT_VERSION: u32 = 2;
 /// The folder under the run directory.
 pub const FOLDER: &str = "checkpoints";
 const MANIFEST: &str = "manifest.json";
@@ -37,24 +38,12 @@ const AGENT_TENSORS: &str = "agent.safetensors";
 const REPLAY: &str = "replay.bin";
 const PARTIAL_PREFIX: &str = ".partial-";
 
-/// What the trainer itself must restore to continue a run exactly.
+/// What the trainer itself must restore to continue a run exactly:
+/// `trainer.json`.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct TrainerState {
-    /// Environment steps done.
-    pub step: u64,
-    /// The observation the next step acts on.
-    pub obs: Vec<f32>,
-    /// Whether `obs` starts an episode.
-    pub episode_start: bool,
-    /// Return and cost of the episode in progress so far.
-    pub episode_return: f64,
-    pub episode_cost: f64,
-    /// Warm-up actions.
-    pub explore_rng: Rng,
-    /// Seeds of training resets.
-    pub env_seeds: Rng,
-    /// Seeds of probe rollouts.
-    pub probe_seeds: Rng,
+    /// Where the loop stands.
+    pub cursor: Cursor,
     /// The training environment's episode, when it can be saved
     /// ([`aec_core::Env::save_state`]).
     pub env: Option<serde_json::Value>,
@@ -129,7 +118,7 @@ pub fn write(
 ) -> Result<PathBuf> {
     let root = run_dir.join(FOLDER);
     std::fs::create_dir_all(&root).map_err(|e| Error::io(&root, e))?;
-    let name = folder_name(trainer.step);
+    let name = folder_name(trainer.cursor.step);
     let final_path = root.join(&name);
     if final_path.exists() {
         if verify(&final_path).is_ok() {
@@ -166,18 +155,21 @@ fn write_files(
     let mut files = vec![
         write_synced(&dir.join(TRAINER), |out| out.write_all(&json(trainer)))?,
         write_synced(&dir.join(AGENT_VALUES), |out| {
-            out.write_all(&json(&agent.values))
+            out.write_all(&json(&agent.values()))
         })?,
         write_synced(&dir.join(REPLAY), |out| replay.save(out))?,
     ];
     let tensors = dir.join(AGENT_TENSORS);
-    let named: Vec<(&str, &tch::Tensor)> =
-        agent.tensors.iter().map(|(n, t)| (n.as_str(), t)).collect();
+    let named: Vec<(&str, &tch::Tensor)> = agent
+        .tensors()
+        .iter()
+        .map(|(n, t)| (n.as_str(), t))
+        .collect();
     tch::Tensor::write_safetensors(&named, &tensors)?;
     files.push(checksum_and_sync(&tensors)?);
     let manifest = Manifest {
         version: FORMAT_VERSION,
-        step: trainer.step,
+        step: trainer.cursor.step,
         config: config_yaml.to_string(),
         files,
     };
@@ -361,10 +353,10 @@ pub fn load_newest(run_dir: &Path) -> Result<(Loaded, Vec<String>)> {
     } else {
         skipped.join("; ")
     };
-    Err(Error::State(format!(
-        "no usable checkpoint in {}: {why}",
-        root.display()
-    )))
+    Err(Error::NoCheckpoint {
+        folder: root,
+        reason: why,
+    })
 }
 
 fn read(dir: &Path, manifest: Manifest) -> Result<Loaded> {
@@ -375,10 +367,10 @@ fn read(dir: &Path, manifest: Manifest) -> Result<Loaded> {
     };
     let trainer: TrainerState = serde_json::from_value(json(TRAINER)?)
         .map_err(|e| Error::State(format!("{TRAINER}: {e}")))?;
-    if trainer.step != manifest.step {
+    if trainer.cursor.step != manifest.step {
         return Err(Error::State(format!(
             "{TRAINER} is at step {}, the manifest at {}",
-            trainer.step, manifest.step
+            trainer.cursor.step, manifest.step
         )));
     }
     let tensors = tch::Tensor::read_safetensors(dir.join(AGENT_TENSORS))?;
@@ -386,10 +378,7 @@ fn read(dir: &Path, manifest: Manifest) -> Result<Loaded> {
         path: dir.to_path_buf(),
         config: manifest.config,
         trainer,
-        agent: PluginState {
-            values: json(AGENT_VALUES)?,
-            tensors,
-        },
+        agent: PluginState::from_saved(json(AGENT_VALUES)?, tensors)?,
         replay_path: dir.join(REPLAY),
     })
 }
@@ -402,14 +391,16 @@ mod tests {
 
     fn trainer_at(step: u64) -> TrainerState {
         TrainerState {
-            step,
-            obs: vec![0.5, -1.25],
-            episode_start: false,
-            episode_return: 3.5,
-            episode_cost: 0.1 + 0.2,
-            explore_rng: stream(1, Stream::Exploration),
-            env_seeds: stream(1, Stream::Environment),
-            probe_seeds: stream(1, Stream::Probe),
+            cursor: Cursor {
+                step,
+                obs: vec![0.5, -1.25],
+                episode_start: false,
+                episode_return: 3.5,
+                episode_cost: 0.1 + 0.2,
+                explore_rng: stream(1, Stream::Exploration),
+                env_seeds: stream(1, Stream::Environment),
+                probe_seeds: stream(1, Stream::Probe),
+            },
             env: Some(serde_json::json!({ "steps": 4 })),
             log: LogPosition::default(),
             wall_s: 1.0,
@@ -435,13 +426,12 @@ mod tests {
     }
 
     fn agent_state() -> PluginState {
-        PluginState {
-            values: serde_json::json!({ "beta": 0.1 + 0.2, "updates": 7 }),
-            tensors: vec![(
-                "critic.w".into(),
-                tch::Tensor::from_slice(&[1.0f32, 2.5, -3.0]),
-            )],
-        }
+        let mut state = PluginState::new();
+        state
+            .put("beta", 0.1 + 0.2)
+            .put("updates", 7)
+            .put_tensor("critic.w", &tch::Tensor::from_slice(&[1.0f32, 2.5, -3.0]));
+        state
     }
 
     #[test]
@@ -467,9 +457,9 @@ mod tests {
         assert_eq!(names, vec![200, 300]);
         let (loaded, skipped) = load_newest(run.path()).unwrap();
         assert!(skipped.is_empty());
-        assert_eq!(loaded.trainer.step, 300);
-        assert_eq!(loaded.trainer.episode_cost, 0.1 + 0.2);
-        assert_eq!(loaded.agent.values["beta"].as_f64(), Some(0.1 + 0.2));
+        assert_eq!(loaded.trainer.cursor.step, 300);
+        assert_eq!(loaded.trainer.cursor.episode_cost, 0.1 + 0.2);
+        assert_eq!(loaded.agent.get::<f64>("beta").unwrap(), 0.1 + 0.2);
         assert!(loaded
             .agent
             .tensor("critic.w")
@@ -505,7 +495,7 @@ mod tests {
             .unwrap();
         file.set_len(20).unwrap();
         let (loaded, skipped) = load_newest(run.path()).unwrap();
-        assert_eq!(loaded.trainer.step, 100);
+        assert_eq!(loaded.trainer.cursor.step, 100);
         assert_eq!(skipped.len(), 1);
         assert!(
             skipped[0].contains("replay.bin has 20 bytes"),
@@ -580,7 +570,7 @@ mod tests {
             2,
         )
         .unwrap();
-        assert_eq!(load_newest(run.path()).unwrap().0.trainer.step, 40);
+        assert_eq!(load_newest(run.path()).unwrap().0.trainer.cursor.step, 40);
         let names: Vec<String> = std::fs::read_dir(&root)
             .unwrap()
             .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())

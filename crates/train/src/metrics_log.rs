@@ -6,7 +6,7 @@ use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
-use aec_core::metrics::names;
+use aec_core::metrics::{check_name, names};
 use aec_core::{Error, Metrics, Result};
 use serde::{Deserialize, Serialize};
 
@@ -41,7 +41,7 @@ impl MetricsLog {
     /// Creates `metrics.csv` (header: `step`, the public names, then
     /// `extra_columns`) and `tb/` under `run_dir`.
     pub fn create(run_dir: &Path, extra_columns: &[String]) -> Result<Self> {
-        let columns = Self::columns(extra_columns);
+        let columns = Self::columns(extra_columns)?;
         let csv_path = run_dir.join("metrics.csv");
         let file = File::create(&csv_path).map_err(|e| Error::io(&csv_path, e))?;
         let mut csv = BufWriter::new(file);
@@ -63,7 +63,7 @@ impl MetricsLog {
         extra_columns: &[String],
         position: &LogPosition,
     ) -> Result<Self> {
-        let columns = Self::columns(extra_columns);
+        let columns = Self::columns(extra_columns)?;
         let csv_path = run_dir.join("metrics.csv");
         let io = |e| Error::io(&csv_path, e);
         let text_start = {
@@ -138,28 +138,44 @@ impl MetricsLog {
         })
     }
 
-    fn columns(extra_columns: &[String]) -> Vec<String> {
+    /// The public names, then `extra_columns` in order; every name is
+    /// checked ([`aec_core::metrics::check_name`]), so a bad one is refused
+    /// before the header is written.
+    fn columns(extra_columns: &[String]) -> Result<Vec<String>> {
         let mut columns: Vec<String> = names::ALL.iter().map(|s| s.to_string()).collect();
         for extra in extra_columns {
+            check_name(extra)?;
             if !columns.contains(extra) {
                 columns.push(extra.clone());
             }
         }
-        columns
+        Ok(columns)
     }
 
-    /// Adds one value of `name` to the current interval.
-    pub fn record(&mut self, name: &str, value: f64) {
-        let entry = self.pending.entry(name.to_string()).or_insert((0.0, 0));
+    /// Adds one value of `name` to the current interval. A name never
+    /// declared as a column still reaches TensorBoard, so it is checked the
+    /// first time it is seen.
+    pub fn record(&mut self, name: &str, value: f64) -> Result<()> {
+        let entry = match self.pending.get_mut(name) {
+            Some(entry) => entry,
+            None => {
+                if !self.columns.iter().any(|c| c == name) {
+                    check_name(name)?;
+                }
+                self.pending.entry(name.to_string()).or_insert((0.0, 0))
+            }
+        };
         entry.0 += value;
         entry.1 += 1;
+        Ok(())
     }
 
     /// Adds every value of `metrics` to the current interval.
-    pub fn record_all(&mut self, metrics: &Metrics) {
+    pub fn record_all(&mut self, metrics: &Metrics) -> Result<()> {
         for (name, value) in metrics.iter() {
-            self.record(name, value);
+            self.record(name, value)?;
         }
+        Ok(())
     }
 
     /// Writes the interval's means as the row of `step`, returns them, and
@@ -202,7 +218,7 @@ mod tests {
         // Steps 0..4, one value each, a row after every odd step.
         let record = |log: &mut MetricsLog, steps: std::ops::Range<u64>| {
             for step in steps {
-                log.record(names::LOSS_ACTOR, step as f64 + 0.1);
+                log.record(names::LOSS_ACTOR, step as f64 + 0.1).unwrap();
                 if step % 2 == 1 {
                     log.write_row(step).unwrap();
                 }
@@ -247,11 +263,11 @@ mod tests {
     fn rows_hold_interval_means_with_empty_cells_for_missing_metrics() {
         let dir = tempfile::tempdir().unwrap();
         let mut log = MetricsLog::create(dir.path(), &["custom/x".to_string()]).unwrap();
-        log.record(names::LOSS_ACTOR, 1.0);
-        log.record(names::LOSS_ACTOR, 3.0);
-        log.record("custom/x", 5.0);
+        log.record(names::LOSS_ACTOR, 1.0).unwrap();
+        log.record(names::LOSS_ACTOR, 3.0).unwrap();
+        log.record("custom/x", 5.0).unwrap();
         log.write_row(100).unwrap();
-        log.record(names::EVAL_RETURN, -2.5);
+        log.record(names::EVAL_RETURN, -2.5).unwrap();
         log.write_row(200).unwrap();
         log.flush().unwrap();
         let text = std::fs::read_to_string(dir.path().join("metrics.csv")).unwrap();

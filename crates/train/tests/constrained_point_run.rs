@@ -1,8 +1,8 @@
 //! AECSAC and AECTQC keep the cost limit on `point_run`; the baselines and
 //! ablations built from the same parts, TD3Lag included, run to completion.
 
-use aec_agents::{train, Summary, TrainOptions};
 use aec_core::config::{load, Source};
+use aec_train::{train, Summary, TrainOptions};
 
 mod common;
 
@@ -56,7 +56,7 @@ fn keeps_the_limit(algorithm: &str) {
     // The machinery ran: β was raised, the probe fed AEC.
     assert!(last_value(&metrics, "constraint/beta").unwrap() > 0.0);
     assert!(last_value(&metrics, "probe/c_bias").is_some());
-    assert!(last_value(&metrics, "aec/k").is_some());
+    assert!(last_value(&metrics, "cost_critic/aec/k").is_some());
 }
 
 #[test]

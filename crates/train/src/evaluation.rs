@@ -1,7 +1,12 @@
-//! Deterministic evaluation of an agent.
+//! Deterministic evaluation of an agent: the episodes, and the fixed plan
+//! every evaluation of a run follows.
 
+use aec_core::metrics::names;
+use aec_core::stats::{mean_std, Deviation};
 use aec_core::{ActMode, Agent, Env, Error, Result};
 use serde::Serialize;
+
+use crate::metrics_log::MetricsLog;
 
 /// Per-episode results of one evaluation.
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
@@ -13,31 +18,23 @@ pub struct Evaluation {
     pub discounted_costs: Vec<f64>,
 }
 
-/// Mean and (population) standard deviation.
-pub fn mean_std(values: &[f64]) -> (f64, f64) {
-    if values.is_empty() {
-        return (f64::NAN, f64::NAN);
-    }
-    let n = values.len() as f64;
-    let mean = values.iter().sum::<f64>() / n;
-    let var = values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n;
-    (mean, var.sqrt())
-}
-
 impl Evaluation {
-    /// Mean and standard deviation of the episode returns.
-    pub fn returns(&self) -> (f64, f64) {
-        mean_std(&self.returns)
-    }
-
-    /// Mean and standard deviation of the episode costs.
-    pub fn costs(&self) -> (f64, f64) {
-        mean_std(&self.costs)
-    }
-
     /// Mean discounted cost return.
     pub fn discounted_cost_mean(&self) -> f64 {
-        mean_std(&self.discounted_costs).0
+        mean_std(&self.discounted_costs, Deviation::Population).0
+    }
+
+    /// Logs the evaluation's means.
+    pub(crate) fn record(&self, log: &mut MetricsLog) -> Result<()> {
+        log.record(
+            names::EVAL_RETURN,
+            mean_std(&self.returns, Deviation::Population).0,
+        )?;
+        log.record(
+            names::EVAL_COST,
+            mean_std(&self.costs, Deviation::Population).0,
+        )?;
+        log.record(names::EVAL_DISCOUNTED_COST, self.discounted_cost_mean())
     }
 }
 
@@ -82,15 +79,21 @@ pub fn evaluate(
     Ok(result)
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
+/// Seeds of evaluation episodes sit far from training resets.
+pub(crate) const EVAL_SEED_OFFSET: u64 = 1_000_000;
+/// Episode cap for evaluating tasks without a time limit.
+pub(crate) const EVAL_MAX_STEPS: usize = 10_000;
 
-    #[test]
-    fn mean_std_matches_a_hand_computation() {
-        let (m, s) = mean_std(&[1.0, 2.0, 3.0, 6.0]);
-        assert!((m - 3.0).abs() < 1e-12);
-        // deviations -2, -1, 0, 3 → variance 14/4
-        assert!((s - (14.0f64 / 4.0).sqrt()).abs() < 1e-12);
+/// The fixed settings of every evaluation in a run.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct EvalPlan {
+    pub episodes: usize,
+    pub seed: u64,
+    pub max_steps: usize,
+}
+
+impl EvalPlan {
+    pub fn run(&self, agent: &mut dyn Agent, env: &mut dyn Env) -> Result<Evaluation> {
+        evaluate(agent, env, self.episodes, self.seed, self.max_steps)
     }
 }

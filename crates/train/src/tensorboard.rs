@@ -1,5 +1,11 @@
 //! A minimal TensorBoard event-file writer for scalars.
 //!
+//! The toolkit writes its own event files, rather than depending on a
+//! TensorBoard crate, for one reason: exact truncation on resume. A resumed
+//! run cuts the file back to the byte length its checkpoint recorded and
+//! appends from there, so the file holds every row once, as if the run had
+//! never stopped; that needs a writer whose every byte is known and synced.
+//!
 //! An event file is a sequence of TFRecords, each
 //! `len: u64 LE | masked_crc32c(len): u32 | data | masked_crc32c(data): u32`,
 //! whose data is an `Event` protobuf. Only the fields scalars need are
@@ -154,22 +160,10 @@ fn put_bytes(out: &mut Vec<u8>, field: u64, bytes: &[u8]) {
     out.extend_from_slice(bytes);
 }
 
-/// CRC-32C (Castagnoli, reflected polynomial 0x82F63B78), bitwise.
-pub fn crc32c(data: &[u8]) -> u32 {
-    let mut crc = !0u32;
-    for &byte in data {
-        crc ^= u32::from(byte);
-        for _ in 0..8 {
-            let mask = (crc & 1).wrapping_neg();
-            crc = (crc >> 1) ^ (0x82F6_3B78 & mask);
-        }
-    }
-    !crc
-}
-
-/// TFRecord's masking of a CRC: rotate right by 15 and add a constant.
+/// TFRecord's masked CRC-32C: the checksum rotated and offset, so that a
+/// checksum of data holding checksums stays well distributed.
 pub fn masked_crc32c(data: &[u8]) -> u32 {
-    let crc = crc32c(data);
+    let crc = crc32c::crc32c(data);
     crc.rotate_right(15).wrapping_add(0xA282_EAD8)
 }
 
@@ -180,8 +174,8 @@ mod tests {
     #[test]
     fn crc32c_matches_the_standard_check_value() {
         // The CRC catalogue's check value for CRC-32C over "123456789".
-        assert_eq!(crc32c(b"123456789"), 0xE306_9283);
-        assert_eq!(crc32c(b""), 0);
+        assert_eq!(crc32c::crc32c(b"123456789"), 0xE306_9283);
+        assert_eq!(crc32c::crc32c(b""), 0);
     }
 
     #[test]

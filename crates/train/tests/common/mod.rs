@@ -5,12 +5,7 @@ use std::path::PathBuf;
 /// References every plugin crate the presets use, so the linker keeps their
 /// registrations in the test binary.
 pub fn link_plugins() {
-    aec_plugin_basic::link();
-    aec_plugin_aec::link();
-    aec_plugin_pid::link();
-    aec_plugin_fcb::link();
-    aec_plugin_tqc::link();
-    aec_envs::link();
+    aec_plugins::link_all();
 }
 
 /// The `point_run` preset of `algorithm`.

@@ -1,0 +1,115 @@
+//! The typed schema of a run config: [`RunConfig`] and [`TrainConfig`].
+
+use serde::{Deserialize, Serialize};
+
+use crate::agent::AgentConfig;
+use crate::check;
+use crate::defaults::{self, slots};
+use crate::env::EnvConfig;
+use crate::error::Result;
+
+/// A whole run: the YAML file `aec train` reads.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunConfig {
+    /// Seed of every random stream of the run (networks, exploration,
+    /// sampling, environments). Default 0.
+    #[serde(default)]
+    pub seed: u64,
+    /// The task. Default: the `env` slot's (the native `point_run` with
+    /// the toolkit's default plugins).
+    #[serde(default = "default_env")]
+    pub env: Box<dyn EnvConfig>,
+    /// The learner. Default: the `agent` slot's (`sac` with the toolkit's
+    /// default plugins).
+    #[serde(default = "default_agent")]
+    pub agent: Box<dyn AgentConfig>,
+    /// The training loop.
+    #[serde(default)]
+    pub train: TrainConfig,
+}
+
+fn default_env() -> Box<dyn EnvConfig> {
+    defaults::plugin(slots::ENV)
+}
+
+fn default_agent() -> Box<dyn AgentConfig> {
+    defaults::plugin(slots::AGENT)
+}
+
+// ANCHOR: train_config
+/// The training loop's settings (`train:`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TrainConfig {
+    /// Environment steps in total.
+    pub steps: usize,
+    /// Steps of uniformly random actions before learning starts.
+    pub warmup_steps: usize,
+    /// Gradient updates after each environment step once warm.
+    pub updates_per_step: usize,
+    /// Replay buffer capacity in transitions.
+    pub replay_capacity: usize,
+    /// Steps between evaluations (0: only the final one).
+    pub eval_every: usize,
+    /// Episodes per evaluation, with the deterministic policy.
+    pub eval_episodes: usize,
+    /// Steps between rows of `metrics.csv`.
+    pub log_every: usize,
+    /// libtorch intra-op threads. 1 is the safe choice on a small machine:
+    /// with 2 threads and the other core busy, a step ran about 100x slower.
+    pub threads: usize,
+    /// Steps between checkpoints in `checkpoints/` (0: none during the run).
+    /// A checkpoint is also written at the end and when the run is
+    /// interrupted (Ctrl-C, SIGTERM).
+    pub checkpoint_every: usize,
+    /// How many of the newest checkpoints to keep; older ones are removed
+    /// once a newer one is complete.
+    pub checkpoint_keep: usize,
+}
+
+impl Default for TrainConfig {
+    fn default() -> Self {
+        TrainConfig {
+            steps: 100_000,
+            warmup_steps: 5_000,
+            updates_per_step: 1,
+            replay_capacity: 1_000_000,
+            eval_every: 10_000,
+            eval_episodes: 10,
+            log_every: 1_000,
+            threads: 1,
+            checkpoint_every: 50_000,
+            checkpoint_keep: 2,
+        }
+    }
+}
+// ANCHOR_END: train_config
+
+impl TrainConfig {
+    /// Checks value ranges under `path` (`train`).
+    pub fn validate(&self, path: &str) -> Result<()> {
+        check::at_least(path, "steps", self.steps, 1)?;
+        check::at_least(path, "replay_capacity", self.replay_capacity, 1)?;
+        check::at_least(path, "eval_episodes", self.eval_episodes, 1)?;
+        check::at_least(path, "log_every", self.log_every, 1)?;
+        check::at_least(path, "threads", self.threads, 1)?;
+        check::at_least(path, "checkpoint_keep", self.checkpoint_keep, 1)?;
+        Ok(())
+    }
+}
+
+impl RunConfig {
+    /// Checks every value range, naming the full key of the first bad one.
+    pub fn validate(&self) -> Result<()> {
+        self.env.validate("env")?;
+        self.agent.validate("agent")?;
+        self.train.validate("train")
+    }
+
+    /// The resolved config as YAML, defaults filled in: enough to reproduce
+    /// the run.
+    pub fn to_yaml(&self) -> String {
+        serde_yaml_ng::to_string(self).expect("run configs serialise to YAML")
+    }
+}

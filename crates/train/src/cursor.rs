@@ -1,0 +1,51 @@
+//! Where the training loop stands between two steps.
+
+use aec_core::rng::{self, Rng, Stream};
+use serde::{Deserialize, Serialize};
+
+/// The loop's position: what a checkpoint saves besides the agent, the
+/// replay buffer, the environment's episode and the metric log. Written
+/// once here and used by the loop, checkpoints and `aec bench` alike.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Cursor {
+    /// Environment steps done.
+    pub step: u64,
+    /// The observation the next step acts on.
+    pub obs: Vec<f32>,
+    /// Whether `obs` starts an episode.
+    pub episode_start: bool,
+    /// Return and cost of the episode in progress so far.
+    pub episode_return: f64,
+    pub episode_cost: f64,
+    /// Warm-up actions.
+    pub explore_rng: Rng,
+    /// Seeds of training resets.
+    pub env_seeds: Rng,
+    /// Seeds of probe rollouts.
+    pub probe_seeds: Rng,
+}
+
+impl Cursor {
+    /// The cursor of a new run seeded with `seed`, before its first reset:
+    /// `obs` is empty until [`Cursor::start_episode`].
+    pub fn new(seed: u64) -> Self {
+        Cursor {
+            step: 0,
+            obs: Vec::new(),
+            episode_start: true,
+            episode_return: 0.0,
+            episode_cost: 0.0,
+            explore_rng: rng::stream(seed, Stream::Exploration),
+            env_seeds: rng::stream(seed, Stream::Environment),
+            probe_seeds: rng::stream(seed, Stream::Probe),
+        }
+    }
+
+    /// Starts a new episode at `obs`.
+    pub fn start_episode(&mut self, obs: Vec<f32>) {
+        self.obs = obs;
+        self.episode_start = true;
+        self.episode_return = 0.0;
+        self.episode_cost = 0.0;
+    }
+}

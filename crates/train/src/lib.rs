@@ -1,0 +1,58 @@
+//! The training layer: the loop that drives an [`aec_core::Agent`] on an
+//! [`aec_core::Env`], and the run directory it writes. It depends on
+//! `aec-core`'s traits only, never on an agent or a plugin, so any agent a
+//! crate registers trains here.
+//!
+//! | file | job |
+//! |---|---|
+//! | [`options`] | [`TrainOptions`] and how a session ended ([`Outcome`]) |
+//! | `run` | building a run from its config; checkpoint assembly; fault text |
+//! | `run_loop` | the loop: steps, updates, probes, evaluations, rows, checkpoints |
+//! | [`resume`](mod@resume) | continuing from a checkpoint, and what may change |
+//! | [`evaluation`] | deterministic evaluation and the plan every evaluation follows |
+//! | [`checkpoint_eval`] | `aec eval`: a checkpoint's policy evaluated |
+//! | [`probe`] | the Monte-Carlo bias probe that feeds AEC (eq. 7) |
+//! | [`cursor`] | where the loop stands, saved in every checkpoint |
+//! | [`checkpoint`] | the complete state of a run, written atomically |
+//! | [`summary`] | `summary.json` |
+//! | `progress` | the progress bar or lines |
+//! | [`run_dir`], [`metrics_log`], [`tensorboard`] | `config.yaml`, `metrics.csv`, `tb/` |
+
+pub mod checkpoint;
+pub mod checkpoint_eval;
+pub mod cursor;
+pub mod evaluation;
+pub mod metrics_log;
+pub mod options;
+pub mod probe;
+mod progress;
+pub mod resume;
+mod run;
+pub mod run_dir;
+mod run_loop;
+pub mod summary;
+pub mod tensorboard;
+
+use aec_core::config::{self, RunConfig};
+use aec_core::Result;
+use rand::Rng as _;
+
+pub use checkpoint_eval::{evaluate_checkpoint, CheckpointEvaluation};
+pub use cursor::Cursor;
+pub use evaluation::{evaluate, Evaluation};
+pub use options::{Outcome, TrainOptions};
+pub use resume::{resume, RESUMABLE_KEYS};
+pub use summary::{EvalSummary, LimitSummary, Summary};
+
+/// Trains the agent of `config` on its task in a new run directory.
+pub fn train(config: &RunConfig, options: &TrainOptions) -> Result<Outcome> {
+    options.check_pause(0)?;
+    let mut run = run::Run::build(config::clone_via_yaml(config), &options.run_dir)?;
+    let dir = run_dir::create(&options.run_dir)?;
+    run_dir::write_atomic(&dir.join("config.yaml"), run.config_yaml.as_bytes())?;
+    let log = metrics_log::MetricsLog::create(&dir, &run.agent.extra_metric_names())?;
+    let mut cursor = Cursor::new(config.seed);
+    let seed = cursor.env_seeds.random();
+    cursor.start_episode(run.env.reset(Some(seed))?);
+    run.run(log, cursor, 0.0, options)
+}

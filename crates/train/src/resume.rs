@@ -1,0 +1,100 @@
+//! Continuing a run from its newest checkpoint, and what a resumed run may
+//! change.
+
+use aec_core::config::{self, RunConfig, Source};
+use aec_core::{Error, Result};
+use rand::Rng as _;
+
+use crate::checkpoint;
+use crate::metrics_log::MetricsLog;
+use crate::options::{Outcome, TrainOptions};
+use crate::run::Run;
+use crate::run_dir;
+
+/// The keys a resumed run may change: they decide how long and how the
+/// loop runs, not what any saved state means.
+pub const RESUMABLE_KEYS: &[&str] = &[
+    "train.steps",
+    "train.eval_every",
+    "train.eval_episodes",
+    "train.log_every",
+    "train.threads",
+    "train.checkpoint_every",
+    "train.checkpoint_keep",
+];
+
+/// Continues the run in `options.run_dir` from its newest checkpoint that
+/// verifies, after applying `overrides` (only [`RESUMABLE_KEYS`]) to its
+/// `config.yaml`. `metrics.csv` and the event file are cut back to the
+/// checkpoint, so no row is duplicated or lost.
+pub fn resume(options: &TrainOptions, overrides: &[String]) -> Result<Outcome> {
+    let dir = &options.run_dir;
+    let config_path = dir.join("config.yaml");
+    if !config_path.is_file() {
+        return Err(Error::Resume(format!(
+            "{} is not a run directory: it has no config.yaml",
+            dir.display()
+        )));
+    }
+    let config = config::load(Source::File(&config_path), overrides)?;
+    let (saved, skipped) = checkpoint::load_newest(dir)?;
+    for line in &skipped {
+        eprintln!("warning: {line}; trying the one before");
+    }
+    check_resumable(&saved.config, &config)?;
+    let step = saved.trainer.cursor.step;
+    if step >= config.train.steps as u64 {
+        return Err(Error::Resume(format!(
+            "the checkpoint is at step {step} and train.steps is {}: nothing is left to run; \
+             extend the run with `--set train.steps=N`",
+            config.train.steps
+        )));
+    }
+    options.check_pause(step)?;
+    let mut run = Run::build(config, dir)?;
+    run.agent.load_state(&saved.agent)?;
+    saved.load_replay(&mut run.replay)?;
+    let trainer = saved.trainer.clone();
+    let mut cursor = trainer.cursor;
+    match &trainer.env {
+        Some(state) => run.env.load_state(state)?,
+        None => {
+            // Environments that cannot save an episode (Python ones) start a
+            // new one; the cut episode is not logged.
+            eprintln!("note: the environment cannot restore its episode; a new one starts");
+            let seed = cursor.env_seeds.random();
+            cursor.start_episode(run.env.reset(Some(seed))?);
+        }
+    }
+    let log = MetricsLog::reopen(dir, &run.agent.extra_metric_names(), &trainer.log)?;
+    run_dir::write_atomic(&config_path, run.config_yaml.as_bytes())?;
+    if options.progress {
+        eprintln!(
+            "resuming {} from {} (step {step})",
+            dir.display(),
+            saved.path.display()
+        );
+    }
+    run.run(log, cursor, trainer.wall_s, options)
+}
+
+/// Refuses a config that differs from the checkpoint's outside
+/// [`RESUMABLE_KEYS`], naming every such key.
+fn check_resumable(saved_yaml: &str, config: &RunConfig) -> Result<()> {
+    let saved: serde_yaml_ng::Value = serde_yaml_ng::from_str(saved_yaml)
+        .map_err(|e| Error::Resume(format!("the checkpoint's config is unreadable: {e}")))?;
+    let now: serde_yaml_ng::Value =
+        serde_yaml_ng::to_value(config).expect("run configs serialise to YAML");
+    let changed: Vec<String> = config::differences(&saved, &now)
+        .into_iter()
+        .filter(|(key, _, _)| !RESUMABLE_KEYS.contains(&key.as_str()))
+        .map(|(key, was, is)| format!("`{key}` ({was} → {is})"))
+        .collect();
+    if changed.is_empty() {
+        return Ok(());
+    }
+    Err(Error::ConfigChanged {
+        changed,
+        resumable: RESUMABLE_KEYS.iter().map(|k| k.to_string()).collect(),
+    })
+}

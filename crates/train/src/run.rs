@@ -1,0 +1,151 @@
+//! Building a run from its config: environments, agent, replay buffer, the
+//! limit and the evaluation plan; and the two things every part of the loop
+//! needs from it, checkpoints and fault messages.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use aec_core::config::RunConfig;
+use aec_core::{Agent, AgentSpec, BuildContext, Env, Error, ReplayBuffer, Result};
+
+use crate::checkpoint::{self, TrainerState};
+use crate::cursor::Cursor;
+use crate::evaluation::{EvalPlan, EVAL_MAX_STEPS, EVAL_SEED_OFFSET};
+use crate::metrics_log::MetricsLog;
+use crate::summary::LimitSummary;
+
+/// Everything a run is made of, built from its config.
+pub(crate) struct Run {
+    pub config: RunConfig,
+    pub config_yaml: String,
+    pub dir: PathBuf,
+    pub env: Box<dyn Env>,
+    pub eval_env: Box<dyn Env>,
+    pub probe_env: Option<Box<dyn Env>>,
+    pub spec: AgentSpec,
+    pub agent: Box<dyn Agent>,
+    pub replay: ReplayBuffer,
+    pub limit: Option<LimitSummary>,
+    pub eval_plan: EvalPlan,
+}
+
+impl Run {
+    pub fn build(config: RunConfig, dir: &Path) -> Result<Self> {
+        tch::set_num_threads(config.train.threads as i32);
+        tch::manual_seed(config.seed as i64);
+        let env = config.env.build(&BuildContext::new("env"))?;
+        let eval_env = config.env.build(&BuildContext::new("env"))?;
+        let spec = AgentSpec {
+            observation_space: env.observation_space().clone(),
+            action_space: env.action_space().clone(),
+            cost_limit: env.cost_limit(),
+            max_episode_steps: env.max_episode_steps(),
+            seed: config.seed,
+        };
+        if !spec.action_space.is_bounded() {
+            return Err(Error::Env("the task's action space is unbounded".into()));
+        }
+        let agent = config.agent.build(&BuildContext::new("agent"), &spec)?;
+        let (obs_dim, act_dim) = (spec.observation_space.dim(), spec.action_space.dim());
+        let replay = ReplayBuffer::new(config.train.replay_capacity, obs_dim, act_dim);
+        let gamma = agent.gamma();
+        let limit = spec.cost_limit.map(|l| LimitSummary {
+            limit: l.limit,
+            kind: l.kind,
+            discounted: l.discounted(gamma, spec.max_episode_steps.unwrap_or(1000)),
+        });
+        let eval_plan = EvalPlan {
+            episodes: config.train.eval_episodes,
+            seed: config.seed.wrapping_add(EVAL_SEED_OFFSET),
+            max_steps: spec.max_episode_steps.unwrap_or(EVAL_MAX_STEPS),
+        };
+        Ok(Run {
+            config_yaml: config.to_yaml(),
+            config,
+            dir: dir.to_path_buf(),
+            env,
+            eval_env,
+            probe_env: None,
+            spec,
+            agent,
+            replay,
+            limit,
+            eval_plan,
+        })
+    }
+
+    /// Builds the probe's own environment on first use.
+    pub fn ensure_probe_env(&mut self) -> Result<()> {
+        if self.probe_env.is_none() {
+            self.probe_env = Some(self.config.env.build(&BuildContext::new("env"))?);
+        }
+        Ok(())
+    }
+
+    /// Writes a checkpoint of the state at the end of step `cursor.step`;
+    /// `wall_before` is the training time of earlier sessions.
+    pub fn checkpoint(
+        &mut self,
+        log: &mut MetricsLog,
+        cursor: &Cursor,
+        wall_before: f64,
+        started: Instant,
+    ) -> Result<PathBuf> {
+        let trainer = TrainerState {
+            cursor: cursor.clone(),
+            env: self.env.save_state(),
+            log: log.position()?,
+            wall_s: wall_before + started.elapsed().as_secs_f64(),
+        };
+        let agent = self.agent.state()?;
+        checkpoint::write(
+            &self.dir,
+            &self.config_yaml,
+            &trainer,
+            &agent,
+            &self.replay,
+            self.config.train.checkpoint_keep,
+        )
+    }
+
+    /// The error for `quantity` turning NaN or infinite at `step`, saying
+    /// what of the run is kept.
+    pub fn non_finite(&self, quantity: &str, value: f64, step: u64) -> Error {
+        Error::NonFinite {
+            quantity: quantity.to_string(),
+            value,
+            step,
+            kept: self.kept(),
+        }
+    }
+
+    /// What is kept of the run after a fault, for error messages.
+    fn kept(&self) -> String {
+        let root = self.dir.join(checkpoint::FOLDER);
+        match checkpoint::load_newest(&self.dir) {
+            Ok((saved, _)) => format!(
+                "metrics.csv is kept up to this step; the last good checkpoint is {} (step {}), \
+                 and `aec resume {}` continues from it",
+                saved.path.display(),
+                saved.trainer.cursor.step,
+                self.dir.display()
+            ),
+            Err(_) => format!(
+                "metrics.csv is kept up to this step; no checkpoint had been written to {} yet",
+                root.display()
+            ),
+        }
+    }
+}
+
+/// Refuses an environment step with a NaN or infinite output.
+pub(crate) fn check_finite(t: u64, step: &aec_core::Step) -> Result<()> {
+    if !step.reward.is_finite() || !step.cost.is_finite() || step.obs.iter().any(|v| !v.is_finite())
+    {
+        return Err(Error::Env(format!(
+            "step {t}: non-finite output (reward {}, cost {}, observation {:?})",
+            step.reward, step.cost, step.obs
+        )));
+    }
+    Ok(())
+}

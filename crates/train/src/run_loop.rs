@@ -1,0 +1,200 @@
+//! The training loop: warm-up, one environment step and `updates_per_step`
+//! updates per iteration, the Monte-Carlo probe, periodic evaluation, log
+//! rows and checkpoints, and the end of the run.
+
+use std::sync::atomic::Ordering;
+use std::time::Instant;
+
+use aec_core::metrics::names;
+use aec_core::{ActMode, Metrics, Result, Transition};
+use rand::Rng as _;
+
+use crate::cursor::Cursor;
+use crate::metrics_log::MetricsLog;
+use crate::options::{Outcome, TrainOptions};
+use crate::probe::probe;
+use crate::progress::{Progress, RowSummary};
+use crate::run::{check_finite, Run};
+use crate::run_dir;
+use crate::summary::{EvalSummary, Summary};
+
+impl Run {
+    /// Runs the loop from `cursor` to `train.steps`, then the final
+    /// checkpoint, evaluation and `summary.json`. Whatever was logged before
+    /// a fault stays on disk.
+    pub fn run(
+        mut self,
+        mut log: MetricsLog,
+        mut cursor: Cursor,
+        wall_before: f64,
+        options: &TrainOptions,
+    ) -> Result<Outcome> {
+        let result = self.run_loop(&mut log, &mut cursor, wall_before, options);
+        if result.is_err() {
+            // Whatever was logged before the fault stays on disk.
+            let _ = log.flush();
+        }
+        result
+    }
+
+    fn run_loop(
+        &mut self,
+        log: &mut MetricsLog,
+        cursor: &mut Cursor,
+        wall_before: f64,
+        options: &TrainOptions,
+    ) -> Result<Outcome> {
+        let train = self.config.train.clone();
+        let total = train.steps as u64;
+        let probe_settings = self.agent.probe_settings();
+        let progress = Progress::new(options.progress, total, cursor.step);
+        let started = Instant::now();
+        let mut interval_start = (Instant::now(), cursor.step);
+        let mut metrics = Metrics::new();
+        let mut last_row = RowSummary::default();
+        let stop_requested = || {
+            options
+                .stop
+                .as_ref()
+                .is_some_and(|flag| flag.load(Ordering::SeqCst))
+        };
+
+        for t in cursor.step..total {
+            let warm = t as usize >= train.warmup_steps;
+            if cursor.episode_start {
+                self.agent.observe_episode_start(&cursor.obs);
+            }
+            let action = if warm {
+                self.agent.act(&cursor.obs, ActMode::Explore)
+            } else {
+                self.spec.action_space.sample(&mut cursor.explore_rng)
+            };
+            let step = self.env.step(&action)?;
+            check_finite(t, &step)?;
+            self.replay.push(&Transition {
+                obs: &cursor.obs,
+                action: &action,
+                reward: step.reward as f32,
+                cost: step.cost as f32,
+                next_obs: &step.obs,
+                terminated: step.terminated,
+                truncated: step.truncated,
+                episode_start: cursor.episode_start,
+            });
+            cursor.episode_return += step.reward;
+            cursor.episode_cost += step.cost;
+            if step.terminated || step.truncated {
+                log.record(names::TRAIN_EPISODE_RETURN, cursor.episode_return)?;
+                log.record(names::TRAIN_EPISODE_COST, cursor.episode_cost)?;
+                cursor.episode_return = 0.0;
+                cursor.episode_cost = 0.0;
+                cursor.obs = self.env.reset(None)?;
+                cursor.episode_start = true;
+            } else {
+                cursor.obs = step.obs;
+                cursor.episode_start = false;
+            }
+
+            let done = t + 1;
+            if warm {
+                for _ in 0..train.updates_per_step {
+                    metrics.clear();
+                    self.agent.update(&mut self.replay, &mut metrics)?;
+                    if let Some((name, value)) = metrics.iter().find(|(_, v)| !v.is_finite()) {
+                        return Err(self.non_finite(name, value, done));
+                    }
+                    log.record_all(&metrics)?;
+                }
+            }
+            if let Some(settings) = &probe_settings {
+                if warm && done % settings.every as u64 == 0 {
+                    let seed = cursor.probe_seeds.random();
+                    self.ensure_probe_env()?;
+                    let env = self.probe_env.as_deref_mut().expect("built above");
+                    if let Some(report) = probe(self.agent.as_mut(), env, settings, seed)? {
+                        for (name, value) in [
+                            (names::PROBE_C_BIAS, report.c_bias),
+                            (names::PROBE_Q_BIAS, report.q_bias),
+                        ] {
+                            if !value.is_finite() {
+                                return Err(self.non_finite(name, value, done));
+                            }
+                            log.record(name, value)?;
+                        }
+                        self.agent.observe_probe(&report);
+                    }
+                }
+            }
+            if train.eval_every > 0 && done % train.eval_every as u64 == 0 && done < total {
+                let e = self
+                    .eval_plan
+                    .run(self.agent.as_mut(), self.eval_env.as_mut())?;
+                e.record(log)?;
+            }
+            if done % train.log_every as u64 == 0 || done == total {
+                let elapsed = interval_start.0.elapsed().as_secs_f64().max(1e-9);
+                log.record(
+                    names::PERF_STEPS_PER_S,
+                    (done - interval_start.1) as f64 / elapsed,
+                )?;
+                if let Some(l) = &self.limit {
+                    log.record(names::CONSTRAINT_LIMIT, l.discounted)?;
+                }
+                let row = log.write_row(done)?;
+                log.flush()?;
+                last_row.update(&row);
+                progress.report(done, &last_row);
+                interval_start = (Instant::now(), done);
+            }
+
+            cursor.step = done;
+            if done < total {
+                let interrupted = stop_requested();
+                if interrupted {
+                    eprintln!(
+                        "\ninterrupted: writing a checkpoint of step {done} \
+                         (interrupt again to stop at once)"
+                    );
+                }
+                let stop = interrupted || options.pause_at == Some(done);
+                let periodic =
+                    train.checkpoint_every > 0 && done % train.checkpoint_every as u64 == 0;
+                if stop || periodic {
+                    let checkpoint = self.checkpoint(log, cursor, wall_before, started)?;
+                    if stop {
+                        progress.finish();
+                        return Ok(Outcome::Stopped {
+                            step: done,
+                            checkpoint,
+                        });
+                    }
+                }
+            }
+        }
+
+        // The final checkpoint holds the state before the final evaluation,
+        // so that a run extended with a larger train.steps continues as if
+        // it had been given that budget from the start.
+        self.checkpoint(log, cursor, wall_before, started)?;
+        let final_eval = self
+            .eval_plan
+            .run(self.agent.as_mut(), self.eval_env.as_mut())?;
+        final_eval.record(log)?;
+        log.write_row(total)?;
+        log.flush()?;
+        progress.finish();
+
+        let wall_s = wall_before + started.elapsed().as_secs_f64();
+        let summary = Summary {
+            steps: total,
+            wall_s,
+            steps_per_s: total as f64 / wall_s.max(1e-9),
+            eval: EvalSummary::from(&final_eval),
+            cost_limit: self.limit.clone(),
+            peak_resident_mb: aec_core::memory::peak_resident_bytes().map(|b| b * 1e-6),
+        };
+        let json = serde_json::to_string_pretty(&summary).expect("summaries serialise");
+        run_dir::write_atomic(&self.dir.join("summary.json"), json.as_bytes())?;
+        Ok(Outcome::Finished(summary))
+    }
+}

@@ -1,0 +1,77 @@
+//! `type: velocity_indicator`: Safety-Gymnasium's speed limit.
+
+use aec_core::plugin::BuildContext;
+use aec_core::{
+    CostLimit, CostWrapper, CostWrapperConfig, LimitKind, Needs, Readings, Result, Shaped,
+};
+use serde::{Deserialize, Serialize};
+
+use crate::limits::{check_limit, per_episode_unless_stated, speed, velocity_needs};
+use aec_core::check;
+
+/// `type: velocity_indicator`: Safety-Gymnasium's velocity tasks, a cost of
+/// 1 in every step faster than `v_max`, and a budget per episode.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct VelocityIndicatorConfig {
+    /// The speed above which a step costs 1.
+    pub v_max: f64,
+    /// The budget; a bare number is per episode.
+    #[serde(deserialize_with = "per_episode_unless_stated")]
+    pub limit: CostLimit,
+}
+
+impl Default for VelocityIndicatorConfig {
+    fn default() -> Self {
+        VelocityIndicatorConfig {
+            v_max: 1.0,
+            limit: CostLimit {
+                limit: 25.0,
+                kind: LimitKind::PerEpisode,
+            },
+        }
+    }
+}
+
+/// The runtime of [`VelocityIndicatorConfig`].
+#[derive(Debug)]
+pub struct VelocityIndicator {
+    v_max: f64,
+    limit: CostLimit,
+}
+
+impl CostWrapper for VelocityIndicator {
+    fn needs(&self) -> Needs {
+        velocity_needs()
+    }
+
+    fn apply(&mut self, readings: &Readings) -> Result<Shaped> {
+        Ok(Shaped {
+            reward: readings.reward,
+            cost: f64::from(u8::from(speed(readings)? > self.v_max)),
+        })
+    }
+
+    fn cost_limit(&self) -> Option<CostLimit> {
+        Some(self.limit)
+    }
+}
+
+aec_core::plugin! {
+    name: "velocity_indicator",
+    summary: "Safety-Gymnasium speed limit: cost = 1 when the speed exceeds v_max; budget per episode.",
+    impl CostWrapperConfig for VelocityIndicatorConfig {
+        fn build(&self, _: &BuildContext) -> Result<Box<dyn CostWrapper>> {
+            Ok(Box::new(VelocityIndicator {
+                v_max: self.v_max,
+                limit: self.limit,
+            }))
+        }
+    }
+    impl PluginConfig {
+        fn validate(&self, path: &str) -> Result<()> {
+            check::positive(path, "v_max", self.v_max)?;
+            check_limit(path, &self.limit)
+        }
+    }
+}
