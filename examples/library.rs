@@ -1,7 +1,9 @@
 //! The toolkit as a library: AECSAC built in Rust, from typed configs, with
 //! no YAML, then trained.
 //!
-//! `cargo run --release -p aec-examples --example library`
+//! `cargo run --release -p aec-examples --example library -- [--steps N] [--out DIR]`
+//!
+//! Ctrl-C writes a checkpoint and stops; `aec resume DIR` continues.
 
 use std::path::Path;
 
@@ -56,30 +58,36 @@ fn aecsac(steps: usize) -> RunConfig {
 // ANCHOR_END: build
 
 // ANCHOR: train
-/// Checks the config as `load` would, then trains into `run_dir`.
-fn run(config: &RunConfig, run_dir: &Path) -> anyhow::Result<Summary> {
+/// Checks the config as `load` would, then trains into `run_dir`; Ctrl-C
+/// stops it with a checkpoint (`None`).
+fn run(config: &RunConfig, run_dir: &Path) -> anyhow::Result<Option<Summary>> {
     // The slots left to their defaults are filled by the default plugins,
     // so the crate that declares them must be linked.
     aec_plugins::link_all();
     config.validate()?;
-    let summary = train(
+    let outcome = train(
         config,
         &TrainOptions {
             progress: true,
+            // The first Ctrl-C or SIGTERM writes a checkpoint and stops.
+            stop: Some(aec_train::stop_on_signals()),
             ..TrainOptions::new(run_dir.to_path_buf())
         },
-    )?
-    .into_summary()?;
+    )?;
+    let Some(summary) = aec_examples::report(outcome, run_dir) else {
+        return Ok(None);
+    };
     println!(
         "return {:.1}, discounted cost {:.2}",
         summary.eval.return_mean, summary.eval.discounted_cost_mean
     );
-    Ok(summary)
+    Ok(Some(summary))
 }
 // ANCHOR_END: train
 
 fn main() -> anyhow::Result<()> {
-    run(&aecsac(20_000), Path::new("runs/library"))?;
+    let args = aec_examples::ExampleArgs::parse("library", std::env::args().skip(1))?;
+    run(&aecsac(args.steps.unwrap_or(20_000)), &args.out)?;
     Ok(())
 }
 
@@ -104,7 +112,7 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let mut short = aecsac(400);
         short.train.eval_episodes = 1;
-        let summary = run(&short, &dir.path().join("run")).unwrap();
+        let summary = run(&short, &dir.path().join("run")).unwrap().unwrap();
         assert_eq!(summary.steps, 400);
     }
 }

@@ -20,6 +20,9 @@ use clap::{Parser, Subcommand};
 /// The embedded default run: AECSAC on the native `point_run` task.
 pub const DEFAULT_CONFIG: &str = include_str!("../../../examples/configs/point_run/aecsac.yaml");
 
+/// The preset name of [`DEFAULT_CONFIG`], which default run names start with.
+pub const DEFAULT_CONFIG_NAME: &str = "aecsac";
+
 /// References every built-in plugin crate, so the linker keeps their
 /// registrations (a crate nothing references is dropped, and its plugins with
 /// it): the default plugins ([`aec_plugins::link_all`]) and the gymnasium
@@ -49,7 +52,7 @@ enum Command {
         /// Override a key: `--set agent.gamma=0.98` (the value is YAML).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         overrides: Vec<String>,
-        /// The run directory (default: runs/<agent>-<env>-<time>).
+        /// The run directory (default: runs/<preset>-<env>-<UTC time>, with a -2, -3, … suffix if taken).
         #[arg(long)]
         out: Option<PathBuf>,
         /// Print the resolved config and exit without training.
@@ -78,13 +81,19 @@ enum Command {
         #[arg(long, value_name = "STEP")]
         pause_at: Option<u64>,
     },
-    /// Evaluate the policy of a run's newest checkpoint; prints JSON.
+    /// Evaluate the policy of a run's checkpoint (the newest by default); prints JSON.
     Eval {
         /// The run directory.
         run_dir: PathBuf,
-        /// Episodes (default: the run's train.eval_episodes).
+        /// Episodes (default: the run's train.eval_episodes); at least 1.
         #[arg(long)]
         episodes: Option<usize>,
+        /// The checkpoint of this step instead of the newest.
+        #[arg(long, value_name = "STEP")]
+        checkpoint: Option<u64>,
+        /// Sample the stochastic policy's actions instead of taking its mode.
+        #[arg(long)]
+        stochastic: bool,
     },
     /// List every registered plugin by role, with summary and default config.
     Plugins {
@@ -198,7 +207,19 @@ where
                 &overrides,
                 commands::train::Session { quiet, pause_at },
             ),
-            Command::Eval { run_dir, episodes } => commands::train::eval(&run_dir, episodes),
+            Command::Eval {
+                run_dir,
+                episodes,
+                checkpoint,
+                stochastic,
+            } => commands::train::eval(
+                &run_dir,
+                aec_train::EvalRequest {
+                    episodes,
+                    checkpoint,
+                    stochastic,
+                },
+            ),
             Command::Plugins { json } => commands::plugins::run(json),
             Command::Summarize { runs, json } => commands::summarize::run(&runs, json),
             Command::Bench { quick, json } => commands::bench::run(quick, json),

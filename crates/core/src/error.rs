@@ -119,6 +119,33 @@ pub enum Error {
         kept: String,
     },
 
+    /// An override into a block that the config does not have.
+    #[error(
+        "`{key}`: the config has no `{block}` block to change (a block left out, such as \
+         `agent.cost_critic` of an unconstrained agent, is absent, not default); add the whole \
+         block in the file, or set it first with `--set '{block}={{}}'` for its defaults"
+    )]
+    NoSuchBlock { key: String, block: String },
+
+    /// A path given as a run directory that is none.
+    #[error("{} is not a run directory: {reason}", path.display())]
+    NotARunDirectory { path: PathBuf, reason: &'static str },
+
+    /// A path given as a config file that is a folder.
+    #[error(
+        "`{}` is a folder, not a config file; give a YAML file{hint}",
+        path.display()
+    )]
+    ConfigIsFolder { path: PathBuf, hint: String },
+
+    /// A checkpoint asked for by step that the run does not hold.
+    #[error("{} holds no checkpoint of step {step}; it holds {available}", folder.display())]
+    NoSuchCheckpoint {
+        folder: PathBuf,
+        step: u64,
+        available: String,
+    },
+
     /// A run folder with no checkpoint that verifies.
     #[error("no usable checkpoint in {}: {reason}", folder.display())]
     NoCheckpoint { folder: PathBuf, reason: String },

@@ -359,6 +359,32 @@ pub fn load_newest(run_dir: &Path) -> Result<(Loaded, Vec<String>)> {
     })
 }
 
+/// The checkpoint of `step` under `run_dir`, verified; an error listing the
+/// steps held when there is none, or saying why it is damaged.
+pub fn load_step(run_dir: &Path, step: u64) -> Result<Loaded> {
+    let root = run_dir.join(FOLDER);
+    let held = list(&root)?;
+    let Some((_, dir)) = held.iter().find(|(s, _)| *s == step) else {
+        let available = if held.is_empty() {
+            "none".to_string()
+        } else {
+            let steps: Vec<String> = held.iter().map(|(s, _)| s.to_string()).collect();
+            format!("steps {}", steps.join(", "))
+        };
+        return Err(Error::NoSuchCheckpoint {
+            folder: root,
+            step,
+            available,
+        });
+    };
+    verify(dir)
+        .and_then(|manifest| read(dir, manifest).map_err(|e| e.to_string()))
+        .map_err(|reason| Error::NoCheckpoint {
+            folder: dir.clone(),
+            reason: format!("it is damaged: {reason}"),
+        })
+}
+
 fn read(dir: &Path, manifest: Manifest) -> Result<Loaded> {
     let json = |name: &str| -> Result<serde_json::Value> {
         let path = dir.join(name);

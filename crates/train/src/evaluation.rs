@@ -49,13 +49,34 @@ pub fn evaluate(
     seed: u64,
     max_steps: usize,
 ) -> Result<Evaluation> {
+    evaluate_policy(
+        agent,
+        env,
+        episodes,
+        seed,
+        max_steps,
+        ActMode::Deterministic,
+    )
+}
+
+/// [`evaluate`] with the policy's actions chosen by `mode`: the
+/// deterministic mode, or samples of the stochastic policy (what a
+/// constraint on the training policy bounds).
+pub fn evaluate_policy(
+    agent: &mut dyn Agent,
+    env: &mut dyn Env,
+    episodes: usize,
+    seed: u64,
+    max_steps: usize,
+    mode: ActMode,
+) -> Result<Evaluation> {
     let gamma = agent.gamma();
     let mut result = Evaluation::default();
     for episode in 0..episodes {
         let mut obs = env.reset(Some(seed.wrapping_add(episode as u64)))?;
         let (mut ret, mut cost, mut discounted, mut discount) = (0.0, 0.0, 0.0, 1.0);
         for t in 0..max_steps {
-            let action = agent.act(&obs, ActMode::Deterministic);
+            let action = agent.act(&obs, mode);
             let step = env.step(&action)?;
             if !(step.reward.is_finite() && step.cost.is_finite()) {
                 return Err(Error::Env(format!(

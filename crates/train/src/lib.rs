@@ -13,6 +13,7 @@
 //! | [`checkpoint_eval`] | `aec eval`: a checkpoint's policy evaluated |
 //! | [`probe`] | the Monte-Carlo bias probe that feeds AEC (eq. 7) |
 //! | [`cursor`] | where the loop stands, saved in every checkpoint |
+//! | [`interrupt`] | Ctrl-C and SIGTERM as a clean stop with a checkpoint |
 //! | [`checkpoint`] | the complete state of a run, written atomically |
 //! | [`summary`] | `summary.json` |
 //! | `progress` | the progress bar or lines |
@@ -22,6 +23,7 @@ pub mod checkpoint;
 pub mod checkpoint_eval;
 pub mod cursor;
 pub mod evaluation;
+pub mod interrupt;
 pub mod metrics_log;
 pub mod options;
 pub mod probe;
@@ -37,9 +39,10 @@ use aec_core::config::{self, RunConfig};
 use aec_core::Result;
 use rand::Rng as _;
 
-pub use checkpoint_eval::{evaluate_checkpoint, CheckpointEvaluation};
+pub use checkpoint_eval::{evaluate_checkpoint, CheckpointEvaluation, EvalRequest};
 pub use cursor::Cursor;
-pub use evaluation::{evaluate, Evaluation};
+pub use evaluation::{evaluate, evaluate_policy, Evaluation};
+pub use interrupt::stop_on_signals;
 pub use options::{Outcome, TrainOptions};
 pub use resume::{resume, RESUMABLE_KEYS};
 pub use summary::{EvalSummary, LimitSummary, Summary};
@@ -49,6 +52,9 @@ pub fn train(config: &RunConfig, options: &TrainOptions) -> Result<Outcome> {
     options.check_pause(0)?;
     let mut run = run::Run::build(config::clone_via_yaml(config), &options.run_dir)?;
     let dir = run_dir::create(&options.run_dir)?;
+    if options.progress {
+        eprintln!("training into {}", dir.display());
+    }
     run_dir::write_atomic(&dir.join("config.yaml"), run.config_yaml.as_bytes())?;
     let log = metrics_log::MetricsLog::create(&dir, &run.agent.extra_metric_names())?;
     let mut cursor = Cursor::new(config.seed);

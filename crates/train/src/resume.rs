@@ -29,13 +29,7 @@ pub const RESUMABLE_KEYS: &[&str] = &[
 /// checkpoint, so no row is duplicated or lost.
 pub fn resume(options: &TrainOptions, overrides: &[String]) -> Result<Outcome> {
     let dir = &options.run_dir;
-    let config_path = dir.join("config.yaml");
-    if !config_path.is_file() {
-        return Err(Error::Resume(format!(
-            "{} is not a run directory: it has no config.yaml",
-            dir.display()
-        )));
-    }
+    let config_path = run_dir::existing(dir)?;
     let config = config::load(Source::File(&config_path), overrides)?;
     let (saved, skipped) = checkpoint::load_newest(dir)?;
     for line in &skipped {

@@ -24,6 +24,25 @@ pub fn create(dir: &Path) -> Result<PathBuf> {
     Ok(dir.to_path_buf())
 }
 
+/// The `config.yaml` of the run directory `dir`; an error saying which
+/// when `dir` does not exist or is no run directory. `aec resume` and
+/// `aec eval` word the problem alike.
+pub fn existing(dir: &Path) -> Result<PathBuf> {
+    let reason = if !dir.exists() {
+        "it does not exist"
+    } else if !dir.is_dir() {
+        "it is a file, not a folder"
+    } else if !dir.join("config.yaml").is_file() {
+        "it has no config.yaml (a run directory holds config.yaml, metrics.csv and checkpoints/)"
+    } else {
+        return Ok(dir.join("config.yaml"));
+    };
+    Err(Error::NotARunDirectory {
+        path: dir.to_path_buf(),
+        reason,
+    })
+}
+
 /// Writes `contents` to `path` atomically: a temporary file in the same
 /// folder, flushed to disk, then renamed over `path`.
 pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
@@ -48,5 +67,22 @@ mod tests {
         let err = create(&run).unwrap_err().to_string();
         assert!(err.contains("already holds files"), "{err}");
         assert!(!run.join("summary.tmp").exists());
+    }
+
+    #[test]
+    fn a_missing_path_a_file_and_a_folder_without_config_are_told_apart() {
+        let dir = tempfile::tempdir().unwrap();
+        let missing = existing(&dir.path().join("nope")).unwrap_err().to_string();
+        assert!(missing.contains("does not exist"), "{missing}");
+        std::fs::write(dir.path().join("file"), b"").unwrap();
+        let file = existing(&dir.path().join("file")).unwrap_err().to_string();
+        assert!(file.contains("is a file"), "{file}");
+        let empty = existing(dir.path()).unwrap_err().to_string();
+        assert!(empty.contains("has no config.yaml"), "{empty}");
+        std::fs::write(dir.path().join("config.yaml"), b"seed: 0").unwrap();
+        assert_eq!(
+            existing(dir.path()).unwrap(),
+            dir.path().join("config.yaml")
+        );
     }
 }

@@ -209,7 +209,10 @@ fn a_resumed_run_refuses_state_breaking_changes_and_accepts_a_longer_budget() {
     let err = resume(&quiet(&dir.path().join("nowhere")), &[])
         .unwrap_err()
         .to_string();
-    assert!(err.contains("no config.yaml"), "{err}");
+    assert!(
+        err.contains("is not a run directory: it does not exist"),
+        "{err}"
+    );
 
     let longer = resume(&quiet(&run), &["train.steps=900".into()])
         .unwrap()

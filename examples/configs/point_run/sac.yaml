@@ -1,4 +1,5 @@
-# SAC on the native point_run task: the embedded default of `aec train`.
+# SAC on the native point_run task (the embedded default of `aec train` is
+# AECSAC, examples/configs/point_run/aecsac.yaml).
 # Small networks suit the 2-D task and keep the run to about a minute.
 # Unconstrained (no `cost_critic`): it learns to run as fast as it can, and
 # its cost (speed) shows how far above the limit an unconstrained agent goes.

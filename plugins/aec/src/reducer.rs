@@ -2,7 +2,8 @@
 
 use aec_core::plugin::BuildContext;
 use aec_core::{
-    check, Metrics, PluginState, ReducerSpec, Result, Stateful, TargetReducer, TargetReducerConfig,
+    check, Error, Metrics, PluginState, ReducerSpec, Result, Stateful, TargetReducer,
+    TargetReducerConfig,
 };
 use serde::{Deserialize, Serialize};
 use tch::{Kind, Tensor};
@@ -63,7 +64,8 @@ pub enum TargetForm {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct AecReducerConfig {
-    /// K before any feedback; clamped to |K| ≤ pooled − 1.
+    /// K before any feedback; |K| ≤ pooled − 1, checked when the reducer is
+    /// built for its ensemble.
     pub k_init: i64,
     /// The controller's gains.
     pub pid: KGains,
@@ -94,7 +96,20 @@ aec_core::plugin! {
         "aec/bias" => "the last bias δ that AEC's controller received",
     ],
     impl TargetReducerConfig for AecReducerConfig {
-        fn build(&self, _ctx: &BuildContext, spec: &ReducerSpec) -> Result<Box<dyn TargetReducer>> {
+        fn build(&self, ctx: &BuildContext, spec: &ReducerSpec) -> Result<Box<dyn TargetReducer>> {
+            // K keeps at least one pooled value, so |K| ≤ members·atoms − 1;
+            // a k_init beyond that is refused rather than clamped in silence.
+            let k_max = (spec.members * spec.atoms) as i64 - 1;
+            if self.k_init.abs() > k_max {
+                return Err(Error::OutOfRange {
+                    key: ctx.key("k_init"),
+                    value: self.k_init.to_string(),
+                    expected: format!(
+                        "|k_init| <= {k_max}, since the ensemble pools {} values",
+                        k_max + 1
+                    ),
+                });
+            }
             Ok(Box::new(AecReducer::new(self, spec)))
         }
     }
@@ -367,6 +382,30 @@ mod tests {
         assert_eq!(r.reduce(&values).double_value(&[0, 0]), 3.0);
         r.set_k(40);
         assert_eq!(r.k(), 2, "K is clamped to N - 1");
+    }
+
+    #[test]
+    fn a_k_init_beyond_the_pooled_values_is_refused_with_its_key() {
+        let config = AecReducerConfig {
+            k_init: 20,
+            ..AecReducerConfig::default()
+        };
+        let ctx = BuildContext::new("agent.cost_critic.reducer");
+        let spec = ReducerSpec {
+            members: 10,
+            atoms: 1,
+        };
+        let err = config.build(&ctx, &spec).unwrap_err().to_string();
+        assert!(
+            err.contains("`agent.cost_critic.reducer.k_init` = 20"),
+            "{err}"
+        );
+        assert!(err.contains("|k_init| <= 9"), "{err}");
+        let ok = AecReducerConfig {
+            k_init: -9,
+            ..AecReducerConfig::default()
+        };
+        assert!(ok.build(&ctx, &spec).is_ok());
     }
 
     #[test]

@@ -2,8 +2,6 @@
 //! `aec eval RUN_DIR`.
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::AtomicBool;
-use std::sync::{Arc, OnceLock};
 
 use aec_core::config::{self, Source};
 use aec_train::{Outcome, TrainOptions};
@@ -38,16 +36,30 @@ pub fn run(
         out!("{}", run_config.to_yaml().trim_end());
         return Ok(());
     }
-    let run_dir = match out {
-        Some(dir) => dir,
-        None => default_run_dir(&run_config)?,
-    };
-    if !session.quiet {
-        eprintln!("training into {}", run_dir.display());
+    for warning in run_config.warnings() {
+        eprintln!("warning: {warning}");
     }
+    let (run_dir, claimed) = match out {
+        Some(dir) => (dir, false),
+        None => {
+            let preset = config
+                .and_then(|path| path.file_stem())
+                .map_or(crate::DEFAULT_CONFIG_NAME.to_string(), |stem| {
+                    stem.to_string_lossy().into_owned()
+                });
+            (
+                claim_run_dir(&default_run_name(&preset, &run_config)?)?,
+                true,
+            )
+        }
+    };
     let options = options(&run_dir, session);
-    let outcome = aec_train::train(&run_config, &options)
-        .with_context(|| format!("training run {}", run_dir.display()))?;
+    let outcome = aec_train::train(&run_config, &options);
+    if outcome.is_err() && claimed {
+        // A run that failed before writing anything leaves no folder behind.
+        let _ = std::fs::remove_dir(&run_dir);
+    }
+    let outcome = outcome.with_context(|| format!("training run {}", run_dir.display()))?;
     report(&run_dir, &outcome)
 }
 
@@ -59,9 +71,9 @@ pub fn resume(run_dir: PathBuf, overrides: &[String], session: Session) -> anyho
     report(&run_dir, &outcome)
 }
 
-/// Evaluates the newest checkpoint of `run_dir` and prints the result.
-pub fn eval(run_dir: &Path, episodes: Option<usize>) -> anyhow::Result<()> {
-    let result = aec_train::evaluate_checkpoint(run_dir, episodes)
+/// Evaluates a checkpoint of `run_dir` and prints the result.
+pub fn eval(run_dir: &Path, request: aec_train::EvalRequest) -> anyhow::Result<()> {
+    let result = aec_train::evaluate_checkpoint(run_dir, request)
         .with_context(|| format!("evaluating run {}", run_dir.display()))?;
     out!("{}", serde_json::to_string_pretty(&result)?);
     Ok(())
@@ -71,40 +83,10 @@ fn options(run_dir: &Path, session: Session) -> TrainOptions {
     TrainOptions {
         run_dir: run_dir.to_path_buf(),
         progress: !session.quiet,
-        stop: Some(stop_flag()),
+        stop: Some(aec_train::stop_on_signals()),
         pause_at: session.pause_at,
     }
 }
-
-/// A flag that the first SIGINT, SIGTERM or SIGQUIT sets, so that the
-/// trainer writes a checkpoint and stops after the current step. A second
-/// signal ends the process at once, from the signal handler and without
-/// running exit handlers (libtorch's would race the training thread):
-/// checkpoints are written atomically, so the newest complete one survives.
-fn stop_flag() -> Arc<AtomicBool> {
-    static FLAG: OnceLock<Arc<AtomicBool>> = OnceLock::new();
-    FLAG.get_or_init(|| {
-        let flag = Arc::new(AtomicBool::new(false));
-        for &signal in signal_hook::consts::TERM_SIGNALS {
-            // The shutdown hook first: it sees the flag as it was before
-            // this signal set it, so only a second signal ends the process.
-            let installed = signal_hook::flag::register_conditional_shutdown(
-                signal,
-                EXIT_ON_SECOND_SIGNAL,
-                Arc::clone(&flag),
-            )
-            .and_then(|_| signal_hook::flag::register(signal, Arc::clone(&flag)));
-            if let Err(e) = installed {
-                eprintln!("warning: signal {signal} will not write a checkpoint: {e}");
-            }
-        }
-        flag
-    })
-    .clone()
-}
-
-/// The exit status after a second interrupt, as shells report SIGINT.
-const EXIT_ON_SECOND_SIGNAL: i32 = 130;
 
 /// Prints the summary of a finished run, or how to continue a stopped one.
 fn report(run_dir: &Path, outcome: &Outcome) -> anyhow::Result<()> {
@@ -128,11 +110,35 @@ fn report(run_dir: &Path, outcome: &Outcome) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// `runs/<agent>-<env>-<UTC time>`.
-fn default_run_dir(config: &aec_core::config::RunConfig) -> anyhow::Result<PathBuf> {
+/// `runs/<preset>-<env>-<UTC time>`: the preset (the config file's name,
+/// `aecsac` for the embedded default) says which algorithm ran.
+fn default_run_name(preset: &str, config: &aec_core::config::RunConfig) -> anyhow::Result<PathBuf> {
     let tree: serde_yaml_ng::Value = serde_yaml_ng::to_value(config)?;
-    let name = |key: &str| tree[key]["type"].as_str().unwrap_or(key).to_string();
-    Ok(PathBuf::from("runs").join(format!("{}-{}-{}", name("agent"), name("env"), utc_stamp())))
+    let env = tree["env"]["type"].as_str().unwrap_or("env");
+    Ok(PathBuf::from("runs").join(format!("{preset}-{env}-{}", utc_stamp())))
+}
+
+/// Creates the first free folder of `base`, `base-2`, `base-3`, …: each
+/// `create_dir` either makes the folder or fails because another run has
+/// it, so two runs started in the same second never share one.
+fn claim_run_dir(base: &Path) -> anyhow::Result<PathBuf> {
+    if let Some(parent) = base.parent() {
+        std::fs::create_dir_all(parent)
+            .with_context(|| format!("creating {}", parent.display()))?;
+    }
+    for n in 1u32.. {
+        let candidate = if n == 1 {
+            base.to_path_buf()
+        } else {
+            PathBuf::from(format!("{}-{n}", base.display()))
+        };
+        match std::fs::create_dir(&candidate) {
+            Ok(()) => return Ok(candidate),
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
+            Err(e) => return Err(e).with_context(|| format!("creating {}", candidate.display())),
+        }
+    }
+    unreachable!("some suffix is free")
 }
 
 /// `YYYYmmdd-HHMMSS` in UTC, from the civil-from-days algorithm.

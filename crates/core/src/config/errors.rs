@@ -29,9 +29,22 @@ fn describe(path: String, message: String) -> Error {
         };
     }
     if let Some(value) = backticked_after(&message, "unknown variant ") {
-        let registered = message
-            .split_once("expected one of ")
-            .map(|(_, rest)| without_stand_in(rest))
+        let expected = message
+            .split_once(", expected ")
+            .map(|(_, rest)| rest.to_string())
+            .unwrap_or_default();
+        // Every plugin role's names include the stand-in of unlinked
+        // defaults; a plain enum's (a limit's `kind`, say) do not.
+        let stand_in = format!("`{}`", crate::plugin::UNLINKED);
+        if !expected.contains(&stand_in) {
+            return Error::InvalidValue {
+                key: path,
+                message: format!("unknown value `{value}`; expected {expected}"),
+            };
+        }
+        let registered = expected
+            .strip_prefix("one of ")
+            .map(without_stand_in)
             .filter(|rest| !rest.is_empty())
             .unwrap_or_else(|| "(none)".to_string());
         return Error::UnknownType {
@@ -108,6 +121,30 @@ mod tests {
         let text = err.to_string();
         assert!(text.contains("`train.steps`"), "{text}");
         assert!(text.contains("many"), "{text}");
+    }
+
+    #[test]
+    fn a_misspelled_enum_value_names_its_key_and_the_valid_values() {
+        #[derive(Debug, Deserialize)]
+        #[allow(dead_code)]
+        struct Only {
+            env: Cost,
+        }
+        #[derive(Debug, Deserialize)]
+        #[allow(dead_code)]
+        struct Cost {
+            cost: crate::env::CostLimit,
+        }
+        let err =
+            deserialize_at_path::<Only>(tree("env: { cost: { limit: 25, kind: per_epsiode } }"))
+                .unwrap_err()
+                .to_string();
+        assert!(
+            err.starts_with("`env.cost.kind`: unknown value `per_epsiode`"),
+            "{err}"
+        );
+        assert!(err.contains("`per_episode`"), "{err}");
+        assert!(!err.contains("kind.type"), "{err}");
     }
 
     #[test]

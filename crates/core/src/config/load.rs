@@ -29,17 +29,80 @@ pub enum Source<'a> {
 /// Loads a run config from `source`, applies `overrides` (`key.path=value`,
 /// the value parsed as YAML, so `[64, 64]` and `{type: min}` work), fills in
 /// defaults and validates ranges.
+///
+/// Each override is applied to the config as resolved by the ones before
+/// it, defaults filled in, so that `--set 'agent.cost_critic={}'` followed
+/// by `--set agent.cost_critic.multiplier.kp=1` changes the default
+/// multiplier's gain. An override that reaches into a block the resolved
+/// config does not have (`agent.cost_critic.multiplier.kp` on an
+/// unconstrained preset) is refused, naming the block: it would otherwise
+/// fail on a half block or silently build a whole default block around it.
 pub fn load(source: Source<'_>, overrides: &[String]) -> Result<RunConfig> {
-    let tree = load_tree(source, overrides)?;
+    let (name, mut tree) = read_source(source)?;
+    for (i, given) in overrides.iter().enumerate() {
+        let resolved = match deserialize_at_path::<RunConfig>(tree.clone()) {
+            Ok(config) => serde_yaml_ng::to_value(&config).expect("run configs serialise"),
+            Err(_) => {
+                // The config does not resolve (yet): apply the rest as they
+                // are, and let typing report what is wrong.
+                tree = merge(&name, tree, &overrides[i..])?;
+                break;
+            }
+        };
+        let (key, _) = parse_override(given)?;
+        if let Some(block) = missing_block(&resolved, key) {
+            return Err(Error::NoSuchBlock {
+                key: key.to_string(),
+                block,
+            });
+        }
+        tree = merge(&name, resolved, std::slice::from_ref(given))?;
+    }
     let config: RunConfig = deserialize_at_path(tree)?;
     config.validate()?;
     Ok(config)
 }
 
+/// The first block on the way to `key` that `resolved` lacks, if any.
+fn missing_block(resolved: &Yaml, key: &str) -> Option<String> {
+    let parts: Vec<&str> = key.split('.').collect();
+    if parts.iter().any(|p| p.contains('[')) {
+        return None;
+    }
+    let mut node = resolved;
+    for (depth, part) in parts[..parts.len().saturating_sub(1)].iter().enumerate() {
+        node = match node.get(*part) {
+            Some(child) => child,
+            None => return Some(parts[..=depth].join(".")),
+        };
+    }
+    None
+}
+
 /// The merged YAML tree of `source` and `overrides`, before typing.
 pub fn load_tree(source: Source<'_>, overrides: &[String]) -> Result<Yaml> {
+    let (name, tree) = read_source(source)?;
+    merge(&name, tree, overrides)
+}
+
+/// The source's name for messages and its parsed mapping.
+fn read_source(source: Source<'_>) -> Result<(String, Yaml)> {
     let (name, text) = match source {
         Source::File(path) => {
+            if path.is_dir() {
+                let hint = if path.join("config.yaml").is_file() {
+                    format!(
+                        " (it holds a run: `aec resume {0}` continues it, `aec eval {0}` evaluates it)",
+                        path.display()
+                    )
+                } else {
+                    String::new()
+                };
+                return Err(Error::ConfigIsFolder {
+                    path: path.to_path_buf(),
+                    hint,
+                });
+            }
             if !path.is_file() {
                 return Err(Error::ConfigNotFound {
                     path: path.to_path_buf(),
@@ -50,31 +113,35 @@ pub fn load_tree(source: Source<'_>, overrides: &[String]) -> Result<Yaml> {
         }
         Source::Text { name, text } => (name.to_string(), text.to_string()),
     };
-    let mut tree: Yaml = serde_yaml_ng::from_str(&text).map_err(|e| Error::MalformedYaml {
+    let tree: Yaml = serde_yaml_ng::from_str(&text).map_err(|e| Error::MalformedYaml {
         source_name: name.clone(),
         message: e.to_string(),
     })?;
-    let tree_root = match &mut tree {
-        Yaml::Null => serde_yaml_ng::Mapping::new(),
-        Yaml::Mapping(mapping) => std::mem::take(mapping),
+    let tree = match tree {
+        Yaml::Null => Yaml::Mapping(serde_yaml_ng::Mapping::new()),
+        Yaml::Mapping(mapping) => Yaml::Mapping(mapping),
         other => {
             return Err(Error::InvalidValue {
                 key: name,
                 message: format!(
                     "a config is a mapping of keys (seed, env, agent, train), not {}",
-                    describe_kind(other)
+                    describe_kind(&other)
                 ),
             })
         }
     };
+    Ok((name, tree))
+}
+
+/// `tree` with `overrides` layered on it by the `config` crate.
+fn merge(name: &str, mut tree: Yaml, overrides: &[String]) -> Result<Yaml> {
     let parsed: Vec<(&str, Yaml)> = overrides
         .iter()
         .map(|given| parse_override(given))
         .collect::<Result<_>>()?;
-    let mut root = Yaml::Mapping(tree_root);
-    drop_replaced_plugins(&mut root, &parsed);
-    let config::ValueKind::Table(table) = from_yaml_tree(root).kind else {
-        unreachable!("a mapping converts to a table")
+    drop_replaced_plugins(&mut tree, &parsed);
+    let config::ValueKind::Table(table) = from_yaml_tree(tree).kind else {
+        unreachable!("a config is a mapping")
     };
     let mut builder = config::Config::builder().add_source(ParsedYaml(table));
     for (key, value) in parsed {
@@ -86,13 +153,13 @@ pub fn load_tree(source: Source<'_>, overrides: &[String]) -> Result<Yaml> {
             })?;
     }
     let merged = builder.build().map_err(|e| Error::InvalidValue {
-        key: name.clone(),
+        key: name.to_string(),
         message: e.to_string(),
     })?;
     // The merged table as it is: deserialising it through serde would lose
     // integers above i64::MAX.
     let root = config::Source::collect(&merged).map_err(|e| Error::InvalidValue {
-        key: name.clone(),
+        key: name.to_string(),
         message: e.to_string(),
     })?;
     to_yaml_tree(config::ValueKind::Table(root).into())

@@ -107,6 +107,20 @@ impl RunConfig {
         self.train.validate("train")
     }
 
+    /// Values that are valid but probably not what was meant; `aec train`
+    /// prints each as a warning before it starts.
+    pub fn warnings(&self) -> Vec<String> {
+        let mut found = Vec::new();
+        if self.train.warmup_steps >= self.train.steps {
+            found.push(format!(
+                "`train.warmup_steps` ({}) >= `train.steps` ({}): every action is random and \
+                 the agent is never updated",
+                self.train.warmup_steps, self.train.steps
+            ));
+        }
+        found
+    }
+
     /// The resolved config as YAML, defaults filled in: enough to reproduce
     /// the run.
     pub fn to_yaml(&self) -> String {
