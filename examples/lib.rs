@@ -53,7 +53,9 @@ impl ExampleArgs {
     }
 }
 
-/// The first of `base`, `base-2`, `base-3`, … that does not exist.
+/// The first of `base`, `base-2`, `base-3`, … that does not exist. Unlike
+/// `aec train`'s [`aec_train::run_dir::claim`] it creates nothing, so that
+/// parsing the flags has no side effect; an example runs one at a time.
 fn first_free(base: &Path) -> anyhow::Result<PathBuf> {
     (1u32..)
         .map(|n| match n {
@@ -67,17 +69,10 @@ fn first_free(base: &Path) -> anyhow::Result<PathBuf> {
 /// Says how a run ended: its summary, or, after Ctrl-C, where its
 /// checkpoint is and how to continue it.
 pub fn report(outcome: Outcome, run_dir: &Path) -> Option<aec_train::Summary> {
-    match outcome {
-        Outcome::Finished(summary) => Some(summary),
-        Outcome::Stopped { step, checkpoint } => {
-            eprintln!(
-                "stopped at step {step}; checkpoint {}\ncontinue with: aec resume {}",
-                checkpoint.display(),
-                run_dir.display()
-            );
-            None
-        }
+    if let Some(message) = outcome.how_to_continue(run_dir) {
+        eprintln!("{message}");
     }
+    outcome.into_summary().ok()
 }
 
 #[cfg(test)]

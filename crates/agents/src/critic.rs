@@ -135,16 +135,6 @@ impl Critic {
         })
     }
 
-    /// The ensemble.
-    pub fn ensemble(&self) -> &dyn CriticEnsemble {
-        self.ensemble.as_ref()
-    }
-
-    /// The reducer.
-    pub fn reducer(&self) -> &dyn TargetReducer {
-        self.reducer.as_ref()
-    }
-
     /// The reduced target critics at the next pairs, `[B, kept]`, outside
     /// the autograd graph: `reduce(Q'(s', a'))`.
     pub fn target(&self, next_obs: &Tensor, next_action: &Tensor) -> Tensor {

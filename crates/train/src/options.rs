@@ -1,6 +1,6 @@
 //! How to run a training session, and how it ended.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
@@ -67,6 +67,19 @@ impl Outcome {
         match self {
             Outcome::Finished(summary) => Some(summary),
             Outcome::Stopped { .. } => None,
+        }
+    }
+
+    /// For a run that stopped early: where its checkpoint is and the
+    /// command that continues the run in `run_dir`.
+    pub fn how_to_continue(&self, run_dir: &Path) -> Option<String> {
+        match self {
+            Outcome::Finished(_) => None,
+            Outcome::Stopped { step, checkpoint } => Some(format!(
+                "stopped at step {step}; checkpoint {}\ncontinue with: aec resume {}",
+                checkpoint.display(),
+                run_dir.display()
+            )),
         }
     }
 

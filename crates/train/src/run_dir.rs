@@ -24,6 +24,28 @@ pub fn create(dir: &Path) -> Result<PathBuf> {
     Ok(dir.to_path_buf())
 }
 
+/// Creates and returns the first free folder of `base`, `base-2`,
+/// `base-3`, …: each `create_dir` either makes the folder or fails because
+/// another run has it, so two runs started at once never share one. The
+/// folder is empty, which [`create`] accepts.
+pub fn claim(base: &Path) -> Result<PathBuf> {
+    if let Some(parent) = base.parent().filter(|p| !p.as_os_str().is_empty()) {
+        std::fs::create_dir_all(parent).map_err(|e| Error::io(parent, e))?;
+    }
+    for n in 1u32.. {
+        let candidate = match n {
+            1 => base.to_path_buf(),
+            n => PathBuf::from(format!("{}-{n}", base.display())),
+        };
+        match std::fs::create_dir(&candidate) {
+            Ok(()) => return Ok(candidate),
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
+            Err(e) => return Err(Error::io(&candidate, e)),
+        }
+    }
+    unreachable!("some suffix is free")
+}
+
 /// The `config.yaml` of the run directory `dir`; an error saying which
 /// when `dir` does not exist or is no run directory. `aec resume` and
 /// `aec eval` word the problem alike.
@@ -67,6 +89,16 @@ mod tests {
         let err = create(&run).unwrap_err().to_string();
         assert!(err.contains("already holds files"), "{err}");
         assert!(!run.join("summary.tmp").exists());
+    }
+
+    #[test]
+    fn claims_take_the_first_free_suffix() {
+        let dir = tempfile::tempdir().unwrap();
+        let base = dir.path().join("runs/sac");
+        assert_eq!(claim(&base).unwrap(), base);
+        assert_eq!(claim(&base).unwrap(), dir.path().join("runs/sac-2"));
+        assert_eq!(claim(&base).unwrap(), dir.path().join("runs/sac-3"));
+        create(&base).unwrap();
     }
 
     #[test]

@@ -48,7 +48,7 @@ pub fn run(
                     stem.to_string_lossy().into_owned()
                 });
             (
-                claim_run_dir(&default_run_name(&preset, &run_config)?)?,
+                aec_train::run_dir::claim(&default_run_name(&preset, &run_config)?)?,
                 true,
             )
         }
@@ -93,11 +93,9 @@ fn report(run_dir: &Path, outcome: &Outcome) -> anyhow::Result<()> {
     match outcome {
         Outcome::Finished(summary) => out!("{}", serde_json::to_string_pretty(summary)?),
         Outcome::Stopped { step, checkpoint } => {
-            eprintln!(
-                "stopped at step {step}; checkpoint {}\ncontinue with: aec resume {}",
-                checkpoint.display(),
-                run_dir.display()
-            );
+            if let Some(message) = outcome.how_to_continue(run_dir) {
+                eprintln!("{message}");
+            }
             out!(
                 "{}",
                 serde_json::to_string_pretty(&serde_json::json!({
@@ -116,29 +114,6 @@ fn default_run_name(preset: &str, config: &aec_core::config::RunConfig) -> anyho
     let tree: serde_yaml_ng::Value = serde_yaml_ng::to_value(config)?;
     let env = tree["env"]["type"].as_str().unwrap_or("env");
     Ok(PathBuf::from("runs").join(format!("{preset}-{env}-{}", utc_stamp())))
-}
-
-/// Creates the first free folder of `base`, `base-2`, `base-3`, …: each
-/// `create_dir` either makes the folder or fails because another run has
-/// it, so two runs started in the same second never share one.
-fn claim_run_dir(base: &Path) -> anyhow::Result<PathBuf> {
-    if let Some(parent) = base.parent() {
-        std::fs::create_dir_all(parent)
-            .with_context(|| format!("creating {}", parent.display()))?;
-    }
-    for n in 1u32.. {
-        let candidate = if n == 1 {
-            base.to_path_buf()
-        } else {
-            PathBuf::from(format!("{}-{n}", base.display()))
-        };
-        match std::fs::create_dir(&candidate) {
-            Ok(()) => return Ok(candidate),
-            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
-            Err(e) => return Err(e).with_context(|| format!("creating {}", candidate.display())),
-        }
-    }
-    unreachable!("some suffix is free")
 }
 
 /// `YYYYmmdd-HHMMSS` in UTC, from the civil-from-days algorithm.
