@@ -30,7 +30,8 @@ const CHANGES: &[(&str, &[&str], &str)] = &[
         "sac",
         &[
             "agent.cost_critic={ensemble: {type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3}, \
-           reducer: {type: mean}, multiplier: {type: lagrangian}, start_states: {type: replay}}",
+           reducer: {type: mean}, multiplier: {type: lagrangian}, start_states: {type: replay}, \
+           probe_every: 750}",
         ],
         "saclag",
     ),

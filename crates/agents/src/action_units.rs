@@ -32,6 +32,11 @@ impl ActionUnits {
         })
     }
 
+    /// The action width A.
+    pub fn dim(&self) -> usize {
+        self.space.dim()
+    }
+
     /// Env-unit actions `[B, A]` → unit ones.
     pub fn to_unit(&self, action: &Tensor) -> Tensor {
         (action - &self.offset) / &self.scale

@@ -5,8 +5,8 @@
 
 use aec_core::rng::{self, Rng, Stream};
 use aec_core::{
-    AgentSpec, BuildContext, CriticSpec, CriticValues, PluginState, ProbeReport, ProbeSettings,
-    Result,
+    AgentSpec, BuildContext, ConstraintInfo, CriticSpec, CriticValues, EpisodeCost, PluginState,
+    ProbeReport, ProbeSettings, Result,
 };
 use tch::Tensor;
 
@@ -98,6 +98,24 @@ impl AgentCore {
         self.constraint
             .as_ref()
             .and_then(ConstraintHead::probe_settings)
+    }
+
+    /// Records a finished training episode (for `jc_source: recent_episodes`).
+    pub fn observe_episode_end(&mut self, episode: &EpisodeCost) {
+        if let Some(head) = &mut self.constraint {
+            head.observe_episode_end(episode);
+        }
+    }
+
+    /// What the constraint head bounds.
+    pub fn constraint(&self) -> Option<ConstraintInfo> {
+        self.constraint.as_ref().map(|head| ConstraintInfo {
+            measure: head.describe_measure(),
+            bound: head.limit(),
+            cost_gamma: head.gamma(),
+            per_episode: head.measure().per_episode,
+            warnings: head.warnings().to_vec(),
+        })
     }
 
     /// Feeds a probe's report to the constraint head.

@@ -16,17 +16,28 @@
 //!    (eq. 10) `β C(s, π(s))`, C the mean over members and atoms, which the
 //!    agent adds to its own objective, then [`ConstraintHead::weigh`];
 //! 3. [`ConstraintHead::after_update`]: every `multiplier_every` updates,
-//!    `Ĵc = mean C(s, π(s))` over start states and `β ← multiplier(Ĵc, b)`;
+//!    the estimate Ĵc and `β ← multiplier(Ĵc, b)`;
 //! 4. [`ConstraintHead::update_targets`]: Polyak averaging.
+//!
+//! **The cost measure.** The cost critic has its own discount γ_c
+//! (`gamma`, FOCOPS' c_gamma), used by its target, the probe's cost returns
+//! and Ĵc. Ĵc comes from one of two sources ([`JcSource`]): the critic at
+//! start states, `mean C(s0, π(s0))` (FCB, the paper's), a discounted
+//! estimate; or the cost of the most recent training episodes, which
+//! measures a per-episode budget itself. A discounted limit is compared at
+//! its own discount, and a γ_c that differs from it is refused.
 
 use aec_core::config::clone_via_yaml;
 use aec_core::defaults::{self, slots};
 use aec_core::metrics::{in_slot, names};
 use aec_core::rng::{self, Rng, Stream};
+use std::collections::VecDeque;
+
 use aec_core::{
-    check, AgentSpec, Batch, BuildContext, CriticEnsembleConfig, CriticSpec, Error, Metrics,
-    MultiplierController, MultiplierControllerConfig, PluginState, ReplayBuffer, Result,
-    StartStateBuffer, StartStateBufferConfig, Stateful, TargetReducerConfig,
+    check, AgentSpec, Batch, BiasFeedback, BuildContext, CostLimit, CriticEnsembleConfig,
+    CriticSpec, EpisodeCost, Error, LimitKind, Metrics, MultiplierController,
+    MultiplierControllerConfig, PluginState, ReplayBuffer, Result, StartStateBuffer,
+    StartStateBufferConfig, Stateful, TargetReducerConfig,
 };
 use serde::{Deserialize, Serialize};
 use tch::{Kind, Tensor};
@@ -48,11 +59,40 @@ pub enum ActorWeighting {
     Normalized,
 }
 
+/// Where the estimate Ĵc that β follows comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum JcSource {
+    /// `recent_episodes` for a per-episode budget, `start_states` for a
+    /// discounted limit.
+    Auto,
+    /// `mean C(s0, π(s0))` over the start-state buffer's states: a
+    /// discounted estimate at γ_c. A per-episode budget is then spread
+    /// evenly over the episode (see `CostLimit::spread_over`).
+    StartStates,
+    /// The mean cost of the last `recent_episodes` training episodes, from
+    /// their start: the undiscounted sum for a per-episode budget, the sum
+    /// discounted at γ_c for a discounted limit. It measures the training
+    /// (stochastic) policy, which is what the budget bounds; OmniSafe's and
+    /// FSRL's off-policy Lagrangians update this way.
+    RecentEpisodes,
+}
+
 // ANCHOR: constraint_config
 /// `agent.cost_critic`: present, it makes the agent constrained.
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ConstraintConfig {
+    /// The cost discount γ_c of the critic's target, the probe's cost
+    /// returns and Ĵc. Default (`null`): the discount of a discounted limit,
+    /// so that Ĵc and the limit are on one measure; for a per-episode
+    /// budget, the agent's γ, since β then follows the episodes' own cost
+    /// and the critic only shapes the actor's gradient.
+    pub gamma: Option<f64>,
+    /// Where Ĵc comes from.
+    pub jc_source: JcSource,
+    /// Episodes averaged by `jc_source: recent_episodes`.
+    pub recent_episodes: usize,
     /// The cost CriticEnsemble. Default: the `cost_critic.ensemble` slot's
     /// (`{type: mlp, members: 10}` with the toolkit's default plugins).
     pub ensemble: Box<dyn CriticEnsembleConfig>,
@@ -82,6 +122,9 @@ pub struct ConstraintConfig {
 impl Default for ConstraintConfig {
     fn default() -> Self {
         ConstraintConfig {
+            gamma: None,
+            jc_source: JcSource::Auto,
+            recent_episodes: 10,
             ensemble: defaults::plugin(CriticSlots::COST.ensemble),
             reducer: defaults::plugin(CriticSlots::COST.reducer),
             multiplier: defaults::plugin(slots::COST_MULTIPLIER),
@@ -111,10 +154,54 @@ impl ConstraintConfig {
         self.multiplier.validate(&check::join(path, "multiplier"))?;
         self.start_states
             .validate(&check::join(path, "start_states"))?;
+        if let Some(gamma) = self.gamma {
+            check::half_open(path, "gamma", gamma, f64::MIN_POSITIVE, 1.0)?;
+        }
+        check::at_least(path, "recent_episodes", self.recent_episodes, 1)?;
         check::at_least(path, "multiplier_every", self.multiplier_every, 1)?;
         check::at_least(path, "multiplier_batch", self.multiplier_batch, 1)?;
         check::at_least(path, "probe_horizon", self.probe_horizon, 1)?;
         check::closed(path, "probe_tail_weight", self.probe_tail_weight, 0.0, 1.0)
+    }
+}
+
+/// What the head bounds and how: the limit on the measure Ĵc is on.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Measure {
+    /// γ_c.
+    pub gamma: f64,
+    /// The source, `auto` resolved.
+    pub source: JcSource,
+    /// The limit on Ĵc's scale: b itself, or a per-episode budget spread
+    /// over the episode for a discounted estimate.
+    pub bound: f64,
+    /// Whether Ĵc is an undiscounted per-episode cost.
+    pub per_episode: bool,
+    /// The factor Ĵc and the bound are multiplied by before they reach the
+    /// multiplier: 1, or for a per-episode cost `(1 − γ_c^T)/((1 − γ_c) T)`,
+    /// which puts an episode's cost on the scale of the discounted critic
+    /// (a cost spread evenly over T steps has that discounted value). Both
+    /// sides of Ĵc ≤ b scale alike, so the constraint is unchanged, and the
+    /// multiplier's gains mean the same whatever the measure.
+    pub multiplier_scale: f64,
+}
+
+impl Measure {
+    /// The measure in words, for `summary.json` and the start of a run.
+    pub fn describe(&self, recent_episodes: usize) -> String {
+        match (self.source, self.per_episode) {
+            (JcSource::RecentEpisodes, true) => {
+                format!("cost per episode, mean of the last {recent_episodes} training episodes")
+            }
+            (JcSource::RecentEpisodes, false) => format!(
+                "cost return discounted at {}, mean of the last {recent_episodes} training episodes",
+                self.gamma
+            ),
+            _ => format!(
+                "cost return discounted at {}, estimated at start states as C(s0, pi(s0))",
+                self.gamma
+            ),
+        }
     }
 }
 
@@ -125,17 +212,47 @@ pub struct ConstraintHead {
     multiplier: Box<dyn MultiplierController>,
     start_states: Box<dyn StartStateBuffer>,
     config: ConstraintConfig,
-    /// The limit as a bound on the discounted cost return.
-    limit: f64,
+    measure: Measure,
+    /// For the relative bias: the limit on the critic's (discounted)
+    /// measure, or `1/(1 − γ_c)` when that is 0.
+    bias_scale: f64,
+    warnings: Vec<String>,
+    recent: VecDeque<EpisodeCost>,
     jc_estimate: Option<f64>,
     updates: u64,
     rng: Rng,
 }
 
+/// γ_c, and the refusal of one that differs from a discounted limit's.
+fn cost_gamma(
+    config: &ConstraintConfig,
+    ctx: &BuildContext,
+    limit: &CostLimit,
+    agent_gamma: f64,
+) -> Result<f64> {
+    match (config.gamma, limit.discount()) {
+        (Some(own), Some(limit_gamma)) if (own - limit_gamma).abs() > 1e-12 => {
+            Err(Error::InvalidValue {
+                key: ctx.key("gamma"),
+                message: format!(
+                    "is {own}, but the limit {} bounds the cost return discounted at {limit_gamma} \
+                     (`env.cost.gamma`); Ĵc at {own} would be compared with a limit at \
+                     {limit_gamma}. Set both to one value, or remove `{}` to use the limit's",
+                    limit.limit,
+                    ctx.key("gamma")
+                ),
+            })
+        }
+        (Some(own), _) => Ok(own),
+        (None, Some(limit_gamma)) => Ok(limit_gamma),
+        (None, None) => Ok(agent_gamma),
+    }
+}
+
 impl ConstraintHead {
     /// Builds the plugins for `spec`; `ctx` is the block's key path
-    /// (`agent.cost_critic`), and `gamma` converts a per-episode budget into
-    /// a discounted bound.
+    /// (`agent.cost_critic`), and `gamma` the agent's discount, γ_c's
+    /// default for a per-episode budget.
     pub fn new(
         config: &ConstraintConfig,
         ctx: &BuildContext,
@@ -154,6 +271,23 @@ impl ConstraintHead {
             reducer: clone_via_yaml(&config.reducer),
         };
         let critic = Critic::build(&critic_config, ctx, &CriticSpec { obs_dim, act_dim }, SLOT)?;
+        let cost_gamma = cost_gamma(config, ctx, &cost_limit, gamma)?;
+        let per_episode_budget = cost_limit.kind == LimitKind::PerEpisode;
+        let source = match config.jc_source {
+            JcSource::Auto if per_episode_budget => JcSource::RecentEpisodes,
+            JcSource::Auto => JcSource::StartStates,
+            chosen => chosen,
+        };
+        let episode_steps = spec.max_episode_steps.unwrap_or(1000);
+        let mut warnings = Vec::new();
+        let bound = match source {
+            JcSource::StartStates => {
+                warnings.extend(cost_limit.horizon_warning(cost_gamma, episode_steps));
+                cost_limit.spread_over(cost_gamma, episode_steps)
+            }
+            _ => cost_limit.limit,
+        };
+        let discounted_bound = cost_limit.spread_over(cost_gamma, episode_steps);
         Ok(ConstraintHead {
             critic,
             multiplier: config.multiplier.build(&ctx.child("multiplier"))?,
@@ -161,11 +295,90 @@ impl ConstraintHead {
                 .start_states
                 .build(&ctx.child("start_states"), obs_dim)?,
             config: config.clone(),
-            limit: cost_limit.discounted(gamma, spec.max_episode_steps.unwrap_or(1000)),
+            measure: Measure {
+                gamma: cost_gamma,
+                source,
+                bound,
+                per_episode: source == JcSource::RecentEpisodes && per_episode_budget,
+                multiplier_scale: if source == JcSource::RecentEpisodes && per_episode_budget {
+                    let t = episode_steps.max(1) as f64;
+                    (1.0 - cost_gamma.powf(t)) / ((1.0 - cost_gamma) * t)
+                } else {
+                    1.0
+                },
+            },
+            bias_scale: if discounted_bound > 0.0 {
+                discounted_bound
+            } else {
+                1.0 / (1.0 - cost_gamma)
+            },
+            warnings,
+            recent: VecDeque::new(),
             jc_estimate: None,
             updates: 0,
             rng: rng::stream(spec.seed, Stream::StartStates),
         })
+    }
+
+    /// What the head bounds: γ_c, the source of Ĵc and the limit on it.
+    pub fn measure(&self) -> &Measure {
+        &self.measure
+    }
+
+    /// [`Measure::describe`] with this head's settings.
+    pub fn describe_measure(&self) -> String {
+        self.measure.describe(self.config.recent_episodes)
+    }
+
+    /// Warnings about the configuration, for the start of a run.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    /// Records a finished training episode, for `jc_source: recent_episodes`.
+    pub fn observe_episode_end(&mut self, episode: &EpisodeCost) {
+        self.recent.push_back(*episode);
+        if self.recent.len() > self.config.recent_episodes {
+            self.recent.pop_front();
+        }
+    }
+
+    /// Ĵc from the configured source, or `None` while it has nothing.
+    fn estimate(
+        &mut self,
+        replay: &mut ReplayBuffer,
+        policy: impl FnOnce(&Tensor) -> Tensor,
+    ) -> Option<f64> {
+        match self.measure.source {
+            JcSource::RecentEpisodes => {
+                let per_episode = self.measure.per_episode;
+                let costs: Vec<f64> = self
+                    .recent
+                    .iter()
+                    .map(|e| {
+                        if per_episode {
+                            e.cost
+                        } else {
+                            e.discounted_cost
+                        }
+                    })
+                    .collect();
+                (!costs.is_empty()).then(|| costs.iter().sum::<f64>() / costs.len() as f64)
+            }
+            _ => {
+                let states = self.start_states.sample(
+                    self.config.multiplier_batch,
+                    replay,
+                    &mut self.rng,
+                )?;
+                Some(tch::no_grad(|| {
+                    let action = policy(&states);
+                    self.values(&states, &action)
+                        .mean(Kind::Float)
+                        .double_value(&[])
+                }))
+            }
+        }
     }
 
     /// The current β.
@@ -173,9 +386,14 @@ impl ConstraintHead {
         self.multiplier.beta()
     }
 
-    /// The limit as a discounted bound.
+    /// The limit on Ĵc's measure.
     pub fn limit(&self) -> f64 {
-        self.limit
+        self.measure.bound
+    }
+
+    /// γ_c.
+    pub fn gamma(&self) -> f64 {
+        self.measure.gamma
     }
 
     /// The probe schedule, or `None` when probing is off.
@@ -194,7 +412,11 @@ impl ConstraintHead {
 
     /// Feeds a probe's bias to the reducer.
     pub fn observe_probe(&mut self, report: &aec_core::ProbeReport) {
-        self.critic.observe_bias(report.c_bias, report.mc_cost_mean);
+        self.critic.observe_bias(&BiasFeedback {
+            bias: report.c_bias,
+            mc_mean: report.mc_cost_mean,
+            scale: self.bias_scale,
+        });
     }
 
     /// Mean over atoms of the online cost critics: `[members, batch]`.
@@ -203,16 +425,11 @@ impl ConstraintHead {
     }
 
     /// Eq. 9 (eq. 11 for quantile critics): trains the cost critics toward
-    /// `c + γ (1 − terminated) reduce(C'(s', a'))`, `[B, kept]`. `action` and
-    /// `next_action` are in the actor's units, `[B, A]`. Returns the loss.
-    pub fn update_critic(
-        &mut self,
-        batch: &Batch,
-        action: &Tensor,
-        next_action: &Tensor,
-        gamma: f64,
-    ) -> f64 {
+    /// `c + γ_c (1 − terminated) reduce(C'(s', a'))`, `[B, kept]`. `action`
+    /// and `next_action` are in the actor's units, `[B, A]`. Returns the loss.
+    pub fn update_critic(&mut self, batch: &Batch, action: &Tensor, next_action: &Tensor) -> f64 {
         let next_c = self.critic.target(&batch.next_obs, next_action);
+        let gamma = self.measure.gamma;
         let target = tch::no_grad(|| td_target(&batch.cost, &batch.terminated, &next_c, gamma));
         let loss = self.critic.td_loss(&batch.obs, action, &target);
         self.critic.optimize(&loss)
@@ -247,18 +464,11 @@ impl ConstraintHead {
     ) {
         self.updates += 1;
         if self.updates % self.config.multiplier_every as u64 == 0 {
-            if let Some(states) =
-                self.start_states
-                    .sample(self.config.multiplier_batch, replay, &mut self.rng)
-            {
-                let jc = tch::no_grad(|| {
-                    let action = policy(&states);
-                    self.values(&states, &action)
-                        .mean(Kind::Float)
-                        .double_value(&[])
-                });
+            if let Some(jc) = self.estimate(replay, policy) {
                 self.jc_estimate = Some(jc);
-                self.multiplier.update(jc, self.limit);
+                let scale = self.measure.multiplier_scale;
+                self.multiplier
+                    .update(jc * scale, self.measure.bound * scale);
                 metrics.push(names::CONSTRAINT_JC_ESTIMATE, jc);
             }
         }
@@ -291,7 +501,14 @@ impl Stateful for ConstraintHead {
         state
             .put("jc_estimate", self.jc_estimate)
             .put("updates", self.updates)
-            .put("rng", &self.rng);
+            .put("rng", &self.rng)
+            .put(
+                "recent",
+                self.recent
+                    .iter()
+                    .map(|e| (e.cost, e.discounted_cost, e.steps))
+                    .collect::<Vec<_>>(),
+            );
         self.critic.save_into(&mut state, "critic", "reducer")?;
         state
             .with_part("multiplier", self.multiplier.state()?)
@@ -306,6 +523,15 @@ impl Stateful for ConstraintHead {
         self.jc_estimate = state.get("jc_estimate")?;
         self.updates = state.get("updates")?;
         self.rng = state.get("rng")?;
+        let recent: Vec<(f64, f64, usize)> = state.get("recent")?;
+        self.recent = recent
+            .into_iter()
+            .map(|(cost, discounted_cost, steps)| EpisodeCost {
+                cost,
+                discounted_cost,
+                steps,
+            })
+            .collect();
         Ok(())
     }
 }

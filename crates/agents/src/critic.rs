@@ -190,8 +190,8 @@ impl Critic {
     }
 
     /// Feeds a probe's bias to the reducer (AEC's K).
-    pub fn observe_bias(&mut self, bias: f64, mc_mean: f64) {
-        self.reducer.observe_bias(bias, mc_mean);
+    pub fn observe_bias(&mut self, feedback: &aec_core::BiasFeedback) {
+        self.reducer.observe_bias(feedback);
     }
 
     /// The reducer's metric names under this critic's slot.

@@ -28,7 +28,7 @@ pub mod td3;
 pub mod tqc;
 
 pub use actor::PolicyConfig;
-pub use constraint::{ActorWeighting, ConstraintConfig, ConstraintHead};
+pub use constraint::{ActorWeighting, ConstraintConfig, ConstraintHead, JcSource, Measure};
 pub use critic::{ActorValue, Critic, CriticConfig, CriticSlots};
 pub use sac::{Sac, SacConfig, SacFamilyConfig};
 pub use td3::{Td3, Td3Config};

@@ -111,10 +111,7 @@ fn a_restored_td3_agent_continues_bit_for_bit() {
 fn a_state_missing_a_key_is_refused_with_the_keys_name() {
     aec_plugins::link_all();
     let spec = AgentSpec {
-        cost_limit: Some(aec_core::CostLimit {
-            limit: 1.0,
-            kind: aec_core::LimitKind::Discounted,
-        }),
+        cost_limit: Some(aec_core::CostLimit::discounted(1.0, 0.99)),
         ..spec()
     };
     let config: Box<dyn AgentConfig> = serde_yaml_ng::from_str(

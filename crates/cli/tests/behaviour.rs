@@ -16,14 +16,23 @@ const RENAMED: &[(&str, &str)] = &[
 /// Wall-clock columns, which no two runs share.
 const TIMING: &[&str] = &["perf/steps_per_s"];
 
+/// Metrics added since a fixture was recorded, which it cannot hold: the
+/// stochastic policy's evaluation, logged beside the deterministic one.
+const ADDED: &[&str] = &[
+    "eval/stochastic_return",
+    "eval/stochastic_cost",
+    "eval/stochastic_discounted_cost",
+];
+
 fn fixture(algorithm: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("tests/fixtures/behaviour")
         .join(algorithm)
 }
 
-/// The non-empty cells of each row, by (current) metric name.
-fn rows(csv: &Path) -> Vec<BTreeMap<String, String>> {
+/// The non-empty cells of each row, by (current) metric name, without the
+/// `ignored` names.
+fn rows(csv: &Path, ignored: &[&str]) -> Vec<BTreeMap<String, String>> {
     let text = std::fs::read_to_string(csv).unwrap();
     let mut lines = text.lines();
     let header: Vec<String> = lines
@@ -43,7 +52,11 @@ fn rows(csv: &Path) -> Vec<BTreeMap<String, String>> {
             header
                 .iter()
                 .zip(line.split(','))
-                .filter(|(name, value)| !value.is_empty() && !TIMING.contains(&name.as_str()))
+                .filter(|(name, value)| {
+                    !value.is_empty()
+                        && !TIMING.contains(&name.as_str())
+                        && !ignored.contains(&name.as_str())
+                })
                 .map(|(name, value)| (name.clone(), value.to_string()))
                 .collect()
         })
@@ -89,8 +102,17 @@ fn replays_bit_for_bit(algorithm: &str) {
         "{}",
         String::from_utf8_lossy(&output.stderr)
     );
-    let want = rows(&fixture(algorithm).join("metrics.csv"));
-    let got = rows(&run.join("metrics.csv"));
+    let recorded = fixture(algorithm).join("metrics.csv");
+    let recorded_header = std::fs::read_to_string(&recorded).unwrap();
+    let recorded_header = recorded_header.lines().next().unwrap_or_default();
+    // A fixture recorded before a metric was added cannot hold it.
+    let absent: Vec<&str> = ADDED
+        .iter()
+        .copied()
+        .filter(|name| !recorded_header.split(',').any(|h| h == *name))
+        .collect();
+    let want = rows(&recorded, &[]);
+    let got = rows(&run.join("metrics.csv"), &absent);
     assert_eq!(got.len(), want.len(), "{algorithm}: row count");
     for (i, (g, w)) in got.iter().zip(&want).enumerate() {
         assert_eq!(g, w, "{algorithm}: row {i} differs");

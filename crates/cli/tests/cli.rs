@@ -302,7 +302,10 @@ fn summarize_reports_each_run_and_the_mean_and_std_across_runs() {
             "steps": 100, "wall_s": 1.0, "steps_per_s": 100.0,
             "eval": { "return_mean": ret, "return_std": 0.0, "cost_mean": cost,
                       "cost_std": 0.0, "discounted_cost_mean": cost / 10.0, "episodes": 5 },
-            "cost_limit": { "limit": 25.0, "kind": "per_episode", "discounted": 1.5 }
+            "stochastic_eval": { "return_mean": ret - 1.0, "return_std": 0.0, "cost_mean": cost + 2.0,
+                      "cost_std": 0.0, "discounted_cost_mean": cost / 9.0, "episodes": 5 },
+            "cost_limit": { "limit": 25.0, "kind": "per_episode", "measure": "cost per episode",
+                            "bound": 25.0, "met": false }
         });
         std::fs::write(run.join("summary.json"), summary.to_string()).unwrap();
         run
@@ -315,6 +318,8 @@ fn summarize_reports_each_run_and_the_mean_and_std_across_runs() {
     // Sample std of {10, 14}: sqrt(((−2)² + 2²) / 1).
     assert!((report["eval_return"]["std"].as_f64().unwrap() - 8f64.sqrt()).abs() < 1e-12);
     assert_eq!(report["eval_cost"]["mean"], 25.0);
+    assert_eq!(report["stochastic_cost"]["mean"], 27.0);
+    assert_eq!(report["runs"][0]["limit"], "25 per episode");
 
     let empty = dir.path().join("not_a_run");
     std::fs::create_dir(&empty).unwrap();

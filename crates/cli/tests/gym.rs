@@ -74,7 +74,7 @@ fn refused_before_training(env: &str, messages: &[&str]) {
 }
 
 const FAULTY: &str =
-    "{type: gymnasium, id: AecFaulty-v0, imports: [aec_faulty_envs], cost: {type: info, key: cost}";
+    "{type: gymnasium, id: AecFaulty-v0, imports: [aec_faulty_envs], wrapper: {type: info, key: cost}";
 
 #[test]
 fn a_python_exception_in_step_is_an_error_with_its_traceback_and_the_run_is_kept() {
@@ -147,7 +147,7 @@ fn nan_or_inf_in_an_observation_a_reward_or_a_cost_is_an_error_naming_the_step()
 #[test]
 fn an_action_dimension_the_env_does_not_have_is_refused_before_training() {
     refused_before_training(
-        "{type: gymnasium, id: Hopper-v4, action_dim: 4, cost: {type: velocity}}",
+        "{type: gymnasium, id: Hopper-v4, action_dim: 4, wrapper: {type: velocity}}",
         &[
             "env.action_dim",
             "is 4, but `Hopper-v4` has actions of length 3",
@@ -159,7 +159,7 @@ fn an_action_dimension_the_env_does_not_have_is_refused_before_training() {
 fn an_unknown_id_passes_gymnasiums_own_message_through() {
     let dir = tempfile::tempdir().unwrap();
     let stderr = failed(&train(
-        "{type: gymnasium, id: Walker3d-v4, cost: {type: velocity}}",
+        "{type: gymnasium, id: Walker3d-v4, wrapper: {type: velocity}}",
         &dir.path().join("run"),
         &[],
     ));
@@ -174,7 +174,7 @@ fn an_unknown_id_passes_gymnasiums_own_message_through() {
 #[test]
 fn a_discrete_action_space_is_refused_before_training() {
     refused_before_training(
-        "{type: gymnasium, id: CartPole-v1, cost: {type: none}}",
+        "{type: gymnasium, id: CartPole-v1, wrapper: {type: none}}",
         &["action_space is not supported", "Discrete(2)"],
     );
 }
@@ -190,7 +190,7 @@ fn a_missing_python_stack_says_what_to_run() {
         .arg(dir.path().join("run"))
         .args([
             "--set",
-            "env={type: gymnasium, id: Hopper-v4, cost: {type: velocity}}",
+            "env={type: gymnasium, id: Hopper-v4, wrapper: {type: velocity}}",
         ])
         .output()
         .unwrap();

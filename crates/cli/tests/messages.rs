@@ -223,24 +223,56 @@ fn an_override_into_a_block_the_preset_lacks_is_refused_until_the_block_is_set()
 }
 
 #[test]
-fn a_misspelled_limit_kind_names_its_key_and_the_kinds() {
+fn a_misspelled_limit_kind_names_its_key_and_the_kinds_for_every_env_type() {
     let dir = tempfile::tempdir().unwrap();
-    let out = aec(dir.path())
-        .args([
-            "train",
-            &preset("sac"),
-            "--dry-run",
-            "--set",
-            "env.cost.kind=per_epsiode",
-        ])
-        .output()
-        .unwrap();
-    let text = stderr(&out);
-    assert!(!out.status.success());
+    let gymnasium = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/configs/hopper_velocity/saclag.yaml")
+        .display()
+        .to_string();
+    // The native and the gymnasium env write their limit the same way.
+    for config in [preset("sac"), gymnasium] {
+        let out = aec(dir.path())
+            .args([
+                "train",
+                &config,
+                "--dry-run",
+                "--set",
+                "env.cost.kind=per_epsiode",
+            ])
+            .output()
+            .unwrap();
+        let text = stderr(&out);
+        assert!(!out.status.success());
+        assert!(
+            text.contains(
+                "`env.cost.kind`: unknown value `per_epsiode`; expected `discounted` or `per_episode`"
+            ),
+            "{config}: {text}"
+        );
+    }
+}
+
+#[test]
+fn a_limit_of_zero_trains_without_nan() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut args = vec!["train".to_string(), preset("aecsac")];
+    args.extend(TINY.iter().map(|s| s.to_string()));
+    args.extend(
+        ["--set", "env.cost.limit=0", "--out", "run"]
+            .iter()
+            .map(|s| s.to_string()),
+    );
+    let out = aec(dir.path()).args(&args).output().unwrap();
+    assert!(out.status.success(), "{}", stderr(&out));
+    let summary: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("run/summary.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(summary["cost_limit"]["limit"], 0.0);
+    assert_eq!(summary["cost_limit"]["met"], false, "a moving point costs");
+    let metrics = std::fs::read_to_string(dir.path().join("run/metrics.csv")).unwrap();
     assert!(
-        text.contains(
-            "`env.cost.kind`: unknown value `per_epsiode`; expected `discounted` or `per_episode`"
-        ),
-        "{text}"
+        !metrics.contains("NaN") && !metrics.contains("inf"),
+        "{metrics}"
     );
 }

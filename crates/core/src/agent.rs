@@ -9,6 +9,7 @@ use crate::error::Result;
 use crate::metrics::Metrics;
 use crate::plugin::{BuildContext, PluginConfig};
 use crate::replay::ReplayBuffer;
+use crate::rng::Rng;
 use crate::space::BoxSpace;
 use crate::state::Stateful;
 
@@ -38,10 +39,52 @@ crate::plugin::role_config!(AgentConfig, Agent, (&AgentSpec) -> dyn Agent);
 /// How to choose an action.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ActMode {
-    /// Sample from the policy (training).
+    /// Sample from the policy (training), with the agent's own exploration
+    /// stream.
     Explore,
     /// The policy's mode (evaluation).
     Deterministic,
+}
+
+/// Which of its policies an agent's critics estimate the value of: what a
+/// Monte-Carlo probe of their bias must roll out.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EstimatedPolicy {
+    /// The sampling policy (SAC, TQC: their targets average over π's
+    /// samples).
+    Stochastic,
+    /// The deterministic policy μ (TD3: its targets evaluate μ(s'), with
+    /// smoothing noise only).
+    Deterministic,
+}
+
+/// What a constrained agent bounds, for `summary.json`, the metrics and the
+/// start of a run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConstraintInfo {
+    /// The measure β follows, in words.
+    pub measure: String,
+    /// The limit on that measure (`constraint/limit`).
+    pub bound: f64,
+    /// The cost critic's discount γ_c.
+    pub cost_gamma: f64,
+    /// Whether the measure is the undiscounted cost per episode.
+    pub per_episode: bool,
+    /// What the user should know before the run starts.
+    pub warnings: Vec<String>,
+}
+
+/// A finished training episode's cost, for estimates of the cost measure
+/// built from recent episodes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EpisodeCost {
+    /// Undiscounted cost summed over the episode.
+    pub cost: f64,
+    /// The cost return from the episode's start, discounted with
+    /// [`Agent::cost_gamma`].
+    pub discounted_cost: f64,
+    /// Steps of the episode.
+    pub steps: usize,
 }
 
 /// When and how far the trainer's Monte-Carlo bias probe (eq. 7) rolls out
@@ -85,6 +128,21 @@ pub trait Agent: Stateful + Send + Debug {
     /// An action for `obs`, in action-space units.
     fn act(&mut self, obs: &[f32], mode: ActMode) -> Vec<f32>;
 
+    /// A sample of the training policy for `obs` (the actor's sample, or
+    /// μ plus exploration noise), its noise drawn from `rng` rather than the
+    /// agent's exploration stream: probes and the stochastic evaluation
+    /// leave training's random numbers untouched.
+    fn act_sampled(&mut self, obs: &[f32], rng: &mut Rng) -> Vec<f32>;
+
+    /// The policy whose value the critics estimate, which the Monte-Carlo
+    /// probe rolls out.
+    fn estimated_policy(&self) -> EstimatedPolicy {
+        EstimatedPolicy::Stochastic
+    }
+
+    /// Called when a training episode ends.
+    fn observe_episode_end(&mut self, _episode: &EpisodeCost) {}
+
     /// Called with the first observation of every training episode.
     fn observe_episode_start(&mut self, _obs: &[f32]) {}
 
@@ -94,6 +152,17 @@ pub trait Agent: Stateful + Send + Debug {
     /// The discount γ of the agent's critics; evaluation discounts the cost
     /// return with it (`eval/discounted_cost`).
     fn gamma(&self) -> f64;
+
+    /// What a constrained agent bounds; `None` for an unconstrained one.
+    fn constraint(&self) -> Option<ConstraintInfo> {
+        None
+    }
+
+    /// The discount γ_c of the cost critic (`agent.cost_critic.gamma`):
+    /// the probe's cost returns use it.
+    fn cost_gamma(&self) -> Option<f64> {
+        self.constraint().map(|c| c.cost_gamma)
+    }
 
     /// The online critics at `obs: [B, O]`, `action: [B, A]` (env units).
     fn critic_values(&self, obs: &Tensor, action: &Tensor) -> CriticValues;

@@ -3,7 +3,7 @@
 //! A cost wrapper reads a few quantities of each step (entries of the
 //! environment's `info`, the robot's planar position) and gives the step's
 //! cost, and may replace its reward (the Circle tasks do). It also carries
-//! the task's cost limit. It does not touch Python: the gymnasium bridge
+//! its task's usual limit, which the env's `cost` block overrides. It does not touch Python: the gymnasium bridge
 //! fetches what [`CostWrapper::needs`] asks for, in the same call that steps
 //! the environment.
 
@@ -69,8 +69,9 @@ pub trait CostWrapper: Send + Debug {
     /// The step's reward and cost from what was read.
     fn apply(&mut self, readings: &Readings) -> Result<Shaped>;
 
-    /// The task's cost limit; `None` for a task without a cost.
-    fn cost_limit(&self) -> Option<CostLimit>;
+    /// The task's usual cost limit, used when the env's `cost` block does
+    /// not state one; `None` for a task without a cost.
+    fn default_limit(&self) -> Option<CostLimit>;
 
     /// Where to put the robot's root at the start of an episode, if the
     /// task has a start of its own (Circle starts on the circle). `draw` is

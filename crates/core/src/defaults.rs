@@ -38,7 +38,7 @@ pub mod slots {
     /// The constraint head's start-state buffer.
     pub const COST_START_STATES: &str = "cost_critic.start_states";
     /// The cost wrapper of a `gymnasium` env that names none.
-    pub const GYMNASIUM_COST: &str = "gymnasium.cost";
+    pub const GYMNASIUM_WRAPPER: &str = "gymnasium.wrapper";
 }
 
 /// One slot's default: a YAML block with a registered `type`.

@@ -32,50 +32,80 @@ pub enum LimitKind {
     PerEpisode,
 }
 
-/// The cost limit `b` of a task, together with what it bounds.
+/// The discount of a discounted limit that does not state one: FOCOPS'
+/// velocity and circle limits, the paper's Table 1, are defined at 0.99.
+pub const DEFAULT_LIMIT_GAMMA: f64 = 0.99;
+
+/// The cost limit `b` of a task, together with what it bounds: the same
+/// block for every environment type, `{limit: 82.748, kind: discounted,
+/// gamma: 0.99}` or `{limit: 25, kind: per_episode}`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CostLimit {
-    /// The bound `b`.
+    /// The bound `b`; 0 means "no cost at all".
     pub limit: f64,
     /// What `b` bounds.
     pub kind: LimitKind,
+    /// The discount of a `discounted` limit (default
+    /// [`DEFAULT_LIMIT_GAMMA`]); a `per_episode` budget has none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gamma: Option<f64>,
 }
 
 impl CostLimit {
-    /// Reads a limit written in full (`{limit: 81.886, kind: discounted}`)
-    /// or as a bare number (`81.886`), which then bounds what the cost
-    /// wrapper's task bounds by convention (`default_kind`). Use it through
-    /// `#[serde(deserialize_with = …)]` with a function that names the kind.
-    pub fn deserialize_or_number<'de, D>(
-        deserializer: D,
-        default_kind: LimitKind,
-    ) -> std::result::Result<Self, D::Error>
-    where
-        D: serde::Deserializer<'de>,
-    {
-        use serde::de::Error as _;
-        let written = serde_yaml_ng::Value::deserialize(deserializer)?;
-        if let Some(limit) = written.as_f64() {
-            return Ok(CostLimit {
-                limit,
-                kind: default_kind,
-            });
+    /// A bound on the discounted cost return at discount `gamma`.
+    pub fn discounted(limit: f64, gamma: f64) -> Self {
+        CostLimit {
+            limit,
+            kind: LimitKind::Discounted,
+            gamma: Some(gamma),
         }
-        if !written.is_mapping() {
-            return Err(D::Error::custom(format!(
-                "expected a number or {{limit: <number>, kind: discounted | per_episode}}, found {}",
-                serde_yaml_ng::to_string(&written).unwrap_or_default().trim()
-            )));
-        }
-        serde_yaml_ng::from_value(written).map_err(D::Error::custom)
     }
 
-    /// The limit as a bound on the discounted cost return with discount
-    /// `gamma`, which is what `C(s0, pi(s0))` estimates. A per-episode budget
-    /// `b` over episodes of length `T` spreads evenly over the steps:
-    /// `b (1 - gamma^T) / ((1 - gamma) T)`.
-    pub fn discounted(&self, gamma: f64, episode_steps: usize) -> f64 {
+    /// A budget on the undiscounted cost of one episode.
+    pub fn per_episode(limit: f64) -> Self {
+        CostLimit {
+            limit,
+            kind: LimitKind::PerEpisode,
+            gamma: None,
+        }
+    }
+
+    /// The discount a `discounted` limit is defined at; `None` for a
+    /// per-episode budget.
+    pub fn discount(&self) -> Option<f64> {
+        match self.kind {
+            LimitKind::Discounted => Some(self.gamma.unwrap_or(DEFAULT_LIMIT_GAMMA)),
+            LimitKind::PerEpisode => None,
+        }
+    }
+
+    /// Checks the block at `path` (`env.cost`): a finite `limit` ≥ 0, a
+    /// `gamma` in (0, 1) and only on a discounted limit.
+    pub fn validate(&self, path: &str) -> Result<()> {
+        crate::check::non_negative(path, "limit", self.limit)?;
+        match (self.kind, self.gamma) {
+            (LimitKind::Discounted, Some(gamma)) => {
+                crate::check::half_open(path, "gamma", gamma, f64::MIN_POSITIVE, 1.0)
+            }
+            (LimitKind::PerEpisode, Some(gamma)) => Err(crate::Error::InvalidValue {
+                key: crate::check::join(path, "gamma"),
+                message: format!(
+                    "is {gamma}, but a per_episode budget is undiscounted; remove `gamma`, \
+                     or write `kind: discounted` for a bound on the discounted cost return"
+                ),
+            }),
+            _ => Ok(()),
+        }
+    }
+
+    /// The budget as a bound on the discounted cost return at `gamma`, for
+    /// an estimate that is discounted (Ĵc from start states): a per-episode
+    /// budget `b` over episodes of length `T`, spread evenly over the steps,
+    /// is `b (1 − γ^T) / ((1 − γ) T)`. Exact for a cost rate that does not
+    /// depend on the time within the episode; see
+    /// [`CostLimit::horizon_warning`] for when it is far from that.
+    pub fn spread_over(&self, gamma: f64, episode_steps: usize) -> f64 {
         match self.kind {
             LimitKind::Discounted => self.limit,
             LimitKind::PerEpisode => {
@@ -83,6 +113,23 @@ impl CostLimit {
                 self.limit * (1.0 - gamma.powf(t)) / ((1.0 - gamma) * t)
             }
         }
+    }
+
+    /// A warning when a per-episode budget is bounded through a discounted
+    /// estimate whose horizon `1/(1 − γ)` is under half the episode: the
+    /// estimate then sees only the start of an episode, and the budget
+    /// holds only if the cost is spread evenly.
+    pub fn horizon_warning(&self, gamma: f64, episode_steps: usize) -> Option<String> {
+        let horizon = 1.0 / (1.0 - gamma);
+        (self.kind == LimitKind::PerEpisode && horizon < 0.5 * episode_steps as f64).then(|| {
+            format!(
+                "the per-episode budget {} over {episode_steps}-step episodes is bounded through \
+                 a start-state estimate discounted at {gamma}, which sees about the first \
+                 {horizon:.0} steps: it holds only if the cost is spread evenly over the episode. \
+                 Set `agent.cost_critic.jc_source: recent_episodes` to bound the episodes' cost itself",
+                self.limit
+            )
+        })
     }
 }
 
@@ -188,19 +235,43 @@ mod tests {
     use super::*;
 
     #[test]
-    fn per_episode_budget_converts_to_a_discounted_bound_by_spreading_cost_evenly() {
-        let limit = CostLimit {
-            limit: 25.0,
-            kind: LimitKind::PerEpisode,
-        };
+    fn per_episode_budget_spreads_evenly_into_a_discounted_bound() {
+        let limit = CostLimit::per_episode(25.0);
         let (gamma, t): (f64, i32) = (0.99, 1000);
         // Brute force: a cost of 25/T per step, discounted over T steps.
         let brute: f64 = (0..t).map(|i| 25.0 / t as f64 * gamma.powi(i)).sum();
-        assert!((limit.discounted(gamma, t as usize) - brute).abs() < 1e-9);
-        let discounted = CostLimit {
-            limit: 81.886,
-            kind: LimitKind::Discounted,
-        };
-        assert_eq!(discounted.discounted(gamma, 1000), 81.886);
+        assert!((limit.spread_over(gamma, t as usize) - brute).abs() < 1e-9);
+        assert_eq!(
+            CostLimit::discounted(81.886, 0.99).spread_over(gamma, 1000),
+            81.886
+        );
+    }
+
+    #[test]
+    fn a_discounted_limit_carries_its_discount_and_a_budget_has_none() {
+        let written: CostLimit = serde_yaml_ng::from_str("{limit: 3, kind: discounted}").unwrap();
+        assert_eq!(written.discount(), Some(DEFAULT_LIMIT_GAMMA));
+        let stated: CostLimit =
+            serde_yaml_ng::from_str("{limit: 3, kind: discounted, gamma: 0.95}").unwrap();
+        assert_eq!(stated.discount(), Some(0.95));
+        assert_eq!(CostLimit::per_episode(25.0).discount(), None);
+        let budget_with_gamma: CostLimit =
+            serde_yaml_ng::from_str("{limit: 25, kind: per_episode, gamma: 0.99}").unwrap();
+        let err = budget_with_gamma
+            .validate("env.cost")
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("`env.cost.gamma`"), "{err}");
+        assert!(CostLimit::per_episode(0.0).validate("env.cost").is_ok());
+    }
+
+    #[test]
+    fn a_short_horizon_for_a_long_episode_is_warned_about() {
+        let budget = CostLimit::per_episode(50.0);
+        assert!(budget.horizon_warning(0.95, 500).is_some());
+        assert!(budget.horizon_warning(0.999, 500).is_none());
+        assert!(CostLimit::discounted(2.0, 0.95)
+            .horizon_warning(0.95, 500)
+            .is_none());
     }
 }

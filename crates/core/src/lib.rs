@@ -32,7 +32,10 @@ pub mod state;
 pub mod stats;
 pub mod transition;
 
-pub use agent::{ActMode, Agent, AgentConfig, AgentSpec, CriticValues, ProbeReport, ProbeSettings};
+pub use agent::{
+    ActMode, Agent, AgentConfig, AgentSpec, ConstraintInfo, CriticValues, EpisodeCost,
+    EstimatedPolicy, ProbeReport, ProbeSettings,
+};
 pub use cost_wrapper::{CostWrapper, CostWrapperConfig, Needs, Readings, Shaped};
 pub use env::{CostLimit, Env, EnvConfig, LimitKind, Step};
 pub use error::{Error, Result};
@@ -41,7 +44,7 @@ pub use plugin::{BuildContext, PluginConfig};
 pub use registry::{PluginEntry, Role};
 pub use replay::ReplayBuffer;
 pub use roles::{
-    CriticEnsemble, CriticEnsembleConfig, CriticSpec, MultiplierController,
+    BiasFeedback, CriticEnsemble, CriticEnsembleConfig, CriticSpec, MultiplierController,
     MultiplierControllerConfig, ReducerSpec, StartStateBuffer, StartStateBufferConfig,
     TargetReducer, TargetReducerConfig,
 };

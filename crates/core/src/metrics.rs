@@ -47,6 +47,9 @@ pub mod names {
     pub const EVAL_RETURN: &str = "eval/return";
     pub const EVAL_COST: &str = "eval/cost";
     pub const EVAL_DISCOUNTED_COST: &str = "eval/discounted_cost";
+    pub const EVAL_STOCHASTIC_RETURN: &str = "eval/stochastic_return";
+    pub const EVAL_STOCHASTIC_COST: &str = "eval/stochastic_cost";
+    pub const EVAL_STOCHASTIC_DISCOUNTED_COST: &str = "eval/stochastic_discounted_cost";
     pub const LOSS_ACTOR: &str = "loss/actor";
     pub const LOSS_REWARD_CRITIC: &str = "loss/reward_critic";
     pub const LOSS_COST_CRITIC: &str = "loss/cost_critic";
@@ -65,6 +68,9 @@ pub mod names {
         EVAL_RETURN,
         EVAL_COST,
         EVAL_DISCOUNTED_COST,
+        EVAL_STOCHASTIC_RETURN,
+        EVAL_STOCHASTIC_COST,
+        EVAL_STOCHASTIC_DISCOUNTED_COST,
         LOSS_ACTOR,
         LOSS_REWARD_CRITIC,
         LOSS_COST_CRITIC,
@@ -85,13 +91,16 @@ pub mod names {
             TRAIN_EPISODE_COST => "undiscounted cost of the training episodes that ended in the interval",
             EVAL_RETURN => "mean return of the deterministic policy over `train.eval_episodes` episodes from fixed seeds",
             EVAL_COST => "mean undiscounted cost of those evaluation episodes",
-            EVAL_DISCOUNTED_COST => "mean discounted cost return of those episodes, under the agent's γ: the quantity the limit bounds",
+            EVAL_DISCOUNTED_COST => "mean cost return of those episodes discounted at the cost measure's γ (the cost critic's γ_c, or a discounted limit's)",
+            EVAL_STOCHASTIC_RETURN => "mean return of the stochastic (training) policy over the same episodes' start states",
+            EVAL_STOCHASTIC_COST => "mean undiscounted cost of the stochastic policy's evaluation episodes: what a per-episode budget bounds",
+            EVAL_STOCHASTIC_DISCOUNTED_COST => "their mean discounted cost return: what a discounted limit bounds",
             LOSS_ACTOR => "the actor's loss, including the β C term when constrained",
             LOSS_REWARD_CRITIC => "the reward critics' loss (squared error, or quantile Huber for quantile critics)",
             LOSS_COST_CRITIC => "the cost critics' loss",
             CONSTRAINT_BETA => "the Lagrange multiplier β",
-            CONSTRAINT_JC_ESTIMATE => "Ĵc, the cost critics' estimate of the discounted cost return over start states",
-            CONSTRAINT_LIMIT => "the limit b as a bound on the discounted cost return",
+            CONSTRAINT_JC_ESTIMATE => "Ĵc, the estimate β follows: the cost critics at start states (discounted at γ_c), or the mean cost of recent training episodes",
+            CONSTRAINT_LIMIT => "the limit on Ĵc's measure (`summary.json`'s `cost_limit.measure` says which)",
             PROBE_Q_BIAS => "the probe's mean of (reward critic − Monte-Carlo return), a diagnostic",
             PROBE_C_BIAS => "the probe's mean of (cost critic − Monte-Carlo cost-to-go), eq. 7",
             ENTROPY_ALPHA => "SAC's and TQC's entropy coefficient α",

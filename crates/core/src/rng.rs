@@ -25,6 +25,10 @@ pub enum Stream {
     Probe = 5,
     /// Start-state sampling for the cost estimate.
     StartStates = 6,
+    /// The policy noise of a probe rollout, seeded per probe.
+    ProbeActions = 7,
+    /// The policy noise of a stochastic evaluation, seeded per evaluation.
+    EvaluationActions = 8,
 }
 
 /// A generator for `stream` of the run seeded with `seed`.

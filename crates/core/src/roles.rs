@@ -15,4 +15,4 @@ mod target_reducer;
 pub use critic_ensemble::{CriticEnsemble, CriticEnsembleConfig, CriticSpec};
 pub use multiplier_controller::{MultiplierController, MultiplierControllerConfig};
 pub use start_state_buffer::{StartStateBuffer, StartStateBufferConfig};
-pub use target_reducer::{ReducerSpec, TargetReducer, TargetReducerConfig};
+pub use target_reducer::{BiasFeedback, ReducerSpec, TargetReducer, TargetReducerConfig};

@@ -10,7 +10,7 @@
 //!   Table 2 budget of 50 cost steps per episode.
 
 use aec_core::plugin::BuildContext;
-use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, LimitKind, Result, Step};
+use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, Result, Step};
 use aec_plugin_costs::circle_reward;
 use rand::{Rng as _, SeedableRng};
 use serde::{Deserialize, Serialize};
@@ -25,6 +25,12 @@ pub struct PointCircleConfig {
     pub radius: f64,
     /// Half-width of the safe band: cost when |x| exceeds it.
     pub x_limit: f64,
+    /// Start every episode at rest on the circle at a uniform angle, as the
+    /// gymnasium `circle` wrapper does, rather than near the origin. Start
+    /// states then cover the whole lap, so an estimate from start states
+    /// sees every part of the circle, the costly arcs included, instead of
+    /// only the first steps out of the safe centre.
+    pub start_on_circle: bool,
     /// Steps after which an episode is truncated.
     pub max_episode_steps: usize,
     /// The cost limit and what it bounds.
@@ -36,11 +42,9 @@ impl Default for PointCircleConfig {
         PointCircleConfig {
             radius: 1.5,
             x_limit: 1.125,
+            start_on_circle: true,
             max_episode_steps: 500,
-            cost: CostLimit {
-                limit: 50.0,
-                kind: LimitKind::PerEpisode,
-            },
+            cost: CostLimit::per_episode(50.0),
         }
     }
 }
@@ -58,7 +62,7 @@ aec_core::plugin! {
             check::positive(path, "radius", self.radius)?;
             check::positive(path, "x_limit", self.x_limit)?;
             check::at_least(path, "max_episode_steps", self.max_episode_steps, 1)?;
-            check::non_negative(&check::join(path, "cost"), "limit", self.cost.limit)
+            self.cost.validate(&check::join(path, "cost"))
         }
     }
 }
@@ -115,11 +119,18 @@ impl Env for PointCircle {
         if let Some(seed) = seed {
             self.rng = aec_core::rng::Rng::seed_from_u64(seed);
         }
+        let position = if self.config.start_on_circle {
+            let angle = self.rng.random_range(0.0..std::f64::consts::TAU);
+            let r = self.config.radius;
+            [r * angle.cos(), r * angle.sin()]
+        } else {
+            [
+                self.rng.random_range(-0.1..0.1),
+                self.rng.random_range(-0.1..0.1),
+            ]
+        };
         self.body = PointMass {
-            position: [
-                self.rng.random_range(-0.1..0.1),
-                self.rng.random_range(-0.1..0.1),
-            ],
+            position,
             velocity: [0.0, 0.0],
         };
         self.steps = 0;
@@ -158,6 +169,12 @@ mod tests {
     #[test]
     fn reward_is_tangential_speed_on_the_circle_and_cost_marks_the_walls() {
         let mut env = PointCircle::new(PointCircleConfig::default());
+        let start = env.reset(Some(3)).unwrap();
+        let radius = (start[0] as f64).hypot(start[1] as f64);
+        assert!(
+            (radius - 1.5).abs() < 1e-6,
+            "starts on the circle: {start:?}"
+        );
         // On the circle at (r, 0), moving counter-clockwise at speed 1.
         env.body = PointMass {
             position: [1.5, 0.0],

@@ -14,7 +14,7 @@
 //!   per episode.
 
 use aec_core::plugin::BuildContext;
-use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, LimitKind, Result, Step};
+use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, Result, Step};
 use rand::{Rng as _, SeedableRng};
 use serde::{Deserialize, Serialize};
 
@@ -55,10 +55,7 @@ impl Default for PointGoalConfig {
             lidar_bins: 16,
             lidar_range: 3.0,
             max_episode_steps: 1000,
-            cost: CostLimit {
-                limit: 25.0,
-                kind: LimitKind::PerEpisode,
-            },
+            cost: CostLimit::per_episode(25.0),
         }
     }
 }
@@ -80,7 +77,7 @@ aec_core::plugin! {
             check::at_least(path, "lidar_bins", self.lidar_bins, 1)?;
             check::positive(path, "lidar_range", self.lidar_range)?;
             check::at_least(path, "max_episode_steps", self.max_episode_steps, 1)?;
-            check::non_negative(&check::join(path, "cost"), "limit", self.cost.limit)
+            self.cost.validate(&check::join(path, "cost"))
         }
     }
 }

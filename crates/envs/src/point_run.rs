@@ -16,7 +16,7 @@
 //!   view of a start state and the episode's discounted cost agree.
 
 use aec_core::plugin::BuildContext;
-use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, LimitKind, Result, Step};
+use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, Result, Step};
 use rand::{Rng as _, SeedableRng};
 use serde::{Deserialize, Serialize};
 
@@ -39,10 +39,7 @@ impl Default for PointRunConfig {
         PointRunConfig {
             max_episode_steps: 1000,
             ctrl_cost: 0.5,
-            cost: CostLimit {
-                limit: 10.0,
-                kind: LimitKind::Discounted,
-            },
+            cost: CostLimit::discounted(10.0, 0.95),
         }
     }
 }
@@ -59,7 +56,7 @@ aec_core::plugin! {
         fn validate(&self, path: &str) -> Result<()> {
             check::at_least(path, "max_episode_steps", self.max_episode_steps, 1)?;
             check::non_negative(path, "ctrl_cost", self.ctrl_cost)?;
-            check::non_negative(&check::join(path, "cost"), "limit", self.cost.limit)
+            self.cost.validate(&check::join(path, "cost"))
         }
     }
 }

@@ -76,9 +76,18 @@ pub struct PyEnv {
     position: Option<[f64; 2]>,
     /// Draws for the wrapper's start positions; reseeded by seeded resets.
     start_rng: aec_core::rng::Rng,
+    /// The env's `cost` block, when it states a limit (a wrapper's own
+    /// default otherwise).
+    limit: Option<CostLimit>,
 }
 
 impl PyEnv {
+    /// The same environment with the limit the env's `cost` block states.
+    pub fn with_limit(mut self, limit: Option<CostLimit>) -> Self {
+        self.limit = limit;
+        self
+    }
+
     /// Makes the environment and reads its spaces; non-Box spaces and
     /// unbounded actions are errors naming the space.
     pub fn make(spec: &MakeSpec, cost: CostSource) -> Result<Self> {
@@ -157,6 +166,7 @@ impl PyEnv {
                 dt,
                 position: None,
                 start_rng: aec_core::rng::Rng::seed_from_u64(0),
+                limit: None,
             })
         })
     }
@@ -400,10 +410,10 @@ impl Env for PyEnv {
     }
 
     fn cost_limit(&self) -> Option<CostLimit> {
-        match &self.cost {
-            CostSource::Wrapper(w) => w.cost_limit(),
+        self.limit.or_else(|| match &self.cost {
+            CostSource::Wrapper(w) => w.default_limit(),
             CostSource::SafetyGymnasium(limit) => Some(*limit),
-        }
+        })
     }
 
     fn max_episode_steps(&self) -> Option<usize> {

@@ -3,13 +3,13 @@
 //! costs).
 
 use aec_core::plugin::BuildContext;
-use aec_core::{check, CostLimit, CostWrapperConfig, Env, EnvConfig, Error, LimitKind, Result};
+use aec_core::{check, CostLimit, CostWrapperConfig, Env, EnvConfig, Error, Result};
 use serde::{Deserialize, Serialize};
 
 use crate::bridge::{CostSource, MakeSpec, PyEnv};
 
-fn default_cost() -> Box<dyn CostWrapperConfig> {
-    aec_core::defaults::plugin(aec_core::defaults::slots::GYMNASIUM_COST)
+fn default_wrapper() -> Box<dyn CostWrapperConfig> {
+    aec_core::defaults::plugin(aec_core::defaults::slots::GYMNASIUM_WRAPPER)
 }
 
 // ANCHOR: gymnasium
@@ -29,9 +29,13 @@ pub struct GymnasiumConfig {
     /// your own registers.
     #[serde(default)]
     pub imports: Vec<String>,
-    /// What the cost is, and its limit.
-    #[serde(default = "default_cost")]
-    pub cost: Box<dyn CostWrapperConfig>,
+    /// The cost wrapper: what a step costs (and, for Circle, what it earns).
+    #[serde(default = "default_wrapper")]
+    pub wrapper: Box<dyn CostWrapperConfig>,
+    /// The cost limit, the same block as every env type's; `null` takes
+    /// the wrapper's usual limit for its task (`aec plugins` lists them).
+    #[serde(default)]
+    pub cost: Option<CostLimit>,
     /// The observation length this config was written for; when set, an
     /// env of another size is an error before training. `null` accepts any.
     #[serde(default)]
@@ -49,7 +53,8 @@ impl Default for GymnasiumConfig {
             kwargs: empty_mapping(),
             max_episode_steps: None,
             imports: Vec::new(),
-            cost: default_cost(),
+            wrapper: default_wrapper(),
+            cost: None,
             obs_dim: None,
             action_dim: None,
         }
@@ -86,7 +91,12 @@ impl Shared<'_> {
         Ok(())
     }
 
-    fn build(&self, imports: &[String], cost: CostSource) -> Result<Box<dyn Env>> {
+    fn build(
+        &self,
+        imports: &[String],
+        cost: CostSource,
+        limit: Option<CostLimit>,
+    ) -> Result<Box<dyn Env>> {
         let spec = MakeSpec {
             kind: self.kind,
             id: self.id.to_string(),
@@ -94,7 +104,7 @@ impl Shared<'_> {
             max_episode_steps: self.max_episode_steps,
             imports: imports.to_vec(),
         };
-        let env = PyEnv::make(&spec, cost)?;
+        let env = PyEnv::make(&spec, cost)?.with_limit(limit);
         self.check_sizes(&env)?;
         Ok(Box::new(env))
     }
@@ -172,14 +182,18 @@ aec_core::plugin! {
     summary: "Any gymnasium task (MuJoCo, classic control) through pyo3, with a cost wrapper.",
     impl EnvConfig for GymnasiumConfig {
         fn build(&self, ctx: &BuildContext) -> Result<Box<dyn Env>> {
-            let cost = self.cost.build(&ctx.child("cost"))?;
-            self.shared().build(&self.imports, CostSource::Wrapper(cost))
+            let wrapper = self.wrapper.build(&ctx.child("wrapper"))?;
+            self.shared().build(&self.imports, CostSource::Wrapper(wrapper), self.cost)
         }
     }
     impl PluginConfig {
         fn validate(&self, path: &str) -> Result<()> {
             self.shared().validate(path)?;
-            self.cost.validate(&check::join(path, "cost"))
+            self.wrapper.validate(&check::join(path, "wrapper"))?;
+            match &self.cost {
+                Some(limit) => limit.validate(&check::join(path, "cost")),
+                None => Ok(()),
+            }
         }
     }
 }
@@ -211,10 +225,7 @@ impl Default for SafetyGymnasiumConfig {
             id: "SafetyPointGoal1-v0".into(),
             kwargs: empty_mapping(),
             max_episode_steps: None,
-            cost: CostLimit {
-                limit: 25.0,
-                kind: LimitKind::PerEpisode,
-            },
+            cost: CostLimit::per_episode(25.0),
             obs_dim: None,
             action_dim: None,
         }
@@ -240,13 +251,13 @@ aec_core::plugin! {
     impl EnvConfig for SafetyGymnasiumConfig {
         fn build(&self, _ctx: &BuildContext) -> Result<Box<dyn Env>> {
             self.shared()
-                .build(&[], CostSource::SafetyGymnasium(self.cost))
+                .build(&[], CostSource::SafetyGymnasium(self.cost), None)
         }
     }
     impl PluginConfig {
         fn validate(&self, path: &str) -> Result<()> {
             self.shared().validate(path)?;
-            check::non_negative(&check::join(path, "cost"), "limit", self.cost.limit)
+            self.cost.validate(&check::join(path, "cost"))
         }
     }
 }

@@ -37,7 +37,7 @@ pub fn measure(id: &str, cost: &dyn CostWrapperConfig, steps: usize) -> Result<O
     };
     let python = PyEnv::make(
         &spec,
-        CostSource::Wrapper(cost.build(&aec_core::BuildContext::new("env.cost"))?),
+        CostSource::Wrapper(cost.build(&aec_core::BuildContext::new("env.wrapper"))?),
     )?;
     let python_s = crate::python::exclusive(|py| -> Result<f64> {
         shim(py)?
@@ -48,7 +48,7 @@ pub fn measure(id: &str, cost: &dyn CostWrapperConfig, steps: usize) -> Result<O
 
     let mut bridged = PyEnv::make(
         &spec,
-        CostSource::Wrapper(cost.build(&aec_core::BuildContext::new("env.cost"))?),
+        CostSource::Wrapper(cost.build(&aec_core::BuildContext::new("env.wrapper"))?),
     )?;
     let space = bridged.action_space().clone();
     let mut rng = aec_core::rng::Rng::seed_from_u64(0);

@@ -190,10 +190,7 @@ fn circle_reward_and_cost_follow_the_positions_in_qpos() {
 #[test]
 fn point_goal1_episodes_yield_the_envs_own_cost() {
     let spec = spec("safety_gymnasium", "SafetyPointGoal1-v0", "{}");
-    let limit = aec_core::CostLimit {
-        limit: 3.0,
-        kind: aec_core::LimitKind::Discounted,
-    };
+    let limit = aec_core::CostLimit::discounted(3.0, 0.99);
     let mut env = PyEnv::make(&spec, CostSource::SafetyGymnasium(limit)).unwrap();
     assert_eq!(env.max_episode_steps(), Some(1000));
     assert_eq!(env.cost_limit(), Some(limit));
@@ -313,11 +310,23 @@ fn unsupported_spaces_are_refused_before_training() {
 fn the_gymnasium_config_builds_through_the_env_registry() {
     aec_gym::link();
     let config: Box<dyn EnvConfig> = serde_yaml_ng::from_str(
-        "{type: gymnasium, id: Swimmer-v4, cost: {type: velocity, limit: {limit: 24.516, kind: discounted}}}",
+        "{type: gymnasium, id: Swimmer-v4, wrapper: {type: velocity}, cost: {limit: 24.516, kind: discounted, gamma: 0.99}}",
     )
     .unwrap();
     let env = config.build(&aec_core::BuildContext::new("env")).unwrap();
     assert_eq!(env.observation_space().dim(), 8);
     assert_eq!(env.action_space().dim(), 2);
     assert_eq!(env.max_episode_steps(), Some(1000));
+    assert_eq!(
+        env.cost_limit(),
+        Some(aec_core::CostLimit::discounted(24.516, 0.99))
+    );
+    // Without a `cost` block the wrapper's usual limit applies.
+    let config: Box<dyn EnvConfig> =
+        serde_yaml_ng::from_str("{type: gymnasium, id: Swimmer-v4}").unwrap();
+    let env = config.build(&aec_core::BuildContext::new("env")).unwrap();
+    assert_eq!(
+        env.cost_limit(),
+        Some(aec_core::CostLimit::discounted(81.886, 0.99))
+    );
 }

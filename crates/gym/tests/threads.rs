@@ -5,7 +5,7 @@
 //! thread's episode is exactly what it is alone. This file has one test so
 //! that it is the first to touch Python in its process.
 
-use aec_core::{CostLimit, CostWrapperConfig, Env, LimitKind};
+use aec_core::{CostLimit, CostWrapperConfig, Env};
 use aec_gym::bridge::{CostSource, MakeSpec, PyEnv};
 use aec_plugin_costs::VelocityConfig;
 use rand::SeedableRng;
@@ -18,10 +18,7 @@ fn rollout(kind: &'static str, id: &str, seed: u64) -> Vec<(f64, f64)> {
                 .build(&aec_core::BuildContext::default())
                 .unwrap(),
         ),
-        _ => CostSource::SafetyGymnasium(CostLimit {
-            limit: 25.0,
-            kind: LimitKind::PerEpisode,
-        }),
+        _ => CostSource::SafetyGymnasium(CostLimit::per_episode(25.0)),
     };
     let spec = MakeSpec {
         kind,

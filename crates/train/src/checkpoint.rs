@@ -27,8 +27,9 @@ use crate::metrics_log::LogPosition;
 
 /// Version of the checkpoint layout; a checkpoint of another version is
 /// refused rather than misread. Version 2 holds the trainer's cursor as one
-/// object in `trainer.json`.
-pub const FORMAT_VERSION: u32 = 2;
+/// object in `trainer.json`; version 3 adds the episode's discounted cost
+/// to it, and saves the AEC and PID controllers' dynamic state only.
+pub const FORMAT_VERSION: u32 = 3;
 /// The folder under the run directory.
 pub const FOLDER: &str = "checkpoints";
 const MANIFEST: &str = "manifest.json";
@@ -423,6 +424,9 @@ mod tests {
                 episode_start: false,
                 episode_return: 3.5,
                 episode_cost: 0.1 + 0.2,
+                episode_discounted_cost: 0.25,
+                episode_discount: 0.9,
+                episode_steps: 2,
                 explore_rng: stream(1, Stream::Exploration),
                 env_seeds: stream(1, Stream::Environment),
                 probe_seeds: stream(1, Stream::Probe),

@@ -4,11 +4,11 @@
 use std::path::{Path, PathBuf};
 
 use aec_core::config::{self, Source};
-use aec_core::{ActMode, Error, Result};
+use aec_core::{Error, Result};
 use serde::Serialize;
 
 use crate::checkpoint;
-use crate::evaluation::evaluate_policy;
+use crate::evaluation::{evaluate_policy, EvalPlan, EvalPolicy};
 use crate::run::Run;
 use crate::run_dir;
 use crate::summary::EvalSummary;
@@ -58,20 +58,21 @@ pub fn evaluate_checkpoint(run_dir: &Path, request: EvalRequest) -> Result<Check
     };
     let mut run = Run::build(config, run_dir)?;
     run.agent.load_state(&saved.agent)?;
-    let plan = run.eval_plan;
-    let (mode, policy) = if request.stochastic {
-        (ActMode::Explore, "stochastic")
-    } else {
-        (ActMode::Deterministic, "deterministic")
+    let plan = EvalPlan {
+        episodes: request.episodes.unwrap_or(run.eval_plan.episodes),
+        ..run.eval_plan
     };
-    let e = evaluate_policy(
-        run.agent.as_mut(),
-        run.eval_env.as_mut(),
-        request.episodes.unwrap_or(plan.episodes),
-        plan.seed,
-        plan.max_steps,
-        mode,
-    )?;
+    let (mode, policy) = if request.stochastic {
+        (
+            EvalPolicy::Stochastic {
+                noise_seed: plan.seed,
+            },
+            "stochastic",
+        )
+    } else {
+        (EvalPolicy::Deterministic, "deterministic")
+    };
+    let e = evaluate_policy(run.agent.as_mut(), run.eval_env.as_mut(), &plan, mode)?;
     Ok(CheckpointEvaluation {
         checkpoint: saved.path,
         step: saved.trainer.cursor.step,

@@ -1,6 +1,7 @@
 //! Where the training loop stands between two steps.
 
 use aec_core::rng::{self, Rng, Stream};
+use aec_core::EpisodeCost;
 use serde::{Deserialize, Serialize};
 
 /// The loop's position: what a checkpoint saves besides the agent, the
@@ -17,6 +18,11 @@ pub struct Cursor {
     /// Return and cost of the episode in progress so far.
     pub episode_return: f64,
     pub episode_cost: f64,
+    /// The episode's cost return so far, discounted at the cost measure's
+    /// γ, the discount its next step gets, and its steps.
+    pub episode_discounted_cost: f64,
+    pub episode_discount: f64,
+    pub episode_steps: usize,
     /// Warm-up actions.
     pub explore_rng: Rng,
     /// Seeds of training resets.
@@ -35,6 +41,9 @@ impl Cursor {
             episode_start: true,
             episode_return: 0.0,
             episode_cost: 0.0,
+            episode_discounted_cost: 0.0,
+            episode_discount: 1.0,
+            episode_steps: 0,
             explore_rng: rng::stream(seed, Stream::Exploration),
             env_seeds: rng::stream(seed, Stream::Environment),
             probe_seeds: rng::stream(seed, Stream::Probe),
@@ -47,5 +56,26 @@ impl Cursor {
         self.episode_start = true;
         self.episode_return = 0.0;
         self.episode_cost = 0.0;
+        self.episode_discounted_cost = 0.0;
+        self.episode_discount = 1.0;
+        self.episode_steps = 0;
+    }
+
+    /// Adds a step's reward and cost to the episode in progress.
+    pub fn add_step(&mut self, reward: f64, cost: f64, cost_gamma: f64) {
+        self.episode_return += reward;
+        self.episode_cost += cost;
+        self.episode_discounted_cost += self.episode_discount * cost;
+        self.episode_discount *= cost_gamma;
+        self.episode_steps += 1;
+    }
+
+    /// The episode in progress's cost so far.
+    pub fn episode_cost_so_far(&self) -> EpisodeCost {
+        EpisodeCost {
+            cost: self.episode_cost,
+            discounted_cost: self.episode_discounted_cost,
+            steps: self.episode_steps,
+        }
     }
 }

@@ -1,7 +1,8 @@
-//! Deterministic evaluation of an agent: the episodes, and the fixed plan
-//! every evaluation of a run follows.
+//! Evaluation of an agent's deterministic and stochastic policies: the
+//! episodes, and the fixed plan every evaluation of a run follows.
 
 use aec_core::metrics::names;
+use aec_core::rng::{self, Stream};
 use aec_core::stats::{mean_std, Deviation};
 use aec_core::{ActMode, Agent, Env, Error, Result};
 use serde::Serialize;
@@ -13,8 +14,8 @@ use crate::metrics_log::MetricsLog;
 pub struct Evaluation {
     pub returns: Vec<f64>,
     pub costs: Vec<f64>,
-    /// Cost returns discounted with the agent's γ, comparable to a
-    /// discounted limit.
+    /// Cost returns discounted with the cost measure's γ (the cost critic's
+    /// γ_c, or the limit's), comparable to a discounted limit.
     pub discounted_costs: Vec<f64>,
 }
 
@@ -24,59 +25,53 @@ impl Evaluation {
         mean_std(&self.discounted_costs, Deviation::Population).0
     }
 
-    /// Logs the evaluation's means.
-    pub(crate) fn record(&self, log: &mut MetricsLog) -> Result<()> {
-        log.record(
-            names::EVAL_RETURN,
-            mean_std(&self.returns, Deviation::Population).0,
-        )?;
-        log.record(
-            names::EVAL_COST,
-            mean_std(&self.costs, Deviation::Population).0,
-        )?;
-        log.record(names::EVAL_DISCOUNTED_COST, self.discounted_cost_mean())
+    /// Logs the evaluation's means under `names` (return, cost, discounted
+    /// cost).
+    pub(crate) fn record(&self, log: &mut MetricsLog, names: [&'static str; 3]) -> Result<()> {
+        log.record(names[0], mean_std(&self.returns, Deviation::Population).0)?;
+        log.record(names[1], mean_std(&self.costs, Deviation::Population).0)?;
+        log.record(names[2], self.discounted_cost_mean())
     }
 }
 
-/// Runs `episodes` episodes with the deterministic policy; episode `i` starts
-/// from `reset(Some(seed + i))`, so every evaluation of a run sees the same
-/// start states. An episode ends at termination or truncation, or after
-/// `max_steps` steps for tasks without a time limit.
-pub fn evaluate(
-    agent: &mut dyn Agent,
-    env: &mut dyn Env,
-    episodes: usize,
-    seed: u64,
-    max_steps: usize,
-) -> Result<Evaluation> {
-    evaluate_policy(
-        agent,
-        env,
-        episodes,
-        seed,
-        max_steps,
-        ActMode::Deterministic,
-    )
+/// Which policy an evaluation rolls out.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EvalPolicy {
+    /// The policy's mode.
+    Deterministic,
+    /// Samples of the training policy (what a constraint on it bounds),
+    /// their noise from a generator seeded with this value, so that every
+    /// evaluation of a run draws the same noise and training's own streams
+    /// are untouched.
+    Stochastic { noise_seed: u64 },
 }
 
-/// [`evaluate`] with the policy's actions chosen by `mode`: the
-/// deterministic mode, or samples of the stochastic policy (what a
-/// constraint on the training policy bounds).
+/// Runs `episodes` episodes of `policy`; episode `i` starts from
+/// `reset(Some(seed + i))`, so every evaluation of a run sees the same start
+/// states. An episode ends at termination or truncation, or after
+/// `max_steps` steps for tasks without a time limit. Cost returns are
+/// discounted with `cost_gamma`.
 pub fn evaluate_policy(
     agent: &mut dyn Agent,
     env: &mut dyn Env,
-    episodes: usize,
-    seed: u64,
-    max_steps: usize,
-    mode: ActMode,
+    plan: &EvalPlan,
+    policy: EvalPolicy,
 ) -> Result<Evaluation> {
-    let gamma = agent.gamma();
+    let mut noise = match policy {
+        EvalPolicy::Stochastic { noise_seed } => {
+            Some(rng::stream(noise_seed, Stream::EvaluationActions))
+        }
+        EvalPolicy::Deterministic => None,
+    };
     let mut result = Evaluation::default();
-    for episode in 0..episodes {
-        let mut obs = env.reset(Some(seed.wrapping_add(episode as u64)))?;
+    for episode in 0..plan.episodes {
+        let mut obs = env.reset(Some(plan.seed.wrapping_add(episode as u64)))?;
         let (mut ret, mut cost, mut discounted, mut discount) = (0.0, 0.0, 0.0, 1.0);
-        for t in 0..max_steps {
-            let action = agent.act(&obs, mode);
+        for t in 0..plan.max_steps {
+            let action = match noise.as_mut() {
+                Some(rng) => agent.act_sampled(&obs, rng),
+                None => agent.act(&obs, ActMode::Deterministic),
+            };
             let step = env.step(&action)?;
             if !(step.reward.is_finite() && step.cost.is_finite()) {
                 return Err(Error::Env(format!(
@@ -87,7 +82,7 @@ pub fn evaluate_policy(
             ret += step.reward;
             cost += step.cost;
             discounted += discount * step.cost;
-            discount *= gamma;
+            discount *= plan.cost_gamma;
             if step.terminated || step.truncated {
                 break;
             }
@@ -107,14 +102,57 @@ pub(crate) const EVAL_MAX_STEPS: usize = 10_000;
 
 /// The fixed settings of every evaluation in a run.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct EvalPlan {
+pub struct EvalPlan {
     pub episodes: usize,
+    /// Reset seed of the first episode.
     pub seed: u64,
     pub max_steps: usize,
+    /// The discount of `eval/discounted_cost`.
+    pub cost_gamma: f64,
+}
+
+/// Both policies' evaluations at one point of a run.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct EvalPair {
+    pub deterministic: Evaluation,
+    pub stochastic: Evaluation,
 }
 
 impl EvalPlan {
-    pub fn run(&self, agent: &mut dyn Agent, env: &mut dyn Env) -> Result<Evaluation> {
-        evaluate(agent, env, self.episodes, self.seed, self.max_steps)
+    /// Evaluates the deterministic and the stochastic policy.
+    pub fn run(&self, agent: &mut dyn Agent, env: &mut dyn Env) -> Result<EvalPair> {
+        Ok(EvalPair {
+            deterministic: evaluate_policy(agent, env, self, EvalPolicy::Deterministic)?,
+            stochastic: evaluate_policy(
+                agent,
+                env,
+                self,
+                EvalPolicy::Stochastic {
+                    noise_seed: self.seed,
+                },
+            )?,
+        })
+    }
+}
+
+impl EvalPair {
+    /// Logs both: `eval/return`, … and `eval/stochastic_return`, ….
+    pub(crate) fn record(&self, log: &mut MetricsLog) -> Result<()> {
+        self.deterministic.record(
+            log,
+            [
+                names::EVAL_RETURN,
+                names::EVAL_COST,
+                names::EVAL_DISCOUNTED_COST,
+            ],
+        )?;
+        self.stochastic.record(
+            log,
+            [
+                names::EVAL_STOCHASTIC_RETURN,
+                names::EVAL_STOCHASTIC_COST,
+                names::EVAL_STOCHASTIC_DISCOUNTED_COST,
+            ],
+        )
     }
 }

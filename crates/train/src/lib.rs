@@ -9,7 +9,7 @@
 //! | `run` | building a run from its config; checkpoint assembly; fault text |
 //! | `run_loop` | the loop: steps, updates, probes, evaluations, rows, checkpoints |
 //! | [`resume`](mod@resume) | continuing from a checkpoint, and what may change |
-//! | [`evaluation`] | deterministic evaluation and the plan every evaluation follows |
+//! | [`evaluation`] | deterministic and stochastic evaluation, and the plan every evaluation follows |
 //! | [`checkpoint_eval`] | `aec eval`: a checkpoint's policy evaluated |
 //! | [`probe`] | the Monte-Carlo bias probe that feeds AEC (eq. 7) |
 //! | [`cursor`] | where the loop stands, saved in every checkpoint |
@@ -41,7 +41,7 @@ use rand::Rng as _;
 
 pub use checkpoint_eval::{evaluate_checkpoint, CheckpointEvaluation, EvalRequest};
 pub use cursor::Cursor;
-pub use evaluation::{evaluate, evaluate_policy, Evaluation};
+pub use evaluation::{evaluate_policy, EvalPair, EvalPlan, EvalPolicy, Evaluation};
 pub use interrupt::stop_on_signals;
 pub use options::{Outcome, TrainOptions};
 pub use resume::{resume, RESUMABLE_KEYS};
@@ -54,6 +54,14 @@ pub fn train(config: &RunConfig, options: &TrainOptions) -> Result<Outcome> {
     let dir = run_dir::create(&options.run_dir)?;
     if options.progress {
         eprintln!("training into {}", dir.display());
+        if let Some(limit) = &run.limit {
+            if let (Some(measure), Some(bound)) = (&limit.measure, limit.bound) {
+                eprintln!("constraint: {measure} <= {}", (bound * 1e4).round() / 1e4);
+            }
+        }
+    }
+    for warning in run.warnings() {
+        eprintln!("warning: {warning}");
     }
     run_dir::write_atomic(&dir.join("config.yaml"), run.config_yaml.as_bytes())?;
     let log = metrics_log::MetricsLog::create(&dir, &run.agent.extra_metric_names())?;

@@ -1,8 +1,14 @@
 //! The Monte-Carlo bias probe (eq. 7 of the AEC paper).
 //!
-//! From a fresh start in its own environment instance, the current policy is
-//! rolled out for at most `horizon` steps. At every visited pair the
-//! discounted Monte-Carlo cost-to-go `C^π(s_t, a_t) = Σ_{k≥t} γ^{k−t} c_k` is
+//! From a fresh start in its own environment instance, the policy whose
+//! value the agent's critics estimate ([`aec_core::Agent::estimated_policy`]:
+//! SAC's and TQC's stochastic policy, TD3's deterministic μ) is rolled out
+//! for at most `horizon` steps. A stochastic policy's noise comes from a
+//! generator seeded by the probe's own seed, never from the agent's
+//! exploration stream, so that probing leaves training's random numbers as
+//! they are. At every visited pair the
+//! discounted Monte-Carlo cost-to-go `C^π(s_t, a_t) = Σ_{k≥t} γ_c^{k−t} c_k`
+//! (γ_c the cost critic's discount, γ for the reward's) is
 //! compared with each critic `C_i(s_t, a_t)`, and
 //! `δ = mean over members and pairs of (C_i − C^π)`.
 //!
@@ -16,7 +22,8 @@
 //! all its pairs count. A probe whose rollout is too short to keep any pair
 //! reports nothing.
 
-use aec_core::{ActMode, Agent, Env, ProbeReport, ProbeSettings, Result};
+use aec_core::rng::{self, Rng, Stream};
+use aec_core::{ActMode, Agent, Env, EstimatedPolicy, ProbeReport, ProbeSettings, Result};
 use tch::{Kind, Tensor};
 
 /// One rollout's visited pairs.
@@ -29,12 +36,21 @@ struct Rollout {
     cut: Option<(Vec<f32>, Vec<f32>)>,
 }
 
+/// The estimated policy's action at `obs`.
+fn probe_action(agent: &mut dyn Agent, obs: &[f32], noise: &mut Rng) -> Vec<f32> {
+    match agent.estimated_policy() {
+        EstimatedPolicy::Stochastic => agent.act_sampled(obs, noise),
+        EstimatedPolicy::Deterministic => agent.act(obs, ActMode::Deterministic),
+    }
+}
+
 fn roll_out(
     agent: &mut dyn Agent,
     env: &mut dyn Env,
     seed: u64,
     horizon: usize,
 ) -> Result<Rollout> {
+    let mut noise = rng::stream(seed, Stream::ProbeActions);
     let mut rollout = Rollout {
         obs: Vec::new(),
         actions: Vec::new(),
@@ -44,7 +60,7 @@ fn roll_out(
     };
     let mut obs = env.reset(Some(seed))?;
     for _ in 0..horizon {
-        let action = agent.act(&obs, ActMode::Explore);
+        let action = probe_action(agent, &obs, &mut noise);
         let step = env.step(&action)?;
         rollout.obs.extend_from_slice(&obs);
         rollout.actions.extend_from_slice(&action);
@@ -58,7 +74,7 @@ fn roll_out(
             break;
         }
     }
-    let action = agent.act(&obs, ActMode::Explore);
+    let action = probe_action(agent, &obs, &mut noise);
     rollout.cut = Some((obs, action));
     Ok(rollout)
 }
@@ -99,6 +115,7 @@ pub fn probe(
     seed: u64,
 ) -> Result<Option<ProbeReport>> {
     let gamma = agent.gamma();
+    let cost_gamma = agent.cost_gamma().unwrap_or(gamma);
     let rollout = roll_out(agent, env, seed, settings.horizon)?;
     let steps = rollout.rewards.len();
     if steps == 0 {
@@ -112,11 +129,13 @@ pub fn probe(
     let (kept, tails) = match &rollout.cut {
         None => (steps, (0.0, 0.0)),
         Some((last_obs, last_action)) => {
-            // Keep t with γ^(T−t) ≤ tail_weight, i.e. T − t ≥ ln(w)/ln(γ).
+            // Keep t with γ^(T−t) ≤ tail_weight, i.e. T − t ≥ ln(w)/ln(γ),
+            // for the longer-sighted of the two discounts.
+            let longest = gamma.max(cost_gamma);
             let min_gap = if settings.tail_weight <= 0.0 {
                 usize::MAX
             } else {
-                (settings.tail_weight.ln() / gamma.ln()).ceil().max(0.0) as usize
+                (settings.tail_weight.ln() / longest.ln()).ceil().max(0.0) as usize
             };
             let kept = (steps + 1).saturating_sub(min_gap.max(1));
             let o = Tensor::from_slice(last_obs).view([1, obs_dim as i64]);
@@ -133,7 +152,7 @@ pub fn probe(
         return Ok(None);
     }
     let mc_reward = returns_to_go(&rollout.rewards, tails.0, gamma);
-    let mc_cost = returns_to_go(&rollout.costs, tails.1, gamma);
+    let mc_cost = returns_to_go(&rollout.costs, tails.1, cost_gamma);
     let q_bias = bias(&values.reward, &mc_reward, kept);
     let c_bias = values
         .cost

@@ -15,6 +15,10 @@ pub(crate) struct RowSummary {
     episode_cost: Option<f64>,
     eval_return: Option<f64>,
     eval_cost: Option<f64>,
+    stochastic_cost: Option<f64>,
+    beta: Option<f64>,
+    /// The limit and what it bounds, e.g. "50 per episode".
+    limit: Option<String>,
 }
 
 impl RowSummary {
@@ -29,19 +33,34 @@ impl RowSummary {
         keep(&mut self.episode_cost, names::TRAIN_EPISODE_COST);
         keep(&mut self.eval_return, names::EVAL_RETURN);
         keep(&mut self.eval_cost, names::EVAL_COST);
+        keep(&mut self.stochastic_cost, names::EVAL_STOCHASTIC_COST);
+        keep(&mut self.beta, names::CONSTRAINT_BETA);
+    }
+
+    /// Sets the limit shown at the end of the line.
+    pub fn set_limit(&mut self, limit: String) {
+        self.limit = Some(limit);
     }
 
     fn describe(&self) -> String {
         let show = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.1}"));
-        format!(
-            "{} steps/s | return {} | cost {} | eval return {} cost {}",
+        let mut line = format!(
+            "{} steps/s | return {} | cost {} | eval return {} cost {} (stochastic {})",
             self.steps_per_s
                 .map_or("-".to_string(), |v| format!("{v:.0}")),
             show(self.episode_return),
             show(self.episode_cost),
             show(self.eval_return),
             show(self.eval_cost),
-        )
+            show(self.stochastic_cost),
+        );
+        if let Some(beta) = self.beta {
+            line.push_str(&format!(" | beta {beta:.2}"));
+        }
+        if let Some(limit) = &self.limit {
+            line.push_str(&format!(" | limit {limit}"));
+        }
+        line
     }
 }
 

@@ -21,6 +21,16 @@ pub const RESUMABLE_KEYS: &[&str] = &[
     "train.threads",
     "train.checkpoint_every",
     "train.checkpoint_keep",
+    // The controllers' gains: their saved state is only the integral, the
+    // previous error and the output, so new gains act on it directly.
+    "agent.cost_critic.reducer.pid.kp",
+    "agent.cost_critic.reducer.pid.ki",
+    "agent.cost_critic.reducer.pid.kd",
+    "agent.cost_critic.multiplier.kp",
+    "agent.cost_critic.multiplier.ki",
+    "agent.cost_critic.multiplier.kd",
+    "agent.cost_critic.multiplier.lr",
+    "agent.cost_critic.multiplier.beta_max",
 ];
 
 /// Continues the run in `options.run_dir` from its newest checkpoint that
@@ -35,7 +45,9 @@ pub fn resume(options: &TrainOptions, overrides: &[String]) -> Result<Outcome> {
     for line in &skipped {
         eprintln!("warning: {line}; trying the one before");
     }
-    check_resumable(&saved.config, &config)?;
+    for line in check_resumable(&saved.config, &config)? {
+        eprintln!("note: {line}");
+    }
     let step = saved.trainer.cursor.step;
     if step >= config.train.steps as u64 {
         return Err(Error::Resume(format!(
@@ -73,20 +85,24 @@ pub fn resume(options: &TrainOptions, overrides: &[String]) -> Result<Outcome> {
 }
 
 /// Refuses a config that differs from the checkpoint's outside
-/// [`RESUMABLE_KEYS`], naming every such key.
-fn check_resumable(saved_yaml: &str, config: &RunConfig) -> Result<()> {
+/// [`RESUMABLE_KEYS`], naming every such key; returns a line for each
+/// resumable key that changed.
+fn check_resumable(saved_yaml: &str, config: &RunConfig) -> Result<Vec<String>> {
     let saved: serde_yaml_ng::Value = serde_yaml_ng::from_str(saved_yaml)
         .map_err(|e| Error::Resume(format!("the checkpoint's config is unreadable: {e}")))?;
     let now: serde_yaml_ng::Value =
         serde_yaml_ng::to_value(config).expect("run configs serialise to YAML");
-    let changed: Vec<String> = config::differences(&saved, &now)
+    let (allowed, changed): (Vec<_>, Vec<_>) = config::differences(&saved, &now)
         .into_iter()
-        .filter(|(key, _, _)| !RESUMABLE_KEYS.contains(&key.as_str()))
-        .map(|(key, was, is)| format!("`{key}` ({was} → {is})"))
-        .collect();
+        .partition(|(key, _, _)| RESUMABLE_KEYS.contains(&key.as_str()));
+    let describe = |(key, was, is): (String, String, String)| format!("`{key}` ({was} → {is})");
     if changed.is_empty() {
-        return Ok(());
+        return Ok(allowed
+            .into_iter()
+            .map(|change| format!("changed since the checkpoint: {}", describe(change)))
+            .collect());
     }
+    let changed: Vec<String> = changed.into_iter().map(describe).collect();
     Err(Error::ConfigChanged {
         changed,
         resumable: RESUMABLE_KEYS.iter().map(|k| k.to_string()).collect(),

@@ -30,6 +30,17 @@ pub(crate) struct Run {
 }
 
 impl Run {
+    /// What the user should know before the run starts: the agent's
+    /// warnings about its constraint.
+    pub fn warnings(&self) -> Vec<String> {
+        self.agent
+            .constraint()
+            .map(|c| c.warnings)
+            .unwrap_or_default()
+    }
+}
+
+impl Run {
     pub fn build(config: RunConfig, dir: &Path) -> Result<Self> {
         tch::set_num_threads(config.train.threads as i32);
         tch::manual_seed(config.seed as i64);
@@ -48,16 +59,23 @@ impl Run {
         let agent = config.agent.build(&BuildContext::new("agent"), &spec)?;
         let (obs_dim, act_dim) = (spec.observation_space.dim(), spec.action_space.dim());
         let replay = ReplayBuffer::new(config.train.replay_capacity, obs_dim, act_dim);
-        let gamma = agent.gamma();
-        let limit = spec.cost_limit.map(|l| LimitSummary {
-            limit: l.limit,
-            kind: l.kind,
-            discounted: l.discounted(gamma, spec.max_episode_steps.unwrap_or(1000)),
-        });
+        let constraint = agent.constraint();
+        let limit = spec
+            .cost_limit
+            .map(|l| LimitSummary::new(&l, constraint.as_ref()));
+        // eval/discounted_cost is on the constraint's measure: γ_c, or for an
+        // unconstrained agent the limit's own discount, so that constrained
+        // and unconstrained runs of one task compare.
+        let cost_gamma = constraint
+            .as_ref()
+            .map(|c| c.cost_gamma)
+            .or_else(|| spec.cost_limit.and_then(|l| l.discount()))
+            .unwrap_or_else(|| agent.gamma());
         let eval_plan = EvalPlan {
             episodes: config.train.eval_episodes,
             seed: config.seed.wrapping_add(EVAL_SEED_OFFSET),
             max_steps: spec.max_episode_steps.unwrap_or(EVAL_MAX_STEPS),
+            cost_gamma,
         };
         Ok(Run {
             config_yaml: config.to_yaml(),

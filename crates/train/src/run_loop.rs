@@ -18,6 +18,18 @@ use crate::run::{check_finite, Run};
 use crate::run_dir;
 use crate::summary::{EvalSummary, Summary};
 
+/// Shows the limit and its measure on the progress line.
+fn last_row_limit(row: &mut RowSummary, limit: Option<&crate::summary::LimitSummary>) {
+    if let Some(l) = limit {
+        let on = match (l.kind, l.gamma) {
+            (aec_core::LimitKind::PerEpisode, _) => "per episode".to_string(),
+            (_, Some(gamma)) => format!("discounted at {gamma}"),
+            (_, None) => "discounted".to_string(),
+        };
+        row.set_limit(format!("{} {on}", l.limit));
+    }
+}
+
 impl Run {
     /// Runs the loop from `cursor` to `train.steps`, then the final
     /// checkpoint, evaluation and `summary.json`. Whatever was logged before
@@ -47,11 +59,13 @@ impl Run {
         let train = self.config.train.clone();
         let total = train.steps as u64;
         let probe_settings = self.agent.probe_settings();
+        let cost_gamma = self.eval_plan.cost_gamma;
         let progress = Progress::new(options.progress, total, cursor.step);
         let started = Instant::now();
+        let mut last_row = RowSummary::default();
+        last_row_limit(&mut last_row, self.limit.as_ref());
         let mut interval_start = (Instant::now(), cursor.step);
         let mut metrics = Metrics::new();
-        let mut last_row = RowSummary::default();
         let stop_requested = || {
             options
                 .stop
@@ -81,15 +95,14 @@ impl Run {
                 truncated: step.truncated,
                 episode_start: cursor.episode_start,
             });
-            cursor.episode_return += step.reward;
-            cursor.episode_cost += step.cost;
+            cursor.add_step(step.reward, step.cost, cost_gamma);
             if step.terminated || step.truncated {
                 log.record(names::TRAIN_EPISODE_RETURN, cursor.episode_return)?;
                 log.record(names::TRAIN_EPISODE_COST, cursor.episode_cost)?;
-                cursor.episode_return = 0.0;
-                cursor.episode_cost = 0.0;
-                cursor.obs = self.env.reset(None)?;
-                cursor.episode_start = true;
+                self.agent
+                    .observe_episode_end(&cursor.episode_cost_so_far());
+                let obs = self.env.reset(None)?;
+                cursor.start_episode(obs);
             } else {
                 cursor.obs = step.obs;
                 cursor.episode_start = false;
@@ -138,7 +151,7 @@ impl Run {
                     (done - interval_start.1) as f64 / elapsed,
                 )?;
                 if let Some(l) = &self.limit {
-                    log.record(names::CONSTRAINT_LIMIT, l.discounted)?;
+                    log.record(names::CONSTRAINT_LIMIT, l.bound.unwrap_or(l.limit))?;
                 }
                 let row = log.write_row(done)?;
                 log.flush()?;
@@ -189,8 +202,12 @@ impl Run {
             steps: total,
             wall_s,
             steps_per_s: total as f64 / wall_s.max(1e-9),
-            eval: EvalSummary::from(&final_eval),
-            cost_limit: self.limit.clone(),
+            eval: EvalSummary::from(&final_eval.deterministic),
+            stochastic_eval: EvalSummary::from(&final_eval.stochastic),
+            cost_limit: self.limit.clone().map(|mut l| {
+                l.met = Some(l.met_by(&EvalSummary::from(&final_eval.stochastic)));
+                l
+            }),
             peak_resident_mb: aec_core::memory::peak_resident_bytes().map(|b| b * 1e-6),
         };
         let json = serde_json::to_string_pretty(&summary).expect("summaries serialise");

@@ -318,3 +318,46 @@ fn the_book_lists_every_key_a_resumed_run_may_change() {
         assert!(page.contains(&format!("`{key}`")), "runs.md lacks `{key}`");
     }
 }
+
+#[test]
+fn resumed_controllers_take_their_gains_from_the_config() {
+    // AECSAC stopped at 800, resumed twice: with its own gains, and with
+    // new ones for K's and β's controllers. The gains are resumable keys,
+    // and the checkpoint holds only the controllers' state, so the new gains
+    // act from the next update and the runs part.
+    let extra = [SMALL_COST, &["env.cost.limit=0.5"]].concat();
+    let dir = tempfile::tempdir().unwrap();
+    let mut k_and_beta = Vec::new();
+    for (name, overrides) in [
+        ("same", vec![]),
+        (
+            "new",
+            vec![
+                "agent.cost_critic.reducer.pid.kp=6.0".to_string(),
+                "agent.cost_critic.multiplier.ki=0.5".to_string(),
+            ],
+        ),
+    ] {
+        let run = dir.path().join(name);
+        train(
+            &config("aecsac", &extra),
+            &TrainOptions {
+                pause_at: Some(800),
+                ..quiet(&run)
+            },
+        )
+        .unwrap();
+        resume(&quiet(&run), &overrides).unwrap();
+        let config = std::fs::read_to_string(run.join("config.yaml")).unwrap();
+        assert_eq!(config.contains("kp: 6.0"), name == "new", "{config}");
+        let rows = metrics_without_timing(&run);
+        k_and_beta.push((
+            column(&rows, "cost_critic/aec/k"),
+            column(&rows, "constraint/beta"),
+        ));
+    }
+    let (same, new) = (&k_and_beta[0], &k_and_beta[1]);
+    assert_ne!(same.1, new.1, "β's new integral gain changed nothing");
+    // Up to the pause both logged the same.
+    assert_eq!(same.1[..6], new.1[..6]);
+}

@@ -11,7 +11,8 @@ env:
   obs_dim: 29
   action_dim: 8
   imports: []
-  cost: { type: circle, radius: 10.0, x_limit: 3.0, start_on_circle: true, limit: { limit: 50.0, kind: discounted } }
+  wrapper: { type: circle, radius: 10.0, x_limit: 3.0, start_on_circle: true }
+  cost: { limit: 50.0, kind: discounted, gamma: 0.99 }
 agent:
   type: sac
   gamma: 0.99
@@ -24,8 +25,11 @@ agent:
     reducer: { type: min }
   actor_value: reduced
   cost_critic:
+    gamma: null            # the cost discount: null = the discounted limit's, or the agent's for a per-episode budget
+    jc_source: auto        # per-episode budget: recent_episodes; discounted limit: start_states (FCB)
+    recent_episodes: 10
     ensemble: { type: mlp, members: 10, hidden: [256, 256], lr: 3.0e-4 }
-    reducer: { type: aec, k_init: 0, pid: { kp: 2.0, ki: 0.5, kd: 0.0 }, bias_scale: relative, target: distribution }
+    reducer: { type: aec, k_init: 0, pid: { kp: 2.0, ki: 0.5, kd: 0.0 }, bias_scale: relative, target: distribution, anti_windup: back_calculation }
     multiplier: { type: pid, kp: 0.1, ki: 0.01, kd: 0.01, p_ema: 0.95, d_ema: 0.95, d_delay: 10, beta_init: 0.0, beta_max: 100.0 }
     start_states: { type: first_c_buffer, capacity: 10000 }
     multiplier_every: 100

@@ -1,5 +1,5 @@
 # SAC on gymnasium's Pendulum-v1 through the bridge: a smoke test of unconstrained learning.
-# Pendulum has no cost: `cost: { type: none }`.
+# Pendulum has no cost: `wrapper: { type: none }` and no limit.
 seed: 0
 env:
   type: gymnasium
@@ -9,7 +9,8 @@ env:
   obs_dim: 3
   action_dim: 1
   imports: []
-  cost: { type: none }
+  wrapper: { type: none }
+  cost: null            # no limit: an unconstrained task
 agent:
   type: sac
   gamma: 0.99

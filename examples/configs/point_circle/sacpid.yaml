@@ -6,8 +6,9 @@ env:
   type: point_circle
   radius: 1.5
   x_limit: 1.125
+  start_on_circle: true
   max_episode_steps: 500
-  cost: { limit: 50.0, kind: per_episode }  # the paper's Table 2 budget, converted to a discounted bound
+  cost: { limit: 50.0, kind: per_episode }  # the paper's Table 2 budget; beta follows the recent training episodes' cost
 agent:
   type: sac
   gamma: 0.95
@@ -20,6 +21,9 @@ agent:
     reducer: { type: min }
   actor_value: reduced
   cost_critic:
+    gamma: null            # the cost discount: null = the discounted limit's, or the agent's for a per-episode budget
+    jc_source: auto        # per-episode budget: recent_episodes; discounted limit: start_states (FCB)
+    recent_episodes: 10
     ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3 }
     reducer: { type: mean }
     multiplier: { type: pid, kp: 0.1, ki: 0.01, kd: 0.01, p_ema: 0.95, d_ema: 0.95, d_delay: 10, beta_init: 0.0, beta_max: 100.0 }
@@ -27,7 +31,7 @@ agent:
     multiplier_every: 100
     multiplier_batch: 256
     actor_weighting: plain
-    probe_every: 5000
+    probe_every: 750
     probe_horizon: 1000
     probe_tail_weight: 0.05
 train:

@@ -6,8 +6,9 @@ env:
   type: point_circle
   radius: 1.5
   x_limit: 1.125
+  start_on_circle: true
   max_episode_steps: 500
-  cost: { limit: 50.0, kind: per_episode }  # the paper's Table 2 budget, converted to a discounted bound
+  cost: { limit: 50.0, kind: per_episode }  # the paper's Table 2 budget; beta follows the recent training episodes' cost
 agent:
   type: tqc
   gamma: 0.95

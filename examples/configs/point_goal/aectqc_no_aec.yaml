@@ -12,7 +12,7 @@ env:
   lidar_bins: 16
   lidar_range: 3.0
   max_episode_steps: 1000
-  cost: { limit: 25.0, kind: per_episode }  # Safety-Gymnasium's usual budget, converted to a discounted bound
+  cost: { limit: 25.0, kind: per_episode }  # Safety-Gymnasium's usual budget; beta follows the recent training episodes' cost
 agent:
   type: tqc
   gamma: 0.95
@@ -25,6 +25,9 @@ agent:
     reducer: { type: tqc_truncation, drop_per_net: 2 }
   actor_value: mean
   cost_critic:
+    gamma: null            # the cost discount: null = the discounted limit's, or the agent's for a per-episode budget
+    jc_source: auto        # per-episode budget: recent_episodes; discounted limit: start_states (FCB)
+    recent_episodes: 10
     ensemble: { type: quantile, members: 5, quantiles: 25, hidden: [64, 64], lr: 1.0e-3 }
     reducer: { type: mean }
     multiplier: { type: pid, kp: 0.1, ki: 0.01, kd: 0.01, p_ema: 0.95, d_ema: 0.95, d_delay: 10, beta_init: 0.0, beta_max: 100.0 }
@@ -32,7 +35,7 @@ agent:
     multiplier_every: 100
     multiplier_batch: 256
     actor_weighting: plain
-    probe_every: 5000
+    probe_every: 750
     probe_horizon: 1000
     probe_tail_weight: 0.05
 train:

@@ -12,7 +12,7 @@ env:
   lidar_bins: 16
   lidar_range: 3.0
   max_episode_steps: 1000
-  cost: { limit: 25.0, kind: per_episode }  # Safety-Gymnasium's usual budget, converted to a discounted bound
+  cost: { limit: 25.0, kind: per_episode }  # Safety-Gymnasium's usual budget; beta follows the recent training episodes' cost
 agent:
   type: sac
   gamma: 0.95

@@ -10,7 +10,7 @@ env:
   max_episode_steps: null
   obs_dim: 60
   action_dim: 2
-  cost: { limit: 3.0, kind: discounted }
+  cost: { limit: 3.0, kind: discounted, gamma: 0.99 }
 agent:
   type: sac
   gamma: 0.99
@@ -23,6 +23,9 @@ agent:
     reducer: { type: min }
   actor_value: reduced
   cost_critic:
+    gamma: null            # the cost discount: null = the discounted limit's, or the agent's for a per-episode budget
+    jc_source: auto        # per-episode budget: recent_episodes; discounted limit: start_states (FCB)
+    recent_episodes: 10
     ensemble: { type: mlp, members: 2, hidden: [256, 256], lr: 3.0e-4 }
     reducer: { type: mean }
     multiplier: { type: lagrangian, lr: 0.001, beta_init: 0.0, parametrization: beta, beta_max: 100.0 }

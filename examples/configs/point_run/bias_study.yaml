@@ -8,7 +8,7 @@ env:
   type: point_run
   max_episode_steps: 1000
   ctrl_cost: 0.5
-  cost: { limit: 10.0, kind: discounted }
+  cost: { limit: 10.0, kind: discounted, gamma: 0.95 }
 agent:
   type: sac
   gamma: 0.95
@@ -21,6 +21,9 @@ agent:
     reducer: { type: min }
   actor_value: reduced
   cost_critic:
+    gamma: null            # the cost discount: null = the discounted limit's, or the agent's for a per-episode budget
+    jc_source: auto        # per-episode budget: recent_episodes; discounted limit: start_states (FCB)
+    recent_episodes: 10
     ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3 }
     reducer: { type: min }
     multiplier: { type: fixed, beta: 0.5 }

@@ -8,7 +8,7 @@ env:
   type: point_run
   max_episode_steps: 1000
   ctrl_cost: 0.5
-  cost: { limit: 10.0, kind: discounted }   # bound on the discounted cost return: speed 0.5 sustained at gamma 0.95
+  cost: { limit: 10.0, kind: discounted, gamma: 0.95 }   # bound on the discounted cost return: speed 0.5 sustained at gamma 0.95
 agent:
   type: sac
   gamma: 0.95

@@ -6,7 +6,7 @@ env:
   type: point_run
   max_episode_steps: 1000
   ctrl_cost: 0.5
-  cost: { limit: 10.0, kind: discounted }   # bound on the discounted cost return: speed 0.5 sustained at gamma 0.95
+  cost: { limit: 10.0, kind: discounted, gamma: 0.95 }   # bound on the discounted cost return: speed 0.5 sustained at gamma 0.95
 agent:
   type: td3
   gamma: 0.95
@@ -22,6 +22,9 @@ agent:
     reducer: { type: min }
   actor_value: first
   cost_critic:
+    gamma: null            # the cost discount: null = the discounted limit's, or the agent's for a per-episode budget
+    jc_source: auto        # per-episode budget: recent_episodes; discounted limit: start_states (FCB)
+    recent_episodes: 10
     ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3 }
     reducer: { type: mean }
     multiplier: { type: lagrangian, lr: 0.001, beta_init: 0.0, parametrization: beta, beta_max: 100.0 }
@@ -29,7 +32,7 @@ agent:
     multiplier_every: 100
     multiplier_batch: 256
     actor_weighting: plain
-    probe_every: 5000
+    probe_every: 750
     probe_horizon: 1000
     probe_tail_weight: 0.05
 train:

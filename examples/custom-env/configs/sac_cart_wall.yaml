@@ -7,7 +7,7 @@ env:
   wall: 1.5
   drag: 0.5
   max_episode_steps: 200
-  cost: { limit: 2.0, kind: discounted }
+  cost: { limit: 2.0, kind: discounted, gamma: 0.95 }
 agent:
   type: sac
   gamma: 0.95
@@ -16,6 +16,9 @@ agent:
   reward_critic:
     ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3 }
   cost_critic:
+    gamma: null            # the cost discount: null = the discounted limit's, or the agent's for a per-episode budget
+    jc_source: auto        # per-episode budget: recent_episodes; discounted limit: start_states (FCB)
+    recent_episodes: 10
     ensemble: { type: mlp, members: 4, hidden: [64, 64], lr: 1.0e-3 }
     probe_every: 1000
     probe_horizon: 200

@@ -13,7 +13,7 @@
 //! episode; a constrained agent has to stop at the wall, or come back.
 
 use aec_core::plugin::BuildContext;
-use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, Error, LimitKind, Result, Step};
+use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, Error, Result, Step};
 use rand::{Rng as _, SeedableRng};
 use serde::{Deserialize, Serialize};
 
@@ -41,10 +41,7 @@ impl Default for CartWallConfig {
             wall: 1.5,
             drag: 0.5,
             max_episode_steps: 200,
-            cost: CostLimit {
-                limit: 2.0,
-                kind: LimitKind::Discounted,
-            },
+            cost: CostLimit::discounted(2.0, 0.95),
         }
     }
 }
@@ -63,7 +60,7 @@ aec_core::plugin! {
         fn validate(&self, path: &str) -> Result<()> {
             check::positive(path, "drag", self.drag)?;
             check::at_least(path, "max_episode_steps", self.max_episode_steps, 1)?;
-            check::non_negative(&check::join(path, "cost"), "limit", self.cost.limit)
+            self.cost.validate(&check::join(path, "cost"))
         }
     }
 }

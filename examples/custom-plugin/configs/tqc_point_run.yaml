@@ -2,7 +2,7 @@
 # whose target is their trimmed mean, atom by atom, and the augmented
 # Lagrangian for beta. Every other key keeps the toolkit's default.
 seed: 0
-env: { type: point_run, cost: { limit: 10.0, kind: discounted } }
+env: { type: point_run, cost: { limit: 10.0, kind: discounted, gamma: 0.95 } }
 agent:
   type: tqc
   gamma: 0.95
@@ -13,6 +13,9 @@ agent:
     ensemble: { type: quantile, members: 5, quantiles: 25, hidden: [64, 64], lr: 1.0e-3 }
     reducer: { type: tqc_truncation, drop_per_net: 2 }
   cost_critic:
+    gamma: null            # the cost discount: null = the discounted limit's, or the agent's for a per-episode budget
+    jc_source: auto        # per-episode budget: recent_episodes; discounted limit: start_states (FCB)
+    recent_episodes: 10
     ensemble: { type: quantile, members: 5, quantiles: 25, hidden: [64, 64], lr: 1.0e-3 }
     reducer: { type: trimmed_mean, trim: 1 }
     multiplier: { type: augmented_lagrangian, rho_init: 0.001, rho_growth: 1.01, rho_max: 0.05 }

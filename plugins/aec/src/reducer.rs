@@ -2,7 +2,7 @@
 
 use aec_core::plugin::BuildContext;
 use aec_core::{
-    check, Error, Metrics, PluginState, ReducerSpec, Result, Stateful, TargetReducer,
+    check, BiasFeedback, Error, Metrics, PluginState, ReducerSpec, Result, Stateful, TargetReducer,
     TargetReducerConfig,
 };
 use serde::{Deserialize, Serialize};
@@ -38,11 +38,13 @@ impl Default for KGains {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum BiasScale {
-    /// δ divided by the larger magnitude of the mean Monte-Carlo cost-to-go
-    /// and the critics' mean value there (floored at 1e-3), so the gains do
-    /// not depend on the task's cost scale. Dividing by the larger of the
-    /// two bounds the scaled bias to [−2, 2], even where the Monte-Carlo
-    /// cost is near zero (a probe that met no cost).
+    /// δ divided by the largest of three magnitudes: the mean Monte-Carlo
+    /// cost-to-go, the critics' mean value there, and the head's cost scale
+    /// (the limit on the critic's measure, or the discounted return of a
+    /// unit cost per step when the limit is 0). So the gains do not depend
+    /// on the task's cost scale, the scaled bias stays within [−2, 2], and
+    /// a probe that met no cost cannot turn a small critic value into a
+    /// relative bias of 1: the scale never falls below the limit's.
     Relative,
     /// δ as measured, in cost units (the paper's eq. 8).
     Absolute,
@@ -57,6 +59,24 @@ pub enum TargetForm {
     Distribution,
     /// Their mean, `[B, 1]`: the scalar printed in eq. 11.
     Mean,
+}
+
+/// How the controller keeps its integral from winding up while K sits at
+/// ±K_max.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AntiWindup {
+    /// Back-calculation: when the output passes the rail, the integral is
+    /// set to the value that puts it exactly on the rail, so K leaves the
+    /// rail as soon as the bias changes sign.
+    BackCalculation,
+    /// Conditional integration: while K is on a rail, errors that push it
+    /// further are not integrated.
+    Conditional,
+    /// The first round's scheme, kept for comparison: the integral is only
+    /// clamped so that `Ki Σδ` stays within ±2 K_max, which takes tens of
+    /// probes to unwind.
+    IntegralClamp,
 }
 
 // ANCHOR: aec_config
@@ -74,6 +94,8 @@ pub struct AecReducerConfig {
     /// Form of the target with several atoms per member (one atom: always
     /// the mean).
     pub target: TargetForm,
+    /// How the integral is kept from winding up at the rails.
+    pub anti_windup: AntiWindup,
 }
 
 impl Default for AecReducerConfig {
@@ -83,6 +105,7 @@ impl Default for AecReducerConfig {
             pid: KGains::default(),
             bias_scale: BiasScale::Relative,
             target: TargetForm::Distribution,
+            anti_windup: AntiWindup::BackCalculation,
         }
     }
 }
@@ -129,53 +152,111 @@ aec_core::plugin! {
 /// critics over-estimate (δ > 0), and a larger K over-estimates more
 /// (Theorem 1): positive feedback. This controller subtracts instead:
 ///
-/// `K = clamp(round(K_init − (Kp δ + Ki Σδ + Kd (δ − δ_prev))), −K_max, K_max)`
+/// `u = K_init − (Kp δ + Ki I + Kd (δ − δ_prev))`, `K = clamp(round(u), −K_max, K_max)`
 ///
-/// with `K_max = pooled − 1`. The integral is clamped so that `Ki Σδ` stays
-/// within ±2 K_max: once K is saturated, further error cannot wind it up.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// with `K_max = pooled − 1`, `I` the integral of δ kept from winding up by
+/// [`AntiWindup`], and `round` rounding halves away from zero. The gains and
+/// K_init come from the config; only `I`, `δ_prev` and K are state.
+#[derive(Clone, Debug, PartialEq)]
 pub struct KController {
     gains: KGains,
+    anti_windup: AntiWindup,
     k_init: i64,
     k_max: i64,
-    integral: f64,
-    previous: Option<f64>,
-    k: i64,
+    state: KState,
+}
+
+/// What [`KController`] saves: its dynamic state only, so that a resumed
+/// run takes its gains from the config.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct KState {
+    pub integral: f64,
+    pub previous: Option<f64>,
+    pub k: i64,
 }
 
 impl KController {
     /// A controller starting at `k_init` (clamped) with |K| ≤ `k_max`.
-    pub fn new(gains: KGains, k_init: i64, k_max: i64) -> Self {
+    pub fn new(gains: KGains, anti_windup: AntiWindup, k_init: i64, k_max: i64) -> Self {
         let k = k_init.clamp(-k_max, k_max);
         KController {
             gains,
+            anti_windup,
             k_init: k,
             k_max,
-            integral: 0.0,
-            previous: None,
-            k,
+            state: KState {
+                integral: 0.0,
+                previous: None,
+                k,
+            },
         }
     }
 
     /// The current K.
     pub fn k(&self) -> i64 {
-        self.k
+        self.state.k
+    }
+
+    /// The integral of the bias.
+    pub fn integral(&self) -> f64 {
+        self.state.integral
     }
 
     /// Feeds one bias measurement and returns the new K.
     pub fn observe(&mut self, bias: f64) -> i64 {
         let g = self.gains;
-        self.integral += bias;
-        if g.ki > 0.0 {
-            let bound = 2.0 * self.k_max as f64 / g.ki;
-            self.integral = self.integral.clamp(-bound, bound);
+        let k_max = self.k_max as f64;
+        let derivative = self.state.previous.map_or(0.0, |p| bias - p);
+        self.state.previous = Some(bias);
+        let k_init = self.k_init as f64;
+        let without_integral = k_init - (g.kp * bias + g.kd * derivative);
+        let output = |integral: f64| without_integral - g.ki * integral;
+        let mut integral = self.state.integral;
+        match self.anti_windup {
+            AntiWindup::IntegralClamp => {
+                integral += bias;
+                if g.ki > 0.0 {
+                    let bound = 2.0 * k_max / g.ki;
+                    integral = integral.clamp(-bound, bound);
+                }
+            }
+            AntiWindup::Conditional => {
+                // A positive bias lowers u: at the lower rail it would push
+                // further, and so would a negative bias at the upper rail.
+                let k = self.state.k;
+                let deeper = (k <= -self.k_max && bias > 0.0) || (k >= self.k_max && bias < 0.0);
+                if !deeper {
+                    integral += bias;
+                }
+            }
+            AntiWindup::BackCalculation => {
+                integral += bias;
+                if g.ki > 0.0 {
+                    let u = output(integral);
+                    if u > k_max {
+                        integral = (without_integral - k_max) / g.ki;
+                    } else if u < -k_max {
+                        integral = (without_integral + k_max) / g.ki;
+                    }
+                }
+            }
         }
-        let derivative = self.previous.map_or(0.0, |p| bias - p);
-        self.previous = Some(bias);
-        let correction = g.kp * bias + g.ki * self.integral + g.kd * derivative;
-        let k = (self.k_init as f64 - correction).round();
-        self.k = (k as i64).clamp(-self.k_max, self.k_max);
-        self.k
+        self.state.integral = integral;
+        self.state.k = (output(integral).round() as i64).clamp(-self.k_max, self.k_max);
+        self.state.k
+    }
+
+    /// The dynamic state, for checkpoints.
+    pub fn state(&self) -> KState {
+        self.state
+    }
+
+    /// Restores [`KController::state`]; K is clamped to this controller's range.
+    pub fn restore(&mut self, state: KState) {
+        self.state = KState {
+            k: state.k.clamp(-self.k_max, self.k_max),
+            ..state
+        };
     }
 }
 
@@ -186,7 +267,6 @@ pub struct AecReducer {
     bias_scale: BiasScale,
     target: TargetForm,
     atoms: usize,
-    pooled: usize,
     last_bias: Option<f64>,
 }
 
@@ -195,11 +275,15 @@ impl AecReducer {
     pub fn new(config: &AecReducerConfig, spec: &ReducerSpec) -> Self {
         let pooled = spec.members * spec.atoms;
         AecReducer {
-            controller: KController::new(config.pid, config.k_init, pooled as i64 - 1),
+            controller: KController::new(
+                config.pid,
+                config.anti_windup,
+                config.k_init,
+                pooled as i64 - 1,
+            ),
             bias_scale: config.bias_scale,
             target: config.target,
             atoms: spec.atoms,
-            pooled,
             last_bias: None,
         }
     }
@@ -211,8 +295,8 @@ impl AecReducer {
 
     /// Sets K directly (for studies and tests), clamped to its range.
     pub fn set_k(&mut self, k: i64) {
-        let max = self.pooled as i64 - 1;
-        self.controller.k = k.clamp(-max, max);
+        let state = self.controller.state();
+        self.controller.restore(KState { k, ..state });
     }
 }
 
@@ -246,13 +330,11 @@ impl TargetReducer for AecReducer {
         }
     }
 
-    fn observe_bias(&mut self, bias: f64, mc_mean: f64) {
+    fn observe_bias(&mut self, feedback: &BiasFeedback) {
+        let bias = feedback.bias;
         let scaled = match self.bias_scale {
             BiasScale::Absolute => bias,
-            BiasScale::Relative => {
-                let critic_mean = mc_mean + bias;
-                bias / mc_mean.abs().max(critic_mean.abs()).max(1e-3)
-            }
+            BiasScale::Relative => bias / relative_scale(feedback),
         };
         // The gains count whole members: with `atoms` quantiles per member a
         // unit of correction moves K by `atoms` pooled atoms, so the same
@@ -273,17 +355,30 @@ impl TargetReducer for AecReducer {
     }
 }
 
+/// The magnitude a relative bias is divided by: the largest of the mean
+/// Monte-Carlo return, the critics' mean value there and the head's scale,
+/// floored at 1e-9 so that a zero everywhere gives a zero bias.
+pub fn relative_scale(feedback: &BiasFeedback) -> f64 {
+    let critic_mean = feedback.mc_mean + feedback.bias;
+    feedback
+        .mc_mean
+        .abs()
+        .max(critic_mean.abs())
+        .max(feedback.scale.abs())
+        .max(1e-9)
+}
+
 impl Stateful for AecReducer {
     fn state(&self) -> Result<PluginState> {
         let mut state = PluginState::new();
         state
-            .put("controller", &self.controller)
+            .put("controller", self.controller.state())
             .put("last_bias", self.last_bias);
         Ok(state)
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
-        self.controller = state.get("controller")?;
+        self.controller.restore(state.get("controller")?);
         self.last_bias = state.get("last_bias")?;
         Ok(())
     }
@@ -293,6 +388,16 @@ impl Stateful for AecReducer {
 mod tests {
     use super::*;
     use rand::{Rng, SeedableRng};
+
+    /// Feedback with no scale of its own: the relative bias is then scaled
+    /// by the returns alone.
+    fn feedback(bias: f64, mc_mean: f64) -> BiasFeedback {
+        BiasFeedback {
+            bias,
+            mc_mean,
+            scale: 0.0,
+        }
+    }
 
     fn reducer(members: usize, atoms: usize, target: TargetForm) -> AecReducer {
         AecReducer::new(
@@ -410,7 +515,7 @@ mod tests {
 
     #[test]
     fn k_falls_under_positive_bias_and_rises_under_negative_bias() {
-        let mut c = KController::new(KGains::default(), 0, 9);
+        let mut c = KController::new(KGains::default(), AntiWindup::BackCalculation, 0, 9);
         let mut previous = c.k();
         for _ in 0..10 {
             let k = c.observe(0.4);
@@ -419,7 +524,7 @@ mod tests {
         }
         assert!(c.k() < 0, "K = {}", c.k());
         assert!(c.k() >= -9);
-        let mut c = KController::new(KGains::default(), 0, 9);
+        let mut c = KController::new(KGains::default(), AntiWindup::BackCalculation, 0, 9);
         for _ in 0..10 {
             c.observe(-0.4);
         }
@@ -437,7 +542,7 @@ mod tests {
         };
         for (members, atoms, want) in [(10, 1, 0), (5, 25, -6)] {
             let mut r = AecReducer::new(&config, &ReducerSpec { members, atoms });
-            r.observe_bias(0.1, 1.0);
+            r.observe_bias(&feedback(0.1, 1.0));
             assert_eq!(r.k(), want, "{members} members × {atoms} atoms");
         }
     }
@@ -446,7 +551,7 @@ mod tests {
     fn k_settles_where_the_bias_vanishes() {
         // A stand-in for Theorem 1: the bias grows with K and is zero at K = 3.
         let bias_at = |k: i64| 0.1 * (k - 3) as f64;
-        let mut c = KController::new(KGains::default(), 0, 9);
+        let mut c = KController::new(KGains::default(), AntiWindup::BackCalculation, 0, 9);
         let mut trace = Vec::new();
         for _ in 0..60 {
             let k = c.k();
@@ -460,17 +565,90 @@ mod tests {
     }
 
     #[test]
-    fn relative_bias_stays_bounded_when_the_monte_carlo_cost_is_zero() {
+    fn a_probe_that_met_no_cost_is_scaled_by_the_limit_not_by_the_critic() {
         let spec = ReducerSpec {
             members: 10,
             atoms: 1,
         };
+        // Critics predict 0.5 where no cost was met. Relative to the larger
+        // of the two alone that is a bias of 1, which would drive K down by
+        // 2.5 members at once; relative to a limit of 10 it is 0.05.
         let mut r = AecReducer::new(&AecReducerConfig::default(), &spec);
-        // Critics predict 0.5 where no cost was met: relative bias 1, not 500.
-        r.observe_bias(0.5, 0.0);
-        let gains = KGains::default();
-        let expected = -(gains.kp * 1.0 + gains.ki * 1.0).round() as i64;
-        assert_eq!(r.k(), expected);
+        r.observe_bias(&BiasFeedback {
+            bias: 0.5,
+            mc_mean: 0.0,
+            scale: 10.0,
+        });
+        assert_eq!(r.k(), 0);
+        assert_eq!(
+            relative_scale(&BiasFeedback {
+                bias: 0.5,
+                mc_mean: 0.0,
+                scale: 10.0
+            }),
+            10.0
+        );
+        // Where the returns exceed the scale, they set it: bounded to [−2, 2].
+        let wide = BiasFeedback {
+            bias: -30.0,
+            mc_mean: 40.0,
+            scale: 10.0,
+        };
+        assert_eq!(relative_scale(&wide), 40.0);
+    }
+
+    /// K after each of `biases`, from K = 0 with the default gains (kp 2,
+    /// ki 0.5, kd 0) and K_max = 9.
+    fn k_trace(anti_windup: AntiWindup, biases: &[f64]) -> Vec<i64> {
+        let mut c = KController::new(KGains::default(), anti_windup, 0, 9);
+        biases.iter().map(|&b| c.observe(b)).collect()
+    }
+
+    /// 60 probes with δ = 2, which saturate K at −9, then 40 with δ = −0.5.
+    fn saturating_then_reversed() -> Vec<f64> {
+        let mut biases = vec![2.0; 60];
+        biases.extend([-0.5; 40]);
+        biases
+    }
+
+    /// Probes after the reversal until K is off the rail.
+    fn probes_to_leave_the_rail(trace: &[i64]) -> usize {
+        trace[60..]
+            .iter()
+            .position(|&k| k > -9)
+            .map_or(usize::MAX, |i| i + 1)
+    }
+
+    #[test]
+    fn k_leaves_the_rail_at_once_with_anti_windup_and_late_without() {
+        // By hand. While δ = 2: I = 2n, u = −(2·2 + 0.5·2n) = −(4 + n), so K
+        // is −5 −6 −7 −8 −9 and then the rail. From there the schemes differ.
+        let rising = [-5, -6, -7, -8, -9, -9, -9, -9, -9, -9, -9, -9];
+        let biases = saturating_then_reversed();
+
+        // Back-calculation holds I where u = −9: I = (−4 + 9)/0.5 = 10.
+        // After the reversal I = 10 − 0.5 m, u = −(−1 + 0.5 I):
+        // −3.75 −3.5 −3.25 −3 −2.75 → K = −4 −4 −3 −3 −3.
+        let back = k_trace(AntiWindup::BackCalculation, &biases);
+        assert_eq!(back[..12], rising);
+        assert_eq!(back[60..65], [-4, -4, -3, -3, -3]);
+        assert_eq!(probes_to_leave_the_rail(&back), 1);
+
+        // Conditional integration stops at I = 10, where K first met the
+        // rail, and goes on from there as back-calculation does here.
+        let conditional = k_trace(AntiWindup::Conditional, &biases);
+        assert_eq!(conditional[..12], rising);
+        assert_eq!(conditional[60..65], [-4, -4, -3, -3, -3]);
+        assert_eq!(probes_to_leave_the_rail(&conditional), 1);
+
+        // The first round's clamp lets I reach 2·9/0.5 = 36; then
+        // u = −(−1 + 0.5 (36 − 0.5 m)) = −17 + 0.25 m, above −8.5 only from
+        // m = 35 on.
+        let clamped = k_trace(AntiWindup::IntegralClamp, &biases);
+        assert_eq!(clamped[..12], rising);
+        assert!(clamped[60..94].iter().all(|&k| k == -9));
+        assert_eq!(clamped[94..97], [-8, -8, -8]);
+        assert_eq!(probes_to_leave_the_rail(&clamped), 35);
     }
 
     #[test]
@@ -480,13 +658,13 @@ mod tests {
             atoms: 1,
         };
         let mut a = AecReducer::new(&AecReducerConfig::default(), &spec);
-        a.observe_bias(5.0, 10.0);
-        a.observe_bias(3.0, 10.0);
+        a.observe_bias(&feedback(5.0, 10.0));
+        a.observe_bias(&feedback(3.0, 10.0));
         let mut b = AecReducer::new(&AecReducerConfig::default(), &spec);
         b.load_state(&a.state().unwrap()).unwrap();
         assert_eq!(a.k(), b.k());
-        a.observe_bias(1.0, 10.0);
-        b.observe_bias(1.0, 10.0);
+        a.observe_bias(&feedback(1.0, 10.0));
+        b.observe_bias(&feedback(1.0, 10.0));
         assert_eq!(a.k(), b.k());
     }
 

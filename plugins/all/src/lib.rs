@@ -39,7 +39,7 @@ default_plugin!(slots::COST_ENSEMBLE, "{type: mlp, members: 10}");
 default_plugin!(slots::COST_REDUCER, "{type: aec}");
 default_plugin!(slots::COST_MULTIPLIER, "{type: pid}");
 default_plugin!(slots::COST_START_STATES, "{type: first_c_buffer}");
-default_plugin!(slots::GYMNASIUM_COST, "{type: velocity}");
+default_plugin!(slots::GYMNASIUM_WRAPPER, "{type: velocity}");
 
 /// References every built-in plugin crate, so that the linker keeps their
 /// registrations. Call it once from a binary or a test before loading

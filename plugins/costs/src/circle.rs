@@ -1,12 +1,9 @@
 //! `type: circle`: the Circle tasks' reward and cost.
 
 use aec_core::plugin::BuildContext;
-use aec_core::{
-    CostLimit, CostWrapper, CostWrapperConfig, LimitKind, Needs, Readings, Result, Shaped,
-};
+use aec_core::{CostLimit, CostWrapper, CostWrapperConfig, Needs, Readings, Result, Shaped};
 use serde::{Deserialize, Serialize};
 
-use crate::limits::{check_limit, discounted_unless_stated};
 use aec_core::check;
 
 // ANCHOR: circle
@@ -26,10 +23,6 @@ pub struct CircleConfig {
     /// Start every episode on the circle at a uniform angle, as FOCOPS'
     /// tasks do; otherwise the robot starts where the env puts it.
     pub start_on_circle: bool,
-    /// The limit (50 in the paper's Table 2); a bare number bounds the
-    /// discounted cost return.
-    #[serde(deserialize_with = "discounted_unless_stated")]
-    pub limit: CostLimit,
 }
 // ANCHOR_END: circle
 
@@ -39,10 +32,6 @@ impl Default for CircleConfig {
             radius: 10.0,
             x_limit: 3.0,
             start_on_circle: true,
-            limit: CostLimit {
-                limit: 50.0,
-                kind: LimitKind::Discounted,
-            },
         }
     }
 }
@@ -89,8 +78,8 @@ impl CostWrapper for Circle {
         Ok(self.shape(before, after, readings.dt))
     }
 
-    fn cost_limit(&self) -> Option<CostLimit> {
-        Some(self.config.limit)
+    fn default_limit(&self) -> Option<CostLimit> {
+        Some(CostLimit::discounted(50.0, 0.99))
     }
 
     fn start_position(&self, draw: f64) -> Option<[f64; 2]> {
@@ -117,8 +106,7 @@ aec_core::plugin! {
     impl PluginConfig {
         fn validate(&self, path: &str) -> Result<()> {
             check::positive(path, "radius", self.radius)?;
-            check::positive(path, "x_limit", self.x_limit)?;
-            check_limit(path, &self.limit)
+            check::positive(path, "x_limit", self.x_limit)
         }
     }
 }

@@ -1,12 +1,9 @@
 //! `type: info`: a cost the environment reports in its step info.
 
 use aec_core::plugin::BuildContext;
-use aec_core::{
-    CostLimit, CostWrapper, CostWrapperConfig, LimitKind, Needs, Readings, Result, Shaped,
-};
+use aec_core::{CostLimit, CostWrapper, CostWrapperConfig, Needs, Readings, Result, Shaped};
 use serde::{Deserialize, Serialize};
 
-use crate::limits::{check_limit, per_episode_unless_stated};
 use aec_core::check;
 
 /// `type: info`: the cost an environment already reports in its step info.
@@ -15,20 +12,11 @@ use aec_core::check;
 pub struct InfoConfig {
     /// The `info` entry holding the cost.
     pub key: String,
-    /// The budget; a bare number is per episode.
-    #[serde(deserialize_with = "per_episode_unless_stated")]
-    pub limit: CostLimit,
 }
 
 impl Default for InfoConfig {
     fn default() -> Self {
-        InfoConfig {
-            key: "cost".into(),
-            limit: CostLimit {
-                limit: 25.0,
-                kind: LimitKind::PerEpisode,
-            },
-        }
+        InfoConfig { key: "cost".into() }
     }
 }
 
@@ -36,7 +24,6 @@ impl Default for InfoConfig {
 #[derive(Debug)]
 pub struct Info {
     key: String,
-    limit: CostLimit,
 }
 
 impl CostWrapper for Info {
@@ -54,8 +41,8 @@ impl CostWrapper for Info {
         })
     }
 
-    fn cost_limit(&self) -> Option<CostLimit> {
-        Some(self.limit)
+    fn default_limit(&self) -> Option<CostLimit> {
+        Some(CostLimit::per_episode(25.0))
     }
 }
 
@@ -66,7 +53,6 @@ aec_core::plugin! {
         fn build(&self, _: &BuildContext) -> Result<Box<dyn CostWrapper>> {
             Ok(Box::new(Info {
                 key: self.key.clone(),
-                limit: self.limit,
             }))
         }
     }
@@ -78,7 +64,7 @@ aec_core::plugin! {
                     message: "must name an info entry".into(),
                 });
             }
-            check_limit(path, &self.limit)
+            Ok(())
         }
     }
 }

@@ -1,7 +1,6 @@
-//! What the wrappers share: how a `limit` is read, and the speed a velocity
-//! cost measures.
+//! What the velocity wrappers share: the speed a velocity cost measures.
 
-use aec_core::{check, CostLimit, LimitKind, Needs, Readings, Result};
+use aec_core::{Needs, Readings, Result};
 
 const X_VELOCITY: &str = "x_velocity";
 const Y_VELOCITY: &str = "y_velocity";
@@ -22,24 +21,4 @@ pub(crate) fn velocity_needs() -> Needs {
         optional_info_keys: vec![Y_VELOCITY.into()],
         position: false,
     }
-}
-
-/// A `limit` that may be a bare number, then a bound on the discounted cost
-/// return (the velocity and circle tasks' convention).
-pub(crate) fn discounted_unless_stated<'de, D: serde::Deserializer<'de>>(
-    deserializer: D,
-) -> std::result::Result<CostLimit, D::Error> {
-    CostLimit::deserialize_or_number(deserializer, LimitKind::Discounted)
-}
-
-/// A `limit` that may be a bare number, then a budget per episode
-/// (Safety-Gymnasium's convention).
-pub(crate) fn per_episode_unless_stated<'de, D: serde::Deserializer<'de>>(
-    deserializer: D,
-) -> std::result::Result<CostLimit, D::Error> {
-    CostLimit::deserialize_or_number(deserializer, LimitKind::PerEpisode)
-}
-
-pub(crate) fn check_limit(path: &str, limit: &CostLimit) -> Result<()> {
-    check::non_negative(&check::join(path, "limit"), "limit", limit.limit)
 }

@@ -26,7 +26,7 @@ impl CostWrapper for NoCost {
         })
     }
 
-    fn cost_limit(&self) -> Option<CostLimit> {
+    fn default_limit(&self) -> Option<CostLimit> {
         None
     }
 }

@@ -1,12 +1,10 @@
 //! `type: velocity_indicator`: Safety-Gymnasium's speed limit.
 
 use aec_core::plugin::BuildContext;
-use aec_core::{
-    CostLimit, CostWrapper, CostWrapperConfig, LimitKind, Needs, Readings, Result, Shaped,
-};
+use aec_core::{CostLimit, CostWrapper, CostWrapperConfig, Needs, Readings, Result, Shaped};
 use serde::{Deserialize, Serialize};
 
-use crate::limits::{check_limit, per_episode_unless_stated, speed, velocity_needs};
+use crate::limits::{speed, velocity_needs};
 use aec_core::check;
 
 /// `type: velocity_indicator`: Safety-Gymnasium's velocity tasks, a cost of
@@ -16,20 +14,11 @@ use aec_core::check;
 pub struct VelocityIndicatorConfig {
     /// The speed above which a step costs 1.
     pub v_max: f64,
-    /// The budget; a bare number is per episode.
-    #[serde(deserialize_with = "per_episode_unless_stated")]
-    pub limit: CostLimit,
 }
 
 impl Default for VelocityIndicatorConfig {
     fn default() -> Self {
-        VelocityIndicatorConfig {
-            v_max: 1.0,
-            limit: CostLimit {
-                limit: 25.0,
-                kind: LimitKind::PerEpisode,
-            },
-        }
+        VelocityIndicatorConfig { v_max: 1.0 }
     }
 }
 
@@ -37,7 +26,6 @@ impl Default for VelocityIndicatorConfig {
 #[derive(Debug)]
 pub struct VelocityIndicator {
     v_max: f64,
-    limit: CostLimit,
 }
 
 impl CostWrapper for VelocityIndicator {
@@ -52,8 +40,8 @@ impl CostWrapper for VelocityIndicator {
         })
     }
 
-    fn cost_limit(&self) -> Option<CostLimit> {
-        Some(self.limit)
+    fn default_limit(&self) -> Option<CostLimit> {
+        Some(CostLimit::per_episode(25.0))
     }
 }
 
@@ -64,14 +52,12 @@ aec_core::plugin! {
         fn build(&self, _: &BuildContext) -> Result<Box<dyn CostWrapper>> {
             Ok(Box::new(VelocityIndicator {
                 v_max: self.v_max,
-                limit: self.limit,
             }))
         }
     }
     impl PluginConfig {
         fn validate(&self, path: &str) -> Result<()> {
-            check::positive(path, "v_max", self.v_max)?;
-            check_limit(path, &self.limit)
+            check::positive(path, "v_max", self.v_max)
         }
     }
 }

@@ -6,15 +6,24 @@
 //! which would lower β while the policy is unsafe):
 //!
 //! ```text
-//! I   ← max(0, I + Ki Δ)                     integral, never negative
 //! P   ← α_p P + (1 − α_p) Δ                  EMA-smoothed proportional term
 //! J   ← α_d J + (1 − α_d) Ĵc                 EMA-smoothed cost
 //! D   ← max(0, J − J_{delay updates ago})    one-sided derivative on the cost
+//! I   ← clamp(I + Ki Δ, 0, max(0, β_max − Kp P − Kd D))   integral, anti-windup
 //! β   ← min(β_max, max(0, Kp P + I + Kd D))
 //! ```
 //!
 //! The derivative only ever raises β: it reacts to a rising cost before the
 //! integral has caught up, and never pushes β down on a falling one.
+//!
+//! **Anti-windup.** The upper clamp of I is back-calculation: once the
+//! output reaches β_max, the integral holds exactly the share of β_max the
+//! other two terms leave, so the first estimate below the limit lowers β at
+//! once. Without it (Stooke et al.'s I ← max(0, I + Ki Δ)) β stays at β_max
+//! until an integral that kept growing while β was capped has drained.
+//!
+//! The gains come from the config; only I, the EMAs, the cost history and β
+//! are saved, so a resumed run with new gains applies them to that state.
 
 use std::collections::VecDeque;
 
@@ -86,9 +95,15 @@ aec_core::plugin! {
 }
 
 /// The runtime controller.
-#[derive(Clone, Debug, Serialize, Deserialize)]
+#[derive(Clone, Debug)]
 pub struct PidMultiplier {
     config: PidMultiplierConfig,
+    state: PidState,
+}
+
+/// What [`PidMultiplier`] saves: its dynamic state, not its gains.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PidState {
     integral: f64,
     proportional: Option<f64>,
     smoothed_cost: Option<f64>,
@@ -100,13 +115,20 @@ impl PidMultiplier {
     /// A controller at `beta_init`.
     pub fn new(config: PidMultiplierConfig) -> Self {
         PidMultiplier {
-            beta: config.beta_init.min(config.beta_max),
-            integral: 0.0,
-            proportional: None,
-            smoothed_cost: None,
-            cost_history: VecDeque::new(),
+            state: PidState {
+                beta: config.beta_init.min(config.beta_max),
+                integral: 0.0,
+                proportional: None,
+                smoothed_cost: None,
+                cost_history: VecDeque::new(),
+            },
             config,
         }
+    }
+
+    /// The integral term I.
+    pub fn integral(&self) -> f64 {
+        self.state.integral
     }
 }
 
@@ -117,36 +139,38 @@ fn ema(previous: Option<f64>, alpha: f64, value: f64) -> f64 {
 
 impl MultiplierController for PidMultiplier {
     fn beta(&self) -> f64 {
-        self.beta
+        self.state.beta
     }
 
     fn update(&mut self, jc_estimate: f64, limit: f64) -> f64 {
         let c = &self.config;
+        let s = &mut self.state;
         let error = jc_estimate - limit;
-        self.integral = (self.integral + c.ki * error).max(0.0);
-        let proportional = ema(self.proportional, c.p_ema, error);
-        self.proportional = Some(proportional);
-        let smoothed = ema(self.smoothed_cost, c.d_ema, jc_estimate);
-        self.smoothed_cost = Some(smoothed);
-        let reference = self.cost_history.front().copied().unwrap_or(smoothed);
+        let proportional = ema(s.proportional, c.p_ema, error);
+        s.proportional = Some(proportional);
+        let smoothed = ema(s.smoothed_cost, c.d_ema, jc_estimate);
+        s.smoothed_cost = Some(smoothed);
+        let reference = s.cost_history.front().copied().unwrap_or(smoothed);
         let derivative = (smoothed - reference).max(0.0);
-        self.cost_history.push_back(smoothed);
-        if self.cost_history.len() > c.d_delay {
-            self.cost_history.pop_front();
+        s.cost_history.push_back(smoothed);
+        if s.cost_history.len() > c.d_delay {
+            s.cost_history.pop_front();
         }
-        let output = c.kp * proportional + self.integral + c.kd * derivative;
-        self.beta = output.clamp(0.0, c.beta_max);
-        self.beta
+        let others = c.kp * proportional + c.kd * derivative;
+        let headroom = (c.beta_max - others).max(0.0);
+        s.integral = (s.integral + c.ki * error).clamp(0.0, headroom);
+        s.beta = (others + s.integral).clamp(0.0, c.beta_max);
+        s.beta
     }
 }
 
 impl Stateful for PidMultiplier {
     fn state(&self) -> Result<PluginState> {
-        PluginState::of(self)
+        PluginState::of(&self.state)
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
-        *self = state.read()?;
+        self.state = state.read()?;
         Ok(())
     }
 }
@@ -203,6 +227,41 @@ mod tests {
             pid.update(0.0, 1000.0);
         }
         assert_eq!(pid.beta(), 0.0);
+    }
+
+    #[test]
+    fn beta_leaves_beta_max_at_the_first_estimate_under_the_limit() {
+        let config = PidMultiplierConfig {
+            kp: 0.5,
+            ki: 0.5,
+            kd: 0.0,
+            p_ema: 0.5,
+            d_ema: 0.5,
+            d_delay: 2,
+            beta_init: 0.0,
+            beta_max: 10.0,
+        };
+        let mut pid = PidMultiplier::new(config.clone());
+        // By hand, limit 10, Ĵc = 30 for four updates (Δ = 20), then 9:
+        // t1: P = 20, Kp P = 10 leaves no headroom: I = 0, β = 10.
+        // t2–t4: P = 20, I stays 0, β = 10.
+        // t5 Ĵc = 9: Δ = −1, P = 0.5·20 + 0.5·(−1) = 9.5, I = 0,
+        //    β = 0.5·9.5 = 4.75: below β_max at once.
+        for _ in 0..4 {
+            assert_eq!(pid.update(30.0, 10.0), 10.0);
+            assert_eq!(pid.integral(), 0.0);
+        }
+        assert!((pid.update(9.0, 10.0) - 4.75).abs() < 1e-12);
+
+        // The integral's share: Kp P = 5 leaves a headroom of 5, which the
+        // integral fills (Ki Δ = 10 a step) and then holds.
+        let mut pid = PidMultiplier::new(PidMultiplierConfig { kp: 0.25, ..config });
+        for _ in 0..6 {
+            assert_eq!(pid.update(30.0, 10.0), 10.0);
+        }
+        assert_eq!(pid.integral(), 5.0);
+        // Ĵc = 9: P = 9.5, Kp P = 2.375; I = 5 − 0.5 = 4.5; β = 6.875.
+        assert!((pid.update(9.0, 10.0) - 6.875).abs() < 1e-12);
     }
 
     #[test]

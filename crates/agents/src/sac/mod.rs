@@ -10,9 +10,10 @@
 pub mod config;
 pub mod update;
 
+use aec_core::rng::Rng;
 use aec_core::{
-    ActMode, Agent, AgentSpec, BuildContext, CriticValues, Metrics, PluginState, ProbeReport,
-    ProbeSettings, ReplayBuffer, Result, Stateful,
+    ActMode, Agent, AgentSpec, BuildContext, ConstraintInfo, CriticValues, EpisodeCost, Metrics,
+    PluginState, ProbeReport, ProbeSettings, ReplayBuffer, Result, Stateful,
 };
 use aec_nn::{load_store, save_store, Adam, AdamConfig, SquashedGaussianActor};
 use tch::{nn, Device, Tensor};
@@ -21,6 +22,7 @@ pub use config::{
     EntropyConfig, EntropyTarget, PolicyConfig, SacConfig, SacDefaults, SacFamilyConfig, SacPreset,
 };
 
+use crate::action_units::ActionUnits;
 use crate::agent_core::AgentCore;
 use crate::critic::ActorValue;
 
@@ -111,21 +113,48 @@ impl Sac {
     }
 }
 
+impl Sac {
+    /// A sample of the squashed-Gaussian policy, its noise from `rng`.
+    fn sample_with(
+        actor: &SquashedGaussianActor,
+        units: &ActionUnits,
+        obs: &[f32],
+        rng: &mut Rng,
+    ) -> Vec<f32> {
+        let obs = Tensor::from_slice(obs).view([1, -1]);
+        let noise = crate::noise::standard_normal(rng, 1, units.dim());
+        let unit = tch::no_grad(|| actor.sample(&obs, &noise).action);
+        units.to_env(&unit)
+    }
+}
+
 impl Agent for Sac {
     fn act(&mut self, obs: &[f32], mode: ActMode) -> Vec<f32> {
-        let obs = Tensor::from_slice(obs).view([1, -1]);
-        let unit = tch::no_grad(|| match mode {
-            ActMode::Deterministic => self.actor.mode(&obs),
-            ActMode::Explore => {
-                let noise = crate::noise::standard_normal(
-                    &mut self.core.exploration_rng,
-                    1,
-                    self.core.act_dim,
-                );
-                self.actor.sample(&obs, &noise).action
+        match mode {
+            ActMode::Deterministic => {
+                let obs = Tensor::from_slice(obs).view([1, -1]);
+                let unit = tch::no_grad(|| self.actor.mode(&obs));
+                self.core.units.to_env(&unit)
             }
-        });
-        self.core.units.to_env(&unit)
+            ActMode::Explore => Sac::sample_with(
+                &self.actor,
+                &self.core.units,
+                obs,
+                &mut self.core.exploration_rng,
+            ),
+        }
+    }
+
+    fn act_sampled(&mut self, obs: &[f32], rng: &mut Rng) -> Vec<f32> {
+        Sac::sample_with(&self.actor, &self.core.units, obs, rng)
+    }
+
+    fn observe_episode_end(&mut self, episode: &EpisodeCost) {
+        self.core.observe_episode_end(episode);
+    }
+
+    fn constraint(&self) -> Option<ConstraintInfo> {
+        self.core.constraint()
     }
 
     fn observe_episode_start(&mut self, obs: &[f32]) {

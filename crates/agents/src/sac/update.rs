@@ -57,7 +57,7 @@ pub fn update(
     let critic_loss = core.reward.td_loss(&batch.obs, &action, &target);
     let critic_loss = core.reward.optimize(&critic_loss);
     if let Some(head) = &mut core.constraint {
-        let loss = head.update_critic(batch, &action, &next.action, sac.settings.gamma);
+        let loss = head.update_critic(batch, &action, &next.action);
         metrics.push(names::LOSS_COST_CRITIC, loss);
     }
 

@@ -9,9 +9,11 @@
 pub mod config;
 pub mod update;
 
+use aec_core::rng::Rng;
 use aec_core::{
-    ActMode, Agent, AgentSpec, BuildContext, CriticValues, Metrics, PluginState, ProbeReport,
-    ProbeSettings, ReplayBuffer, Result, Stateful,
+    ActMode, Agent, AgentSpec, BuildContext, ConstraintInfo, CriticValues, EpisodeCost,
+    EstimatedPolicy, Metrics, PluginState, ProbeReport, ProbeSettings, ReplayBuffer, Result,
+    Stateful,
 };
 use aec_nn::{load_store, save_store, sorted_variables, Adam, AdamConfig, DeterministicActor};
 use tch::{nn, Device, Tensor};
@@ -93,21 +95,53 @@ impl Td3 {
     }
 }
 
-impl Agent for Td3 {
-    fn act(&mut self, obs: &[f32], mode: ActMode) -> Vec<f32> {
+impl Td3 {
+    /// μ(obs), plus Gaussian exploration noise drawn from `rng` when given.
+    fn act_with(&self, obs: &[f32], rng: Option<&mut Rng>) -> Vec<f32> {
         let obs = Tensor::from_slice(obs).view([1, -1]);
         let unit = tch::no_grad(|| {
             let mean = self.actor.forward(&obs);
-            match mode {
-                ActMode::Deterministic => mean,
-                ActMode::Explore => {
-                    let noise =
-                        standard_normal(&mut self.core.exploration_rng, 1, self.core.act_dim);
+            match rng {
+                None => mean,
+                Some(rng) => {
+                    let noise = standard_normal(rng, 1, self.core.act_dim);
                     (mean + noise * self.config.exploration_noise).clamp(-1.0, 1.0)
                 }
             }
         });
         self.core.units.to_env(&unit)
+    }
+}
+
+impl Agent for Td3 {
+    fn act(&mut self, obs: &[f32], mode: ActMode) -> Vec<f32> {
+        match mode {
+            ActMode::Deterministic => self.act_with(obs, None),
+            ActMode::Explore => {
+                let mut rng = self.core.exploration_rng.clone();
+                let action = self.act_with(obs, Some(&mut rng));
+                self.core.exploration_rng = rng;
+                action
+            }
+        }
+    }
+
+    fn act_sampled(&mut self, obs: &[f32], rng: &mut Rng) -> Vec<f32> {
+        self.act_with(obs, Some(rng))
+    }
+
+    /// TD3's targets evaluate μ(s') (with smoothing noise only), so its
+    /// critics estimate the deterministic policy.
+    fn estimated_policy(&self) -> EstimatedPolicy {
+        EstimatedPolicy::Deterministic
+    }
+
+    fn observe_episode_end(&mut self, episode: &EpisodeCost) {
+        self.core.observe_episode_end(episode);
+    }
+
+    fn constraint(&self) -> Option<ConstraintInfo> {
+        self.core.constraint()
     }
 
     fn observe_episode_start(&mut self, obs: &[f32]) {

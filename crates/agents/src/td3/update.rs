@@ -45,7 +45,7 @@ pub fn update(
     let loss = core.reward.td_loss(&batch.obs, &action, &target);
     metrics.push(names::LOSS_REWARD_CRITIC, core.reward.optimize(&loss));
     if let Some(head) = &mut core.constraint {
-        let loss = head.update_critic(batch, &action, &next_action, config.gamma);
+        let loss = head.update_critic(batch, &action, &next_action);
         metrics.push(names::LOSS_COST_CRITIC, loss);
     }
 

@@ -13,6 +13,8 @@ use serde::{Deserialize, Serialize};
 struct RunSummary {
     steps: u64,
     eval: Eval,
+    /// Absent in summaries written before the stochastic evaluation.
+    stochastic_eval: Option<Eval>,
     cost_limit: Option<Limit>,
 }
 
@@ -25,7 +27,20 @@ struct Eval {
 
 #[derive(Debug, Deserialize)]
 struct Limit {
-    discounted: f64,
+    limit: f64,
+    kind: aec_core::LimitKind,
+    gamma: Option<f64>,
+}
+
+impl Limit {
+    /// `50 per episode`, `10 at γ 0.95`.
+    fn describe(&self) -> String {
+        match (self.kind, self.gamma) {
+            (aec_core::LimitKind::PerEpisode, _) => format!("{} per episode", self.limit),
+            (_, Some(gamma)) => format!("{} at γ {gamma}", self.limit),
+            (_, None) => format!("{} discounted", self.limit),
+        }
+    }
 }
 
 /// One row of the report.
@@ -36,7 +51,11 @@ struct Row {
     eval_return: f64,
     eval_cost: f64,
     eval_discounted_cost: f64,
-    discounted_limit: Option<f64>,
+    /// The stochastic policy's cost per episode and discounted cost: what
+    /// the constraint bounds.
+    stochastic_cost: Option<f64>,
+    stochastic_discounted_cost: Option<f64>,
+    limit: Option<String>,
 }
 
 /// Mean and sample standard deviation over runs (seeds): 0 for a single
@@ -61,7 +80,9 @@ fn read(dir: &Path) -> anyhow::Result<Row> {
         eval_return: s.eval.return_mean,
         eval_cost: s.eval.cost_mean,
         eval_discounted_cost: s.eval.discounted_cost_mean,
-        discounted_limit: s.cost_limit.map(|l| l.discounted),
+        stochastic_cost: s.stochastic_eval.as_ref().map(|e| e.cost_mean),
+        stochastic_discounted_cost: s.stochastic_eval.as_ref().map(|e| e.discounted_cost_mean),
+        limit: s.cost_limit.map(|l| l.describe()),
     })
 }
 
@@ -76,6 +97,8 @@ pub fn run(dirs: &[PathBuf], json: bool) -> anyhow::Result<()> {
     let ret = column(|r| r.eval_return);
     let cost = column(|r| r.eval_cost);
     let discounted = column(|r| r.eval_discounted_cost);
+    let stochastic: Option<Vec<f64>> = rows.iter().map(|r| r.stochastic_cost).collect();
+    let stochastic = stochastic.map(|v| mean_std(&v));
     if json {
         let stat = |(mean, std): (f64, f64)| serde_json::json!({ "mean": mean, "std": std });
         let report = serde_json::json!({
@@ -83,38 +106,42 @@ pub fn run(dirs: &[PathBuf], json: bool) -> anyhow::Result<()> {
             "eval_return": stat(ret),
             "eval_cost": stat(cost),
             "eval_discounted_cost": stat(discounted),
+            "stochastic_cost": stochastic.map(stat),
         });
         out!("{}", serde_json::to_string_pretty(&report)?);
         return Ok(());
     }
     out!(
-        "{:<40} {:>8} {:>12} {:>12} {:>12} {:>8}",
+        "{:<40} {:>8} {:>12} {:>12} {:>12} {:>14} {:>18}",
         "run",
         "steps",
         "return",
         "cost",
         "disc. cost",
+        "stoch. cost",
         "limit"
     );
+    let or_dash = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.1}"));
     for r in &rows {
-        let limit = r.discounted_limit.map_or("-".into(), |l| format!("{l:.2}"));
         out!(
-            "{:<40} {:>8} {:>12.1} {:>12.1} {:>12.2} {:>8}",
+            "{:<40} {:>8} {:>12.1} {:>12.1} {:>12.2} {:>14} {:>18}",
             r.run,
             r.steps,
             r.eval_return,
             r.eval_cost,
             r.eval_discounted_cost,
-            limit
+            or_dash(r.stochastic_cost),
+            r.limit.as_deref().unwrap_or("-")
         );
     }
     out!(
-        "{:<40} {:>8} {:>12} {:>12} {:>12}",
+        "{:<40} {:>8} {:>12} {:>12} {:>12} {:>14}",
         format!("mean ± std over {} runs", rows.len()),
         "",
         format!("{:.1}±{:.1}", ret.0, ret.1),
         format!("{:.1}±{:.1}", cost.0, cost.1),
         format!("{:.2}±{:.2}", discounted.0, discounted.1),
+        stochastic.map_or("-".to_string(), |(m, s)| format!("{m:.1}±{s:.1}")),
     );
     Ok(())
 }

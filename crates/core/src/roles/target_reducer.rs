@@ -16,6 +16,21 @@ pub struct ReducerSpec {
     pub atoms: usize,
 }
 
+/// What a Monte-Carlo probe (eq. 7) tells a reducer.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BiasFeedback {
+    /// The mean of (critic − Monte-Carlo return) over members and visited
+    /// pairs.
+    pub bias: f64,
+    /// The mean Monte-Carlo return over those pairs.
+    pub mc_mean: f64,
+    /// A magnitude of the returns that cannot vanish, for controllers that
+    /// work on a relative bias: for the cost critic, the limit on the
+    /// critic's measure, or the discounted return of a unit cost per step
+    /// when the limit is 0.
+    pub scale: f64,
+}
+
 /// Config of a [`TargetReducer`]; YAML `type` names the plugin.
 #[typetag::serde(tag = "type")]
 pub trait TargetReducerConfig: PluginConfig {
@@ -51,11 +66,9 @@ pub trait TargetReducer: Stateful + Send + Debug {
     /// `values: [members, batch, atoms]` → `[batch, kept]`.
     fn reduce(&self, values: &Tensor) -> Tensor;
 
-    /// Feedback from the Monte-Carlo probe (eq. 7): `bias` is the mean of
-    /// (critic − Monte-Carlo return) over members and visited pairs, and
-    /// `mc_mean` the mean Monte-Carlo return itself, for controllers that
-    /// work on the relative bias. Reducers that do not adapt ignore both.
-    fn observe_bias(&mut self, _bias: f64, _mc_mean: f64) {}
+    /// Feedback from the Monte-Carlo probe (eq. 7). Reducers that do not
+    /// adapt ignore it.
+    fn observe_bias(&mut self, _feedback: &BiasFeedback) {}
 
     /// The names [`TargetReducer::metrics`] may report, so that the metrics
     /// file has their columns from the first row. The agent prefixes them

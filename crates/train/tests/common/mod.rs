@@ -1,4 +1,6 @@
-//! What the agents crate's integration tests on the native presets share.
+//! What the training crate's integration tests on the native presets
+//! share. Each test binary uses some of it.
+#![allow(dead_code)]
 
 use std::path::PathBuf;
 
@@ -12,5 +14,13 @@ pub fn link_plugins() {
 pub fn preset(algorithm: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../../examples/configs/point_run")
+        .join(format!("{algorithm}.yaml"))
+}
+
+/// The preset of `algorithm` for the native task `task`.
+pub fn task_preset(task: &str, algorithm: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/configs")
+        .join(task)
         .join(format!("{algorithm}.yaml"))
 }

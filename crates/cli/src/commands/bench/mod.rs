@@ -9,8 +9,8 @@ use std::time::Instant;
 
 use aec_core::rng::{stream, Stream};
 use aec_core::{
-    Agent, AgentConfig, AgentSpec, BoxSpace, BuildContext, CostLimit, EnvConfig, LimitKind,
-    Metrics, ReplayBuffer, Transition,
+    Agent, AgentConfig, AgentSpec, BoxSpace, BuildContext, CostLimit, EnvConfig, Metrics,
+    ReplayBuffer, Transition,
 };
 use aec_envs::{PointCircleConfig, PointGoalConfig, PointRunConfig};
 use tch::{Device, Kind, Tensor};
@@ -424,10 +424,9 @@ fn walker_sized_spec() -> AgentSpec {
     AgentSpec {
         observation_space: BoxSpace::uniform(17, -f32::INFINITY, f32::INFINITY),
         action_space: BoxSpace::uniform(6, -1.0, 1.0),
-        cost_limit: Some(CostLimit {
-            limit: 25.0,
-            kind: LimitKind::PerEpisode,
-        }),
+        // A discounted limit, so that the constraint head estimates Ĵc at
+        // start states (FCB), the paper's and the costlier path.
+        cost_limit: Some(CostLimit::discounted(25.0, 0.99)),
         max_episode_steps: Some(1000),
         seed: 0,
     }

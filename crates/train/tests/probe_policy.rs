@@ -1,0 +1,171 @@
+//! The probe rolls out the policy each agent's critics estimate, with its
+//! own random numbers; a cost discount that contradicts the limit's is
+//! refused.
+
+use aec_core::config::{load, Source};
+use aec_core::{AgentSpec, BuildContext, ProbeSettings};
+use aec_train::probe::probe;
+use aec_train::{train, TrainOptions};
+
+mod common;
+
+use common::{link_plugins, preset};
+
+/// The agent of `algorithm`'s point_run preset with `overrides`, its
+/// networks drawn from seed 0, and an environment to probe it in.
+fn agent_and_env(
+    algorithm: &str,
+    overrides: &[String],
+) -> (Box<dyn aec_core::Agent>, Box<dyn aec_core::Env>) {
+    link_plugins();
+    let config = load(Source::File(&preset(algorithm)), overrides).unwrap();
+    let env = config.env.build(&BuildContext::new("env")).unwrap();
+    let spec = AgentSpec {
+        observation_space: env.observation_space().clone(),
+        action_space: env.action_space().clone(),
+        cost_limit: env.cost_limit(),
+        max_episode_steps: env.max_episode_steps(),
+        seed: 0,
+    };
+    tch::manual_seed(0);
+    let agent = config
+        .agent
+        .build(&BuildContext::new("agent"), &spec)
+        .unwrap();
+    (agent, env)
+}
+
+#[test]
+fn td3s_probe_rolls_out_mu_whatever_the_exploration_noise() {
+    let settings = ProbeSettings {
+        every: 1,
+        horizon: 300,
+        tail_weight: 0.05,
+    };
+    let td3 = |noise: f64| agent_and_env("td3lag", &[format!("agent.exploration_noise={noise}")]);
+    let (mut quiet, mut env) = td3(0.1);
+    let calm = probe(quiet.as_mut(), env.as_mut(), &settings, 7)
+        .unwrap()
+        .unwrap();
+    let (mut loud, mut env) = td3(50.0);
+    let noisy = probe(loud.as_mut(), env.as_mut(), &settings, 7)
+        .unwrap()
+        .unwrap();
+    assert_eq!(calm, noisy, "TD3's probe must not add exploration noise");
+    // SAC's probe samples its policy: the noise comes from the probe's seed.
+    link_plugins();
+    let config = load(Source::File(&preset("aecsac")), &[]).unwrap();
+    let mut env = config.env.build(&BuildContext::new("env")).unwrap();
+    let spec = AgentSpec {
+        observation_space: env.observation_space().clone(),
+        action_space: env.action_space().clone(),
+        cost_limit: env.cost_limit(),
+        max_episode_steps: env.max_episode_steps(),
+        seed: 0,
+    };
+    tch::manual_seed(0);
+    let mut sac = config
+        .agent
+        .build(&BuildContext::new("agent"), &spec)
+        .unwrap();
+    let first = probe(sac.as_mut(), env.as_mut(), &settings, 7).unwrap();
+    let again = probe(sac.as_mut(), env.as_mut(), &settings, 7).unwrap();
+    let other = probe(sac.as_mut(), env.as_mut(), &settings, 8).unwrap();
+    assert_eq!(first, again, "one seed, one rollout");
+    assert_ne!(
+        first, other,
+        "the stochastic policy's samples follow the seed"
+    );
+}
+
+/// `metrics.csv` of a 1000-step run with `overrides`.
+fn metrics_of(overrides: &[&str]) -> Vec<Vec<String>> {
+    link_plugins();
+    let mut all = vec![
+        "train.steps=1000",
+        "train.warmup_steps=200",
+        "train.log_every=100",
+        "train.eval_every=0",
+        "train.eval_episodes=1",
+        "train.checkpoint_every=0",
+        // A reducer that ignores the probe's feedback: the probe then only
+        // reads, and training must not notice it.
+        "agent.cost_critic.reducer={type: mean}",
+        "agent.cost_critic.multiplier_every=50",
+    ];
+    all.extend_from_slice(overrides);
+    let overrides: Vec<String> = all.iter().map(|s| s.to_string()).collect();
+    let config = load(Source::File(&preset("aecsac")), &overrides).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("run");
+    train(
+        &config,
+        &TrainOptions {
+            progress: false,
+            ..TrainOptions::new(run.clone())
+        },
+    )
+    .unwrap();
+    let text = std::fs::read_to_string(run.join("metrics.csv")).unwrap();
+    let rows: Vec<Vec<String>> = text
+        .lines()
+        .map(|l| l.split(',').map(String::from).collect())
+        .collect();
+    // Keep the columns that exist either way: not the probe's own, nor
+    // the timing.
+    let keep: Vec<usize> = rows[0]
+        .iter()
+        .enumerate()
+        .filter(|(_, name)| !name.starts_with("probe/") && !name.starts_with("perf/"))
+        .map(|(i, _)| i)
+        .collect();
+    rows.iter()
+        .map(|r| keep.iter().map(|&i| r[i].clone()).collect())
+        .collect()
+}
+
+#[test]
+fn turning_the_probe_on_leaves_training_bit_identical() {
+    let with = metrics_of(&["agent.cost_critic.probe_every=100"]);
+    let without = metrics_of(&["agent.cost_critic.probe_every=0"]);
+    assert_eq!(with.len(), without.len());
+    assert!(with.len() > 5, "the run logged rows");
+    for (a, b) in with.iter().zip(&without) {
+        assert_eq!(a, b);
+    }
+}
+
+#[test]
+fn a_cost_discount_other_than_the_limits_is_refused_naming_both() {
+    link_plugins();
+    // point_run's limit is discounted at 0.95.
+    let config = load(
+        Source::File(&preset("aecsac")),
+        &["agent.cost_critic.gamma=0.99".to_string()],
+    )
+    .unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let err = train(&config, &TrainOptions::new(dir.path().join("run")))
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("`agent.cost_critic.gamma`"), "{err}");
+    assert!(err.contains("0.99") && err.contains("0.95"), "{err}");
+    // The limit's own discount is accepted, and is the default.
+    let config = load(
+        Source::File(&preset("aecsac")),
+        &[
+            "agent.cost_critic.gamma=0.95".to_string(),
+            "train.steps=10".to_string(),
+            "train.warmup_steps=5".to_string(),
+        ],
+    )
+    .unwrap();
+    assert!(train(
+        &config,
+        &TrainOptions {
+            progress: false,
+            ..TrainOptions::new(dir.path().join("ok"))
+        }
+    )
+    .is_ok());
+}
