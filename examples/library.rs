@@ -33,6 +33,8 @@ fn aecsac(steps: usize) -> RunConfig {
             reducer: Box::new(AecReducerConfig::default()),
             multiplier: Box::new(PidMultiplierConfig::default()),
             start_states: Box::new(FirstCBufferConfig::default()),
+            // About 24 probes in a 20k-step run, so that K can follow the bias.
+            probe_every: 750,
             ..ConstraintConfig::default()
         }),
         ..SacConfig::default()
