@@ -11,6 +11,17 @@ mod common;
 
 use common::{link_plugins, preset};
 
+/// libtorch's generator is global, and the tests of this binary run in
+/// parallel threads: whatever seeds it and draws networks holds this lock,
+/// so that a seed and the draws it is meant for are not interleaved.
+static TORCH_GENERATOR: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+fn torch_generator() -> std::sync::MutexGuard<'static, ()> {
+    TORCH_GENERATOR
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
 /// The agent of `algorithm`'s point_run preset with `overrides`, its
 /// networks drawn from seed 0, and an environment to probe it in.
 fn agent_and_env(
@@ -27,6 +38,7 @@ fn agent_and_env(
         max_episode_steps: env.max_episode_steps(),
         seed: 0,
     };
+    let _generator = torch_generator();
     tch::manual_seed(0);
     let agent = config
         .agent
@@ -53,21 +65,7 @@ fn td3s_probe_rolls_out_mu_whatever_the_exploration_noise() {
         .unwrap();
     assert_eq!(calm, noisy, "TD3's probe must not add exploration noise");
     // SAC's probe samples its policy: the noise comes from the probe's seed.
-    link_plugins();
-    let config = load(Source::File(&preset("aecsac")), &[]).unwrap();
-    let mut env = config.env.build(&BuildContext::new("env")).unwrap();
-    let spec = AgentSpec {
-        observation_space: env.observation_space().clone(),
-        action_space: env.action_space().clone(),
-        cost_limit: env.cost_limit(),
-        max_episode_steps: env.max_episode_steps(),
-        seed: 0,
-    };
-    tch::manual_seed(0);
-    let mut sac = config
-        .agent
-        .build(&BuildContext::new("agent"), &spec)
-        .unwrap();
+    let (mut sac, mut env) = agent_and_env("aecsac", &[]);
     let first = probe(sac.as_mut(), env.as_mut(), &settings, 7).unwrap();
     let again = probe(sac.as_mut(), env.as_mut(), &settings, 7).unwrap();
     let other = probe(sac.as_mut(), env.as_mut(), &settings, 8).unwrap();
@@ -98,6 +96,7 @@ fn metrics_of(overrides: &[&str]) -> Vec<Vec<String>> {
     let config = load(Source::File(&preset("aecsac")), &overrides).unwrap();
     let dir = tempfile::tempdir().unwrap();
     let run = dir.path().join("run");
+    let generator = torch_generator();
     train(
         &config,
         &TrainOptions {
@@ -106,6 +105,7 @@ fn metrics_of(overrides: &[&str]) -> Vec<Vec<String>> {
         },
     )
     .unwrap();
+    drop(generator);
     let text = std::fs::read_to_string(run.join("metrics.csv")).unwrap();
     let rows: Vec<Vec<String>> = text
         .lines()
@@ -145,6 +145,7 @@ fn a_cost_discount_other_than_the_limits_is_refused_naming_both() {
     )
     .unwrap();
     let dir = tempfile::tempdir().unwrap();
+    let _generator = torch_generator();
     let err = train(&config, &TrainOptions::new(dir.path().join("run")))
         .unwrap_err()
         .to_string();
