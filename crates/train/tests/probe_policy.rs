@@ -9,18 +9,7 @@ use aec_train::{train, TrainOptions};
 
 mod common;
 
-use common::{link_plugins, preset};
-
-/// libtorch's generator is global, and the tests of this binary run in
-/// parallel threads: whatever seeds it and draws networks holds this lock,
-/// so that a seed and the draws it is meant for are not interleaved.
-static TORCH_GENERATOR: std::sync::Mutex<()> = std::sync::Mutex::new(());
-
-fn torch_generator() -> std::sync::MutexGuard<'static, ()> {
-    TORCH_GENERATOR
-        .lock()
-        .unwrap_or_else(std::sync::PoisonError::into_inner)
-}
+use common::{link_plugins, preset, torch_generator};
 
 /// The agent of `algorithm`'s point_run preset with `overrides`, its
 /// networks drawn from seed 0, and an environment to probe it in.

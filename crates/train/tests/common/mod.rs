@@ -24,3 +24,18 @@ pub fn task_preset(task: &str, algorithm: &str) -> PathBuf {
         .join(task)
         .join(format!("{algorithm}.yaml"))
 }
+
+/// libtorch's generator is global, and the tests of a binary run in
+/// parallel threads: a test that seeds it and draws networks (every
+/// `aec_train::train` does) holds this lock, so that one run's seed and its
+/// draws are not interleaved with another's and each run is the same on
+/// every try.
+static TORCH_GENERATOR: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+/// Takes [`TORCH_GENERATOR`]; a test that panicked while holding it does not
+/// poison it for the others.
+pub fn torch_generator() -> std::sync::MutexGuard<'static, ()> {
+    TORCH_GENERATOR
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+}
