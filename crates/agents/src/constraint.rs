@@ -279,15 +279,16 @@ impl ConstraintHead {
             chosen => chosen,
         };
         let episode_steps = spec.max_episode_steps.unwrap_or(1000);
+        // The limit on the critic's (discounted) measure.
+        let discounted_bound = cost_limit.spread_over(cost_gamma, episode_steps);
         let mut warnings = Vec::new();
         let bound = match source {
             JcSource::StartStates => {
                 warnings.extend(cost_limit.horizon_warning(cost_gamma, episode_steps));
-                cost_limit.spread_over(cost_gamma, episode_steps)
+                discounted_bound
             }
             _ => cost_limit.limit,
         };
-        let discounted_bound = cost_limit.spread_over(cost_gamma, episode_steps);
         Ok(ConstraintHead {
             critic,
             multiplier: config.multiplier.build(&ctx.child("multiplier"))?,

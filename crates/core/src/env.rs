@@ -71,6 +71,15 @@ impl CostLimit {
         }
     }
 
+    /// The limit in a few words, for progress lines and reports: `50 per
+    /// episode`, `10 discounted at 0.95`.
+    pub fn describe(&self) -> String {
+        match self.discount() {
+            None => format!("{} per episode", self.limit),
+            Some(gamma) => format!("{} discounted at {gamma}", self.limit),
+        }
+    }
+
     /// The discount a `discounted` limit is defined at; `None` for a
     /// per-episode budget.
     pub fn discount(&self) -> Option<f64> {
@@ -255,6 +264,8 @@ mod tests {
             serde_yaml_ng::from_str("{limit: 3, kind: discounted, gamma: 0.95}").unwrap();
         assert_eq!(stated.discount(), Some(0.95));
         assert_eq!(CostLimit::per_episode(25.0).discount(), None);
+        assert_eq!(written.describe(), "3 discounted at 0.99");
+        assert_eq!(CostLimit::per_episode(25.0).describe(), "25 per episode");
         let budget_with_gamma: CostLimit =
             serde_yaml_ng::from_str("{limit: 25, kind: per_episode, gamma: 0.99}").unwrap();
         let err = budget_with_gamma

@@ -18,18 +18,6 @@ use crate::run::{check_finite, Run};
 use crate::run_dir;
 use crate::summary::{EvalSummary, Summary};
 
-/// Shows the limit and its measure on the progress line.
-fn last_row_limit(row: &mut RowSummary, limit: Option<&crate::summary::LimitSummary>) {
-    if let Some(l) = limit {
-        let on = match (l.kind, l.gamma) {
-            (aec_core::LimitKind::PerEpisode, _) => "per episode".to_string(),
-            (_, Some(gamma)) => format!("discounted at {gamma}"),
-            (_, None) => "discounted".to_string(),
-        };
-        row.set_limit(format!("{} {on}", l.limit));
-    }
-}
-
 impl Run {
     /// Runs the loop from `cursor` to `train.steps`, then the final
     /// checkpoint, evaluation and `summary.json`. Whatever was logged before
@@ -63,7 +51,9 @@ impl Run {
         let progress = Progress::new(options.progress, total, cursor.step);
         let started = Instant::now();
         let mut last_row = RowSummary::default();
-        last_row_limit(&mut last_row, self.limit.as_ref());
+        if let Some(limit) = &self.spec.cost_limit {
+            last_row.set_limit(limit.describe());
+        }
         let mut interval_start = (Instant::now(), cursor.step);
         let mut metrics = Metrics::new();
         let stop_requested = || {
@@ -198,16 +188,17 @@ impl Run {
         progress.finish();
 
         let wall_s = wall_before + started.elapsed().as_secs_f64();
+        let stochastic_eval = EvalSummary::from(&final_eval.stochastic);
         let summary = Summary {
             steps: total,
             wall_s,
             steps_per_s: total as f64 / wall_s.max(1e-9),
             eval: EvalSummary::from(&final_eval.deterministic),
-            stochastic_eval: EvalSummary::from(&final_eval.stochastic),
             cost_limit: self.limit.clone().map(|mut l| {
-                l.met = Some(l.met_by(&EvalSummary::from(&final_eval.stochastic)));
+                l.met = Some(l.met_by(&stochastic_eval));
                 l
             }),
+            stochastic_eval,
             peak_resident_mb: aec_core::memory::peak_resident_bytes().map(|b| b * 1e-6),
         };
         let json = serde_json::to_string_pretty(&summary).expect("summaries serialise");

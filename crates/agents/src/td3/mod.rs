@@ -18,6 +18,7 @@ use aec_core::{
 use aec_nn::{load_store, save_store, sorted_variables, Adam, AdamConfig, DeterministicActor};
 use tch::{nn, Device, Tensor};
 
+use crate::action_units::ActionUnits;
 use crate::agent_core::AgentCore;
 use crate::noise::standard_normal;
 
@@ -96,38 +97,54 @@ impl Td3 {
 }
 
 impl Td3 {
-    /// μ(obs), plus Gaussian exploration noise drawn from `rng` when given.
-    fn act_with(&self, obs: &[f32], rng: Option<&mut Rng>) -> Vec<f32> {
+    /// μ(obs), plus Gaussian exploration noise of scale `noise_scale` drawn
+    /// from `rng` when given. The parts are passed one by one so that the
+    /// agent's own exploration stream can be one of them.
+    fn act_with(
+        actor: &DeterministicActor,
+        units: &ActionUnits,
+        noise_scale: f64,
+        obs: &[f32],
+        rng: Option<&mut Rng>,
+    ) -> Vec<f32> {
         let obs = Tensor::from_slice(obs).view([1, -1]);
         let unit = tch::no_grad(|| {
-            let mean = self.actor.forward(&obs);
+            let mean = actor.forward(&obs);
             match rng {
                 None => mean,
                 Some(rng) => {
-                    let noise = standard_normal(rng, 1, self.core.act_dim);
-                    (mean + noise * self.config.exploration_noise).clamp(-1.0, 1.0)
+                    let noise = standard_normal(rng, 1, units.dim());
+                    (mean + noise * noise_scale).clamp(-1.0, 1.0)
                 }
             }
         });
-        self.core.units.to_env(&unit)
+        units.to_env(&unit)
     }
 }
 
 impl Agent for Td3 {
     fn act(&mut self, obs: &[f32], mode: ActMode) -> Vec<f32> {
-        match mode {
-            ActMode::Deterministic => self.act_with(obs, None),
-            ActMode::Explore => {
-                let mut rng = self.core.exploration_rng.clone();
-                let action = self.act_with(obs, Some(&mut rng));
-                self.core.exploration_rng = rng;
-                action
-            }
-        }
+        let rng = match mode {
+            ActMode::Deterministic => None,
+            ActMode::Explore => Some(&mut self.core.exploration_rng),
+        };
+        Td3::act_with(
+            &self.actor,
+            &self.core.units,
+            self.config.exploration_noise,
+            obs,
+            rng,
+        )
     }
 
     fn act_sampled(&mut self, obs: &[f32], rng: &mut Rng) -> Vec<f32> {
-        self.act_with(obs, Some(rng))
+        Td3::act_with(
+            &self.actor,
+            &self.core.units,
+            self.config.exploration_noise,
+            obs,
+            Some(rng),
+        )
     }
 
     /// TD3's targets evaluate μ(s') (with smoothing noise only), so its

@@ -33,13 +33,14 @@ struct Limit {
 }
 
 impl Limit {
-    /// `50 per episode`, `10 at γ 0.95`.
+    /// `50 per episode`, `10 discounted at 0.95`.
     fn describe(&self) -> String {
-        match (self.kind, self.gamma) {
-            (aec_core::LimitKind::PerEpisode, _) => format!("{} per episode", self.limit),
-            (_, Some(gamma)) => format!("{} at γ {gamma}", self.limit),
-            (_, None) => format!("{} discounted", self.limit),
+        aec_core::CostLimit {
+            limit: self.limit,
+            kind: self.kind,
+            gamma: self.gamma,
         }
+        .describe()
     }
 }
 
