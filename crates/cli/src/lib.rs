@@ -9,6 +9,7 @@
 //! ```
 
 pub mod commands;
+pub mod experiments;
 pub mod reference;
 
 use std::ffi::OsString;
@@ -110,6 +111,94 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Run a grid of runs (tasks × algorithms × seeds × override axes) on
+    /// worker processes here or as a Slurm job array; again, it skips
+    /// finished runs and resumes interrupted ones.
+    #[command(args_conflicts_with_subcommands = true)]
+    Grid {
+        #[command(subcommand)]
+        action: Option<GridAction>,
+        /// The grid file (YAML).
+        file: Option<PathBuf>,
+        /// Override a key of every run, after the grid file's `set`:
+        /// `--set train.steps=5000` for a quick pass over a grid.
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        overrides: Vec<String>,
+        /// The grid's folder (default: the file's `out`, else grids/<name>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// List the runs and their states; run nothing.
+        #[arg(long)]
+        dry_run: bool,
+        /// Where the runs go.
+        #[arg(long, value_enum, default_value_t = commands::grid::Backend::Local)]
+        backend: commands::grid::Backend,
+        /// Local runs at once (default: cores / train.threads).
+        #[arg(long)]
+        workers: Option<usize>,
+        /// Run more threads than cores (workers × train.threads).
+        #[arg(long)]
+        oversubscribe: bool,
+        /// Slurm partition.
+        #[arg(long)]
+        partition: Option<String>,
+        /// Slurm time limit per run (`HH:MM:SS`, `D-HH:MM`).
+        #[arg(long)]
+        time: Option<String>,
+        /// Slurm CPUs per run (default: train.threads).
+        #[arg(long)]
+        cpus_per_run: Option<usize>,
+        /// At most this many Slurm array tasks at once.
+        #[arg(long)]
+        throttle: Option<usize>,
+        /// Write the sbatch script without submitting it.
+        #[arg(long)]
+        no_submit: bool,
+    },
+    /// Learning curves of runs or grids: mean ± std over seeds, the limit
+    /// dashed on the cost panel (PNG or SVG).
+    Plot {
+        /// Grid folders, run folders or folders holding runs.
+        #[arg(required = true)]
+        inputs: Vec<PathBuf>,
+        /// The image (`.png` or `.svg`).
+        #[arg(long, default_value = "curves.png")]
+        out: PathBuf,
+        /// More rows of panels, e.g. `--metrics cost_critic/aec/k,constraint/beta,probe/c_bias`.
+        #[arg(long, value_delimiter = ',')]
+        metrics: Vec<String>,
+        /// Moving average over this many logged points of each run.
+        #[arg(long, default_value_t = 1)]
+        smooth: usize,
+        /// `WIDTHxHEIGHT` (default: 460 per task by 300 per row).
+        #[arg(long, value_parser = commands::plot::parse_size)]
+        size: Option<(u32, u32)>,
+        /// Plot the stochastic policy's evaluations.
+        #[arg(long)]
+        stochastic: bool,
+        /// A TrueType font file (default: DejaVu Sans from the system).
+        #[arg(long)]
+        font: Option<PathBuf>,
+    },
+    /// The paper's table: algorithms × tasks, reward and cost mean ± std
+    /// over seeds of the final evaluations, limits in the headers.
+    Table {
+        /// Grid folders, or folders holding runs.
+        #[arg(required = true)]
+        inputs: Vec<PathBuf>,
+        /// Output format (default: from --out's extension, else md).
+        #[arg(long, value_enum)]
+        format: Option<commands::table::Format>,
+        /// Add the interquartile mean with a 95% bootstrap interval.
+        #[arg(long)]
+        iqm: bool,
+        /// Which policy's final evaluation.
+        #[arg(long, value_enum, default_value_t = experiments::table::Policy::Deterministic)]
+        policy: experiments::table::Policy,
+        /// Write to this file instead of stdout.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
     /// Monte-Carlo check of Theorem 1: E[Z^{N,K}] for every K, as JSON.
     Theory {
         /// N, the number of critics.
@@ -143,6 +232,22 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+}
+
+/// `aec grid status`, and the worker verb.
+#[derive(Debug, Subcommand)]
+enum GridAction {
+    /// What is done, running, queued, interrupted, pending and failed.
+    Status {
+        /// The grid's folder.
+        grid_dir: PathBuf,
+        /// Machine-readable output.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Run one run of a grid (what each local worker and Slurm array task runs).
+    #[command(hide = true)]
+    Exec { grid_dir: PathBuf, run_id: String },
 }
 
 /// `aec theory --mode`.
@@ -222,6 +327,75 @@ where
             ),
             Command::Plugins { json } => commands::plugins::run(json),
             Command::Summarize { runs, json } => commands::summarize::run(&runs, json),
+            Command::Grid {
+                action: Some(GridAction::Status { grid_dir, json }),
+                ..
+            } => commands::grid::status(&grid_dir, json),
+            Command::Grid {
+                action: Some(GridAction::Exec { grid_dir, run_id }),
+                ..
+            } => commands::grid::exec(&grid_dir, &run_id),
+            Command::Grid { file: None, .. } => Err(anyhow::anyhow!(
+                "aec grid: give a grid file (`aec grid examples/grids/native.yaml`) or `aec grid status GRID_DIR`"
+            )),
+            Command::Grid {
+                action: None,
+                file: Some(file),
+                overrides,
+                out,
+                dry_run,
+                backend,
+                workers,
+                oversubscribe,
+                partition,
+                time,
+                cpus_per_run,
+                throttle,
+                no_submit,
+            } => commands::grid::run(commands::grid::GridRequest {
+                file,
+                overrides,
+                out,
+                dry_run,
+                backend,
+                pool: experiments::local::PoolOptions {
+                    workers,
+                    oversubscribe,
+                },
+                slurm: experiments::slurm::SlurmOptions {
+                    partition,
+                    time,
+                    cpus_per_run,
+                    throttle,
+                    no_submit,
+                },
+            }),
+            Command::Plot {
+                inputs,
+                out,
+                metrics,
+                smooth,
+                size,
+                stochastic,
+                font,
+            } => commands::plot::run(
+                &inputs,
+                &experiments::plot::PlotRequest {
+                    out,
+                    metrics,
+                    smooth,
+                    size,
+                    stochastic,
+                    font,
+                },
+            ),
+            Command::Table {
+                inputs,
+                format,
+                iqm,
+                policy,
+                out,
+            } => commands::table::run(&inputs, format, policy, iqm, out.as_deref()),
             Command::Bench { quick, json } => commands::bench::run(quick, json),
             Command::Theory {
                 n,
@@ -253,7 +427,11 @@ where
         }
         Err(e) => {
             eprintln!("error: {e:#}");
-            ExitCode::FAILURE
+            // A grid's exit status is the number of its runs that failed.
+            match e.downcast_ref::<commands::grid::FailedRuns>() {
+                Some(failed) => ExitCode::from(failed.ids.len().clamp(1, 125) as u8),
+                None => ExitCode::FAILURE,
+            }
         }
     }
 }

@@ -93,6 +93,11 @@ set -euo pipefail
 real="{real}"
 case "${{1:-}}" in
   train) exec "$real" "$@" {TINY_TRAIN} ;;
+  grid)
+    case "${{2:-}}" in
+      status|exec) exec "$real" "$@" ;;
+      *) exec "$real" "$@" {TINY_TRAIN} ;;
+    esac ;;
   resume)
     args=()
     for a in "$@"; do

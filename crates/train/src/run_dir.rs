@@ -5,12 +5,17 @@ use std::path::{Path, PathBuf};
 
 use aec_core::{Error, Result};
 
-/// Creates `dir` for a new run; refuses one that already holds files, so an
-/// earlier run is never overwritten.
+/// The log of a grid's run, kept in its folder by `aec grid` (the run's
+/// output, appended to across resumptions).
+pub const GRID_LOG: &str = "train.log";
+
+/// Creates `dir` for a new run; refuses one that already holds files (other
+/// than a grid's [`GRID_LOG`]), so an earlier run is never overwritten.
 pub fn create(dir: &Path) -> Result<PathBuf> {
     if dir.exists() {
-        let mut entries = std::fs::read_dir(dir).map_err(|e| Error::io(dir, e))?;
-        if entries.next().is_some() {
+        let entries = std::fs::read_dir(dir).map_err(|e| Error::io(dir, e))?;
+        let mut others = entries.filter(|e| e.as_ref().map_or(true, |e| e.file_name() != GRID_LOG));
+        if others.next().is_some() {
             return Err(Error::io(
                 dir,
                 std::io::Error::new(

@@ -11,7 +11,10 @@ macro_rules! out {
 }
 
 pub mod bench;
+pub mod grid;
+pub mod plot;
 pub mod plugins;
 pub mod summarize;
+pub mod table;
 pub mod theory;
 pub mod train;

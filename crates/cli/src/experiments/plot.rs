@@ -1,0 +1,451 @@
+//! `aec plot`: learning curves of runs, mean ± std bands over seeds, one
+//! line per algorithm, one column of panels per task, one row per metric,
+//! and a dashed line at the limit on the cost panel.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::curves::{self, Limit, RunRef};
+
+/// What `aec plot` draws.
+#[derive(Clone, Debug)]
+pub struct PlotRequest {
+    pub out: PathBuf,
+    /// Columns beyond the return and cost panels (`constraint/beta`, …).
+    pub metrics: Vec<String>,
+    /// Moving average over this many points of each run (1: none).
+    pub smooth: usize,
+    /// Pixels (PNG) or SVG units.
+    pub size: Option<(u32, u32)>,
+    /// Use the stochastic policy's evaluation columns.
+    pub stochastic: bool,
+    /// A TrueType font instead of the system's DejaVu Sans.
+    pub font: Option<PathBuf>,
+}
+
+/// Where fonts are looked for, in order: Debian's and Fedora's DejaVu, Arch's,
+/// Liberation. `scripts/setup` installs Debian's `fonts-dejavu-core`.
+pub const FONT_CANDIDATES: &[&str] = &[
+    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+    "/usr/share/fonts/dejavu/DejaVuSans.ttf",
+    "/usr/share/fonts/TTF/DejaVuSans.ttf",
+    "/usr/share/fonts/dejavu-sans-fonts/DejaVuSans.ttf",
+    "/usr/share/fonts/truetype/liberation/LiberationSans-Regular.ttf",
+];
+
+const FONT: &str = "sans-serif";
+
+/// Registers the font once per process.
+fn register_font(chosen: Option<&Path>) -> anyhow::Result<()> {
+    static REGISTERED: OnceLock<Result<(), String>> = OnceLock::new();
+    REGISTERED
+        .get_or_init(|| {
+            let path = match chosen {
+                Some(path) => path.to_path_buf(),
+                None => FONT_CANDIDATES
+                    .iter()
+                    .map(PathBuf::from)
+                    .find(|p| p.is_file())
+                    .ok_or_else(|| {
+                        format!(
+                            "no font found (looked for {}); install one (`apt-get install fonts-dejavu-core`) or give --font FILE.ttf",
+                            FONT_CANDIDATES.join(", ")
+                        )
+                    })?,
+            };
+            let bytes = std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+            // plotters keeps fonts for the whole process.
+            let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
+            plotters::style::register_font(FONT, FontStyle::Normal, bytes)
+                .map_err(|_| format!("{}: not a TrueType font plotters can read", path.display()))
+        })
+        .clone()
+        .map_err(|e| anyhow::anyhow!(e))
+}
+
+/// A logged series: (step, value) points.
+type Series = Vec<(f64, f64)>;
+
+/// A band over seeds: (step, mean − std, mean + std) points.
+type Band = Vec<(f64, f64, f64)>;
+
+/// One panel's lines: per variant, its seeds' (step, value) series.
+struct Panel {
+    task: String,
+    label: String,
+    lines: Vec<(String, Vec<Series>)>,
+    limit: Option<f64>,
+}
+
+/// Ten distinguishable colours (matplotlib's tab10).
+const PALETTE: [RGBColor; 10] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
+];
+
+/// Draws `runs` into `request.out` (`.png` or `.svg`).
+pub fn draw(runs: &[RunRef], request: &PlotRequest) -> anyhow::Result<()> {
+    register_font(request.font.as_deref())?;
+    let tasks = curves::ordered(runs.iter().map(|r| r.task.as_str()));
+    let variants = curves::ordered(runs.iter().map(|r| r.variant.as_str()));
+    let mut metrics_by_run: Vec<BTreeMap<String, Vec<(f64, f64)>>> = Vec::new();
+    for run in runs {
+        metrics_by_run.push(curves::read_metrics(&run.dir)?);
+    }
+    let prefix = if request.stochastic {
+        "eval/stochastic_"
+    } else {
+        "eval/"
+    };
+    let mut panels: Vec<Vec<Panel>> = Vec::new();
+    for task in &tasks {
+        let members: Vec<usize> = (0..runs.len()).filter(|&i| &runs[i].task == task).collect();
+        let limits: Vec<Limit> = members
+            .iter()
+            .filter_map(|&i| curves::limit(&runs[i].dir))
+            .collect();
+        let limit = limits
+            .first()
+            .copied()
+            .filter(|l| limits.iter().all(|m| m == l));
+        let discounted = limit.is_some_and(|l| l.kind == aec_core::LimitKind::Discounted);
+        let cost = if discounted {
+            "discounted_cost"
+        } else {
+            "cost"
+        };
+        let mut column = vec![
+            (format!("{prefix}return"), "eval return".to_string(), None),
+            (
+                format!("{prefix}{cost}"),
+                if discounted {
+                    "eval discounted cost"
+                } else {
+                    "eval cost"
+                }
+                .to_string(),
+                limit.map(|l| l.limit),
+            ),
+        ];
+        for metric in &request.metrics {
+            column.push((metric.clone(), metric.clone(), None));
+        }
+        let mut task_panels = Vec::new();
+        for (metric, label, limit) in column {
+            let mut lines = Vec::new();
+            for variant in &variants {
+                let seeds: Vec<Vec<(f64, f64)>> = members
+                    .iter()
+                    .filter(|&&i| &runs[i].variant == variant)
+                    .filter_map(|&i| metrics_by_run[i].get(&metric).cloned())
+                    .filter(|s| !s.is_empty())
+                    .map(|s| smooth(&s, request.smooth))
+                    .collect();
+                if !seeds.is_empty() {
+                    lines.push((variant.clone(), seeds));
+                }
+            }
+            let known = metrics_by_run
+                .iter()
+                .enumerate()
+                .any(|(i, m)| runs[i].task == *task && m.contains_key(&metric));
+            if !known {
+                let some: Vec<&String> = metrics_by_run
+                    .first()
+                    .map(|m| m.keys().collect())
+                    .unwrap_or_default();
+                anyhow::bail!(
+                    "--metrics: no run of task {task} logs `{metric}`; its columns are {}",
+                    some.iter()
+                        .map(|s| s.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                );
+            }
+            task_panels.push(Panel {
+                task: task.clone(),
+                label,
+                lines,
+                limit,
+            });
+        }
+        panels.push(task_panels);
+    }
+    let rows = panels.first().map_or(0, Vec::len);
+    let size = request
+        .size
+        .unwrap_or((460 * tasks.len() as u32 + 40, 300 * rows as u32 + 80));
+    let svg = match request.out.extension().and_then(|e| e.to_str()) {
+        Some("svg") => true,
+        Some("png") => false,
+        other => anyhow::bail!(
+            "--out {}: the extension {} is not png or svg",
+            request.out.display(),
+            other.map_or("(none)".to_string(), |e| format!("`{e}`"))
+        ),
+    };
+    if let Some(parent) = request.out.parent().filter(|p| !p.as_os_str().is_empty()) {
+        std::fs::create_dir_all(parent)?;
+    }
+    if svg {
+        let root = SVGBackend::new(&request.out, size).into_drawing_area();
+        render(&root, &panels, &variants)?;
+        root.present().map_err(|e| anyhow::anyhow!("{e}"))?;
+    } else {
+        let root = BitMapBackend::new(&request.out, size).into_drawing_area();
+        render(&root, &panels, &variants)?;
+        root.present().map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
+    Ok(())
+}
+
+fn render<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    panels: &[Vec<Panel>],
+    variants: &[String],
+) -> anyhow::Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let e = |err: DrawingAreaErrorKind<DB::ErrorType>| anyhow::anyhow!("drawing: {err}");
+    root.fill(&WHITE).map_err(e)?;
+    // The legend: one entry per algorithm, across the top, wrapped to as
+    // many lines as the width needs.
+    let font = (FONT, 17).into_font();
+    let width = root.dim_in_pixel().0 as i32;
+    let mut placed = Vec::new();
+    let (mut x, mut line) = (16, 0);
+    for variant in variants {
+        let text_width = root
+            .estimate_text_size(variant, &TextStyle::from(font.clone()))
+            .map_err(e)?
+            .0 as i32;
+        let entry = 34 + text_width + 24;
+        if x + entry > width && x > 16 {
+            (x, line) = (16, line + 1);
+        }
+        placed.push((x, line));
+        x += entry;
+    }
+    let (legend_area, grid_area) = root.split_vertically(18 + 26 * (line + 1) as u32);
+    for (i, (variant, &(x, line))) in variants.iter().zip(&placed).enumerate() {
+        let colour = PALETTE[i % PALETTE.len()];
+        let y = 20 + 26 * line;
+        legend_area
+            .draw(&PathElement::new(
+                vec![(x, y), (x + 28, y)],
+                colour.stroke_width(3),
+            ))
+            .map_err(e)?;
+        legend_area
+            .draw(&Text::new(variant.clone(), (x + 34, y - 9), font.clone()))
+            .map_err(e)?;
+    }
+    let columns = panels.len();
+    let rows = panels.first().map_or(0, Vec::len);
+    let areas = grid_area.split_evenly((rows, columns));
+    for (c, column) in panels.iter().enumerate() {
+        for (r, panel) in column.iter().enumerate() {
+            draw_panel(&areas[r * columns + c], panel, variants, r == 0)?;
+        }
+    }
+    Ok(())
+}
+
+fn draw_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    panel: &Panel,
+    variants: &[String],
+    titled: bool,
+) -> anyhow::Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let e = |err: DrawingAreaErrorKind<DB::ErrorType>| anyhow::anyhow!("drawing: {err}");
+    let bands: Vec<(usize, Band)> = panel
+        .lines
+        .iter()
+        .map(|(variant, seeds)| {
+            let colour = variants.iter().position(|v| v == variant).unwrap_or(0);
+            (colour, mean_band(seeds))
+        })
+        .collect();
+    let mut x_max: f64 = 1.0;
+    let mut y_min = f64::INFINITY;
+    let mut y_max = f64::NEG_INFINITY;
+    for (_, band) in &bands {
+        for &(x, low, high) in band {
+            x_max = x_max.max(x);
+            y_min = y_min.min(low);
+            y_max = y_max.max(high);
+        }
+    }
+    if let Some(limit) = panel.limit {
+        y_min = y_min.min(limit);
+        y_max = y_max.max(limit);
+    }
+    if !y_min.is_finite() {
+        (y_min, y_max) = (0.0, 1.0);
+    }
+    let pad = if y_max - y_min > 1e-9 * y_max.abs().max(1.0) {
+        (y_max - y_min) * 0.06
+    } else {
+        // A flat line (β at 0, say): a range around it, not a sliver.
+        0.5 * y_max.abs().max(1.0)
+    };
+    let caption = if titled {
+        format!("{}: {}", panel.task, panel.label)
+    } else {
+        panel.label.clone()
+    };
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, (FONT, 18))
+        .margin(10)
+        .margin_right(28)
+        .x_label_area_size(36)
+        .y_label_area_size(62)
+        .build_cartesian_2d(0.0..x_max, (y_min - pad)..(y_max + pad))
+        .map_err(e)?;
+    chart
+        .configure_mesh()
+        .x_desc("steps")
+        .label_style((FONT, 14))
+        .axis_desc_style((FONT, 15))
+        .x_labels(6)
+        .y_labels(6)
+        .x_label_formatter(&|x| {
+            if x_max >= 10_000.0 {
+                if *x == 0.0 {
+                    "0".to_string()
+                } else {
+                    format!("{:.0}k", x / 1000.0)
+                }
+            } else {
+                format!("{x:.0}")
+            }
+        })
+        .y_label_formatter(&|y| short(*y))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(e)?;
+    for (colour, band) in &bands {
+        let colour = PALETTE[colour % PALETTE.len()];
+        if band.len() > 1 {
+            let mut outline: Vec<(f64, f64)> = band.iter().map(|&(x, _, high)| (x, high)).collect();
+            outline.extend(band.iter().rev().map(|&(x, low, _)| (x, low)));
+            chart
+                .draw_series(std::iter::once(Polygon::new(
+                    outline,
+                    colour.mix(0.18).filled(),
+                )))
+                .map_err(e)?;
+        }
+        chart
+            .draw_series(LineSeries::new(
+                band.iter().map(|&(x, low, high)| (x, (low + high) / 2.0)),
+                colour.stroke_width(2),
+            ))
+            .map_err(e)?;
+    }
+    if let Some(limit) = panel.limit {
+        chart
+            .draw_series(DashedLineSeries::new(
+                vec![(0.0, limit), (x_max, limit)],
+                8,
+                5,
+                BLACK.stroke_width(2),
+            ))
+            .map_err(e)?;
+        chart
+            .draw_series(std::iter::once(Text::new(
+                format!("limit {}", short(limit)),
+                (x_max * 0.02, limit + (y_max - y_min + 2.0 * pad) * 0.1),
+                (FONT, 14).into_font(),
+            )))
+            .map_err(e)?;
+    }
+    Ok(())
+}
+
+/// At each step some seed logged: the mean ± std over the seeds that
+/// logged it, as (step, mean − std, mean + std).
+fn mean_band(seeds: &[Series]) -> Band {
+    let mut by_step: BTreeMap<u64, Vec<f64>> = BTreeMap::new();
+    for seed in seeds {
+        for &(step, value) in seed {
+            by_step.entry(step as u64).or_default().push(value);
+        }
+    }
+    by_step
+        .into_iter()
+        .map(|(step, values)| {
+            let (mean, std) = super::stats::mean_std(&values);
+            (step as f64, mean - std, mean + std)
+        })
+        .collect()
+}
+
+/// A trailing moving average over `window` points.
+fn smooth(series: &[(f64, f64)], window: usize) -> Vec<(f64, f64)> {
+    if window <= 1 {
+        return series.to_vec();
+    }
+    (0..series.len())
+        .map(|i| {
+            let from = (i + 1).saturating_sub(window);
+            let part = &series[from..=i];
+            (
+                series[i].0,
+                part.iter().map(|p| p.1).sum::<f64>() / part.len() as f64,
+            )
+        })
+        .collect()
+}
+
+fn short(y: f64) -> String {
+    if y.abs() >= 1000.0 {
+        format!("{:.1}k", y / 1000.0)
+    } else if y.abs() >= 10.0 {
+        format!("{y:.0}")
+    } else {
+        format!("{y:.2}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_band_is_mean_and_sample_std_over_the_seeds_at_each_step() {
+        let seeds = vec![
+            vec![(10.0, 1.0), (20.0, 4.0)],
+            vec![(10.0, 3.0), (20.0, 4.0)],
+        ];
+        let band = mean_band(&seeds);
+        // Step 10: mean 2, sample std sqrt(2); step 20: 4 ± 0.
+        let s = 2f64.sqrt();
+        assert_eq!(band.len(), 2);
+        assert!((band[0].1 - (2.0 - s)).abs() < 1e-12 && (band[0].2 - (2.0 + s)).abs() < 1e-12);
+        assert_eq!((band[1].1, band[1].2), (4.0, 4.0));
+    }
+
+    #[test]
+    fn smoothing_averages_the_trailing_window() {
+        let series = [(1.0, 0.0), (2.0, 3.0), (3.0, 6.0)];
+        assert_eq!(smooth(&series, 2), vec![(1.0, 0.0), (2.0, 1.5), (3.0, 4.5)]);
+        assert_eq!(smooth(&series, 1), series.to_vec());
+    }
+}

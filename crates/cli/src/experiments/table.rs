@@ -1,0 +1,317 @@
+//! `aec table`: the paper's Table 1 layout from the final evaluations of a
+//! grid's runs: algorithms as rows, tasks as columns with their limit,
+//! reward and cost mean ± std over seeds, a mark where the mean cost is
+//! above the limit, and optionally the IQM with a bootstrap interval.
+
+use serde::Serialize;
+
+use super::curves::{self, Limit, RunRef};
+use super::stats;
+
+/// Which policy's final evaluation the table reports.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Policy {
+    /// The deterministic policy (`summary.json`'s `eval`).
+    Deterministic,
+    /// The stochastic policy the constraint bounds (`stochastic_eval`).
+    Stochastic,
+}
+
+/// Bootstrap resamples of an IQM interval.
+pub const RESAMPLES: usize = 5000;
+
+/// One cell: an algorithm on a task, over its seeds.
+#[derive(Clone, Debug, Serialize)]
+pub struct Cell {
+    pub algorithm: String,
+    pub task: String,
+    /// Seeds with a final evaluation, and seeds in all.
+    pub seeds: usize,
+    pub runs: usize,
+    pub reward_mean: f64,
+    pub reward_std: f64,
+    /// The cost on the limit's measure: per episode, or the discounted
+    /// cost return for a discounted limit (per episode without a limit).
+    pub cost_mean: f64,
+    pub cost_std: f64,
+    pub cost_measure: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub limit: Option<f64>,
+    /// The mean cost is above the limit.
+    pub exceeds: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reward_iqm: Option<Interval>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cost_iqm: Option<Interval>,
+}
+
+/// An IQM and its 95% bootstrap interval.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Interval {
+    pub value: f64,
+    pub low: f64,
+    pub high: f64,
+}
+
+/// A whole table.
+#[derive(Debug, Serialize)]
+pub struct Table {
+    pub tasks: Vec<TaskColumn>,
+    pub algorithms: Vec<String>,
+    pub cells: Vec<Cell>,
+    pub policy: &'static str,
+}
+
+/// A task's column header.
+#[derive(Debug, Serialize)]
+pub struct TaskColumn {
+    pub task: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub limit: Option<String>,
+}
+
+/// Builds the table of `runs`; unfinished runs are counted but left out
+/// of the statistics.
+pub fn build(runs: &[RunRef], policy: Policy, with_iqm: bool) -> anyhow::Result<Table> {
+    let tasks = curves::ordered(runs.iter().map(|r| r.task.as_str()));
+    let algorithms = curves::ordered(runs.iter().map(|r| r.variant.as_str()));
+    let key = match policy {
+        Policy::Deterministic => "eval",
+        Policy::Stochastic => "stochastic_eval",
+    };
+    let mut cells = Vec::new();
+    let mut columns = Vec::new();
+    for task in &tasks {
+        let in_task: Vec<&RunRef> = runs.iter().filter(|r| &r.task == task).collect();
+        let limits: Vec<Limit> = in_task
+            .iter()
+            .filter_map(|r| curves::limit(&r.dir))
+            .collect();
+        let limit = limits
+            .first()
+            .copied()
+            .filter(|l| limits.iter().all(|m| m == l));
+        columns.push(TaskColumn {
+            task: task.clone(),
+            limit: limit.map(|l| l.describe()),
+        });
+        for algorithm in &algorithms {
+            let group: Vec<&&RunRef> = in_task.iter().filter(|r| &r.variant == algorithm).collect();
+            if group.is_empty() {
+                continue;
+            }
+            let mut rewards = Vec::new();
+            let mut costs = Vec::new();
+            let discounted = limit.is_some_and(|l| l.kind == aec_core::LimitKind::Discounted);
+            for run in &group {
+                let Some(summary) = curves::read_summary(&run.dir) else {
+                    continue;
+                };
+                let eval = &summary[key];
+                let (Some(reward), Some(cost)) = (
+                    eval["return_mean"].as_f64(),
+                    eval[if discounted {
+                        "discounted_cost_mean"
+                    } else {
+                        "cost_mean"
+                    }]
+                    .as_f64(),
+                ) else {
+                    anyhow::bail!(
+                        "{}: summary.json has no `{key}` with return_mean and cost_mean",
+                        run.dir.display()
+                    );
+                };
+                rewards.push(reward);
+                costs.push(cost);
+            }
+            let (reward_mean, reward_std) = stats_or_nan(&rewards);
+            let (cost_mean, cost_std) = stats_or_nan(&costs);
+            let interval = |values: &[f64], seed: u64| {
+                (with_iqm && !values.is_empty()).then(|| {
+                    let (low, high) =
+                        stats::bootstrap_interval(values, stats::iqm, RESAMPLES, 0.95, seed);
+                    Interval {
+                        value: stats::iqm(values),
+                        low,
+                        high,
+                    }
+                })
+            };
+            cells.push(Cell {
+                algorithm: algorithm.clone(),
+                task: task.clone(),
+                seeds: rewards.len(),
+                runs: group.len(),
+                reward_mean,
+                reward_std,
+                cost_mean,
+                cost_std,
+                cost_measure: if discounted {
+                    "discounted"
+                } else {
+                    "per_episode"
+                },
+                limit: limit.map(|l| l.limit),
+                exceeds: limit.is_some_and(|l| cost_mean > l.limit),
+                reward_iqm: interval(&rewards, 0),
+                cost_iqm: interval(&costs, 1),
+            });
+        }
+    }
+    Ok(Table {
+        tasks: columns,
+        algorithms,
+        cells,
+        policy: key,
+    })
+}
+
+fn stats_or_nan(values: &[f64]) -> (f64, f64) {
+    if values.is_empty() {
+        (f64::NAN, f64::NAN)
+    } else {
+        stats::mean_std(values)
+    }
+}
+
+impl Table {
+    fn cell(&self, algorithm: &str, task: &str) -> Option<&Cell> {
+        self.cells
+            .iter()
+            .find(|c| c.algorithm == algorithm && c.task == task)
+    }
+
+    /// Markdown: one row per algorithm, a reward and a cost column per
+    /// task; `*` marks a mean cost above the limit.
+    pub fn markdown(&self) -> String {
+        let mut header = vec!["algorithm".to_string()];
+        for column in &self.tasks {
+            header.push(format!("{} reward", column.task));
+            header.push(match &column.limit {
+                Some(limit) => format!("{} cost ({limit})", column.task),
+                None => format!("{} cost", column.task),
+            });
+        }
+        let mut lines = vec![
+            format!("| {} |", header.join(" | ")),
+            format!("|{}", "---|".repeat(header.len())),
+        ];
+        for algorithm in &self.algorithms {
+            let mut row = vec![algorithm.clone()];
+            for column in &self.tasks {
+                match self.cell(algorithm, &column.task) {
+                    None => {
+                        row.push(String::new());
+                        row.push(String::new());
+                    }
+                    Some(cell) => {
+                        let partial = if cell.seeds < cell.runs {
+                            format!(" ({}/{} seeds)", cell.seeds, cell.runs)
+                        } else {
+                            String::new()
+                        };
+                        row.push(format!(
+                            "{}{}{partial}",
+                            pm(cell.reward_mean, cell.reward_std),
+                            iqm_text(cell.reward_iqm)
+                        ));
+                        row.push(format!(
+                            "{}{}{}",
+                            pm(cell.cost_mean, cell.cost_std),
+                            if cell.exceeds { " *" } else { "" },
+                            iqm_text(cell.cost_iqm)
+                        ));
+                    }
+                }
+            }
+            lines.push(format!("| {} |", row.join(" | ")));
+        }
+        let mut text = lines.join("\n");
+        text.push_str(&format!(
+            "\n\nMean ± sample std over seeds of each run's final evaluation ({} policy); \
+             * marks a mean cost above the limit.",
+            if self.policy == "eval" {
+                "deterministic"
+            } else {
+                "stochastic"
+            }
+        ));
+        if self.cells.iter().any(|c| c.reward_iqm.is_some()) {
+            text.push_str(
+                " IQM: interquartile mean over seeds, [95% percentile-bootstrap interval].",
+            );
+        }
+        text.push('\n');
+        text
+    }
+
+    /// CSV: one line per cell.
+    pub fn csv(&self) -> String {
+        let mut text = String::from(
+            "algorithm,task,seeds,runs,reward_mean,reward_std,cost_mean,cost_std,cost_measure,limit,exceeds,\
+             reward_iqm,reward_iqm_low,reward_iqm_high,cost_iqm,cost_iqm_low,cost_iqm_high\n",
+        );
+        let opt = |v: Option<f64>| v.map_or(String::new(), |x| x.to_string());
+        for c in &self.cells {
+            let iqm = |i: Option<Interval>| {
+                format!(
+                    "{},{},{}",
+                    opt(i.map(|i| i.value)),
+                    opt(i.map(|i| i.low)),
+                    opt(i.map(|i| i.high))
+                )
+            };
+            text.push_str(&format!(
+                "{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                c.algorithm,
+                c.task,
+                c.seeds,
+                c.runs,
+                c.reward_mean,
+                c.reward_std,
+                c.cost_mean,
+                c.cost_std,
+                c.cost_measure,
+                opt(c.limit),
+                c.exceeds,
+                iqm(c.reward_iqm),
+                iqm(c.cost_iqm)
+            ));
+        }
+        text
+    }
+}
+
+/// `788.7 ± 12.3`: one decimal from 10 up, two below, the std to the
+/// mean's decimals.
+fn pm(mean: f64, std: f64) -> String {
+    if mean.is_nan() {
+        return "-".into();
+    }
+    let decimals = decimals(mean);
+    format!("{mean:.decimals$} ± {std:.decimals$}")
+}
+
+fn decimals(x: f64) -> usize {
+    if x.abs() >= 10.0 {
+        1
+    } else {
+        2
+    }
+}
+
+fn number(x: f64) -> String {
+    format!("{x:.*}", decimals(x))
+}
+
+fn iqm_text(interval: Option<Interval>) -> String {
+    interval.map_or(String::new(), |i| {
+        format!(
+            "<br>IQM {} [{}, {}]",
+            number(i.value),
+            number(i.low),
+            number(i.high)
+        )
+    })
+}
