@@ -147,6 +147,16 @@ fn every_link_to_a_page_names_an_existing_page_and_heading() {
             } else {
                 page.parent().unwrap().join(file)
             };
+            if !file.is_empty() && !file.ends_with(".md") {
+                // An image or other file: it must exist.
+                assert!(
+                    linked.is_file(),
+                    "{}: link `{target}`: no such file",
+                    page.display()
+                );
+                checked += 1;
+                continue;
+            }
             let body = std::fs::read_to_string(&linked)
                 .unwrap_or_else(|e| panic!("{}: link `{target}`: {e}", page.display()));
             if let Some(anchor) = anchor {

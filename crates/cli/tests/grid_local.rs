@@ -266,3 +266,38 @@ fn oversubscribed_threads_and_changed_configs_are_refused_before_anything_runs()
     let after = std::fs::read_to_string(dir.join("point_run/sac/seed0/metrics.csv")).unwrap();
     assert_eq!(before, after);
 }
+
+#[test]
+fn a_run_folder_another_live_process_trains_is_left_alone() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = small_grid(tmp.path(), 300, "");
+    let dir = tmp.path().join("g");
+    // As if a worker of a killed pool still trained seed1: its lock names a
+    // live process on this host (this test).
+    let busy = dir.join("point_run/sac/seed1");
+    std::fs::create_dir_all(&busy).unwrap();
+    let host = std::fs::read_to_string("/proc/sys/kernel/hostname").unwrap();
+    std::fs::write(
+        busy.join("run.lock"),
+        format!("{} {}", host.trim(), std::process::id()),
+    )
+    .unwrap();
+    let out = grid(&file, &dir, &[]);
+    let said = text(&out);
+    assert_eq!(out.status.code(), Some(1), "{said}");
+    assert!(
+        said.contains("point_run/sac/seed1 is being trained by another process"),
+        "{said}"
+    );
+    assert!(dir.join("point_run/sac/seed0/summary.json").exists());
+    assert!(
+        !busy.join("metrics.csv").exists(),
+        "nothing was written into it"
+    );
+    // A lock whose holder is gone is taken over.
+    std::fs::write(busy.join("run.lock"), format!("{} 4294967", host.trim())).unwrap();
+    let out = grid(&file, &dir, &[]);
+    assert!(out.status.success(), "{}", text(&out));
+    assert!(busy.join("summary.json").exists());
+    assert!(!busy.join("run.lock").exists());
+}

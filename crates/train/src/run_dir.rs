@@ -9,12 +9,20 @@ use aec_core::{Error, Result};
 /// output, appended to across resumptions).
 pub const GRID_LOG: &str = "train.log";
 
+/// The lock `aec grid` holds in a run's folder while it trains it.
+pub const GRID_LOCK: &str = "run.lock";
+
 /// Creates `dir` for a new run; refuses one that already holds files (other
-/// than a grid's [`GRID_LOG`]), so an earlier run is never overwritten.
+/// than a grid's [`GRID_LOG`] and [`GRID_LOCK`]), so an earlier run is
+/// never overwritten.
 pub fn create(dir: &Path) -> Result<PathBuf> {
     if dir.exists() {
         let entries = std::fs::read_dir(dir).map_err(|e| Error::io(dir, e))?;
-        let mut others = entries.filter(|e| e.as_ref().map_or(true, |e| e.file_name() != GRID_LOG));
+        let mut others = entries.filter(|e| {
+            e.as_ref().map_or(true, |e| {
+                e.file_name() != GRID_LOG && e.file_name() != GRID_LOCK
+            })
+        });
         if others.next().is_some() {
             return Err(Error::io(
                 dir,

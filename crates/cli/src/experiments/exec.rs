@@ -27,6 +27,13 @@ pub fn run(grid_dir: &Path, id: &str) -> anyhow::Result<()> {
         }
         _ => {}
     }
+    std::fs::create_dir_all(&dir)?;
+    // Workers a killed pool left behind, or a run sent to Slurm and run
+    // here too, must not train into one folder at once.
+    let _lock = super::lock::PidLock::take(
+        &dir.join(aec_train::run_dir::GRID_LOCK),
+        &format!("{id} is being trained by another process"),
+    )?;
     let _ = std::fs::remove_file(dir.join(FAILURE_FILE));
     let session = Session {
         quiet: false,

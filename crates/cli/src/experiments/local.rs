@@ -88,7 +88,12 @@ pub fn run(
     options: PoolOptions,
 ) -> anyhow::Result<PoolOutcome> {
     std::fs::create_dir_all(grid_dir)?;
-    let _lock = PoolLock::take(grid_dir)?;
+    // A second pool on this grid would run the same runs into the same
+    // folders.
+    let _lock = super::lock::PidLock::take(
+        &grid_dir.join("grid.lock"),
+        "another `aec grid` is running this grid",
+    )?;
     let mut outcome = PoolOutcome::default();
     let mut queue: VecDeque<usize> = VecDeque::new();
     for (i, entry) in manifest.runs.iter_mut().enumerate() {
@@ -370,55 +375,4 @@ pub fn absolute(path: &Path) -> anyhow::Result<PathBuf> {
     } else {
         std::env::current_dir()?.join(path)
     })
-}
-
-/// `<grid>/grid.lock`, held while a pool runs the grid, so that a second
-/// `aec grid` on the same folder does not run the same runs into the same
-/// folders. It holds the pool's process id; a lock whose process is gone
-/// (a pool killed with SIGKILL) is taken over.
-struct PoolLock {
-    path: PathBuf,
-}
-
-impl PoolLock {
-    fn take(grid_dir: &Path) -> anyhow::Result<PoolLock> {
-        let path = grid_dir.join("grid.lock");
-        for _ in 0..2 {
-            match std::fs::OpenOptions::new()
-                .write(true)
-                .create_new(true)
-                .open(&path)
-            {
-                Ok(mut file) => {
-                    use std::io::Write as _;
-                    write!(file, "{}", std::process::id())?;
-                    return Ok(PoolLock { path });
-                }
-                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
-                    let holder = std::fs::read_to_string(&path).unwrap_or_default();
-                    let alive = holder
-                        .trim()
-                        .parse::<u32>()
-                        .is_ok_and(|pid| Path::new(&format!("/proc/{pid}")).exists());
-                    if alive {
-                        anyhow::bail!(
-                            "another `aec grid` (process {}) is running this grid in {}; wait for it, \
-                             or stop it (Ctrl-C there, or `kill {0}`) first",
-                            holder.trim(),
-                            grid_dir.display()
-                        );
-                    }
-                    std::fs::remove_file(&path)?;
-                }
-                Err(e) => return Err(e.into()),
-            }
-        }
-        anyhow::bail!("{}: could not take the lock", path.display())
-    }
-}
-
-impl Drop for PoolLock {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_file(&self.path);
-    }
 }

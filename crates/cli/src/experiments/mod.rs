@@ -11,6 +11,7 @@ pub mod curves;
 pub mod exec;
 pub mod grid_file;
 pub mod local;
+pub mod lock;
 pub mod manifest;
 pub mod plan;
 pub mod plot;
