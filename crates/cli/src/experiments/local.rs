@@ -228,16 +228,12 @@ pub fn run(
                     let dir = grid_dir.join(&entry.id);
                     let seen: Observation = run_state::observe(&dir, &entry.config_hash);
                     multi.remove(&worker.bar);
-                    let minutes = worker.started.elapsed().as_secs_f64() / 60.0;
+                    let took = duration(worker.started.elapsed());
                     match seen.state {
                         RunState::Done => {
                             entry.state = RunState::Done;
                             outcome.done += 1;
-                            say(format!(
-                                "done {} in {minutes:.1} min: {}",
-                                entry.id,
-                                final_eval(&dir)
-                            ));
+                            say(format!("done {} in {took}: {}", entry.id, final_eval(&dir)));
                         }
                         RunState::Interrupted | RunState::Pending if status.success() => {
                             entry.state = seen.state;
@@ -301,10 +297,23 @@ pub fn run(
         }
         std::thread::sleep(Duration::from_millis(250));
     }
+    overall.set_message(format!("failed {}", outcome.failed.len()));
     overall.finish_and_clear();
     outcome.not_started = queue.len();
     manifest.write(grid_dir)?;
     Ok(outcome)
+}
+
+/// `42 s`, `3.5 min`, `2.1 h`.
+fn duration(elapsed: Duration) -> String {
+    let s = elapsed.as_secs_f64();
+    if s < 90.0 {
+        format!("{s:.0} s")
+    } else if s < 5400.0 {
+        format!("{:.1} min", s / 60.0)
+    } else {
+        format!("{:.1} h", s / 3600.0)
+    }
 }
 
 /// The running run's step, speed and latest return and cost, from the
@@ -375,4 +384,17 @@ pub fn absolute(path: &Path) -> anyhow::Result<PathBuf> {
     } else {
         std::env::current_dir()?.join(path)
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::duration;
+    use std::time::Duration;
+
+    #[test]
+    fn durations_read_in_the_unit_that_fits() {
+        assert_eq!(duration(Duration::from_secs(42)), "42 s");
+        assert_eq!(duration(Duration::from_secs(210)), "3.5 min");
+        assert_eq!(duration(Duration::from_secs(7560)), "2.1 h");
+    }
 }
