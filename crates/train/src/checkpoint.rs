@@ -106,6 +106,15 @@ fn parse_folder_name(name: &str) -> Option<u64> {
         .flatten()
 }
 
+/// The steps of the complete checkpoint folders under `run_dir`, oldest
+/// first (folders being written are not listed); empty when there are none.
+pub fn steps(run_dir: &Path) -> Result<Vec<u64>> {
+    Ok(list(&run_dir.join(FOLDER))?
+        .into_iter()
+        .map(|(step, _)| step)
+        .collect())
+}
+
 /// Writes a checkpoint of step `trainer.step` under `run_dir`, then removes
 /// all but the newest `keep`. Returns its folder. A complete checkpoint of
 /// the same step is left as it is.

@@ -77,7 +77,8 @@ fn prepare(file: &Path, overrides: &[String], out: Option<&Path>) -> anyhow::Res
         (None, Some(out)) => out.clone(),
         (None, None) => PathBuf::from("grids").join(&name),
     };
-    let dir = local::absolute(&dir)?;
+    // Absolute, so that workers and Slurm tasks started elsewhere find it.
+    let dir = std::path::absolute(&dir)?;
     if dir.display().to_string().contains(char::is_whitespace) {
         anyhow::bail!(
             "{}: a grid folder's path may not hold spaces (Slurm's --output cannot quote them)",

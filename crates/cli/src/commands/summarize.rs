@@ -2,7 +2,7 @@
 //! (seeds of one preset, usually) with the mean and sample standard
 //! deviation across them, as the paper's tables report.
 
-use aec_core::stats::Deviation;
+use crate::experiments::stats::mean_std;
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
@@ -57,12 +57,6 @@ struct Row {
     stochastic_cost: Option<f64>,
     stochastic_discounted_cost: Option<f64>,
     limit: Option<String>,
-}
-
-/// Mean and sample standard deviation over runs (seeds): 0 for a single
-/// run.
-fn mean_std(values: &[f64]) -> (f64, f64) {
-    aec_core::stats::mean_std(values, Deviation::Sample)
 }
 
 fn read(dir: &Path) -> anyhow::Result<Row> {

@@ -5,6 +5,8 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+use aec_core::CostLimit;
+
 use super::manifest::Manifest;
 
 /// A run and where it belongs in a plot or table.
@@ -129,37 +131,19 @@ pub fn read_metrics(dir: &Path) -> anyhow::Result<BTreeMap<String, Vec<(f64, f64
     Ok(columns)
 }
 
-/// The cost limit a run was trained under.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Limit {
-    pub limit: f64,
-    pub kind: aec_core::LimitKind,
-    pub gamma: Option<f64>,
-}
-
-impl Limit {
-    /// `≤ 50 per episode`, `≤ 10 discounted at 0.95`.
-    pub fn describe(&self) -> String {
-        format!(
-            "<= {}",
-            aec_core::CostLimit {
-                limit: self.limit,
-                kind: self.kind,
-                gamma: self.gamma,
-            }
-            .describe()
-        )
-    }
-}
-
 /// The run's limit: from `summary.json` when it finished, else from the
-/// `env.cost` block of its `config.yaml`.
-pub fn limit(dir: &Path) -> Option<Limit> {
-    let from = |value: &serde_json::Value| -> Option<Limit> {
-        Some(Limit {
+/// `env.cost` block of its `config.yaml`. A discounted limit's default
+/// discount is filled in, so both sources compare equal.
+pub fn limit(dir: &Path) -> Option<CostLimit> {
+    let from = |value: &serde_json::Value| -> Option<CostLimit> {
+        let limit = CostLimit {
             limit: value["limit"].as_f64()?,
             kind: serde_json::from_value(value["kind"].clone()).ok()?,
             gamma: value["gamma"].as_f64(),
+        };
+        Some(CostLimit {
+            gamma: limit.discount(),
+            ..limit
         })
     };
     if let Some(summary) = read_summary(dir) {
@@ -171,6 +155,23 @@ pub fn limit(dir: &Path) -> Option<Limit> {
         serde_yaml_ng::from_str(&std::fs::read_to_string(dir.join("config.yaml")).ok()?).ok()?;
     let cost = serde_json::to_value(&config["env"]["cost"]).ok()?;
     from(&cost)
+}
+
+/// The limit all of `runs` were trained under; `None` when they have none
+/// or differ.
+pub fn shared_limit<'a>(runs: impl IntoIterator<Item = &'a RunRef>) -> Option<CostLimit> {
+    let limits: Vec<CostLimit> = runs.into_iter().filter_map(|r| limit(&r.dir)).collect();
+    limits
+        .first()
+        .copied()
+        .filter(|l| limits.iter().all(|m| m == l))
+}
+
+/// Whether the cost to compare with `limit` is the discounted cost return
+/// (a discounted limit) rather than the cost per episode (a budget, or no
+/// limit).
+pub fn bounds_discounted_cost(limit: Option<&CostLimit>) -> bool {
+    limit.is_some_and(|l| l.kind == aec_core::LimitKind::Discounted)
 }
 
 /// The run's `summary.json`, if it finished.

@@ -58,7 +58,6 @@ pub fn run(grid_dir: &Path, id: &str) -> anyhow::Result<()> {
         )
     };
     if let Err(e) = &result {
-        let _ = std::fs::create_dir_all(&dir);
         let _ = std::fs::write(dir.join(FAILURE_FILE), format!("{e:#}\n"));
     }
     result

@@ -6,7 +6,7 @@
 use std::collections::VecDeque;
 use std::io::IsTerminal as _;
 use std::os::unix::process::CommandExt as _;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Child, Command, Stdio};
 use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
@@ -14,7 +14,7 @@ use std::time::{Duration, Instant};
 use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use super::manifest::{Manifest, RunState};
-use super::run_state::{self, Observation};
+use super::run_state;
 
 /// How many workers, from the command line.
 #[derive(Clone, Copy, Debug)]
@@ -226,7 +226,7 @@ pub fn run(
                     let entry = &mut manifest.runs[worker.index];
                     entry.pid = None;
                     let dir = grid_dir.join(&entry.id);
-                    let seen: Observation = run_state::observe(&dir, &entry.config_hash);
+                    let seen = run_state::observe(&dir, &entry.config_hash);
                     multi.remove(&worker.bar);
                     let took = duration(worker.started.elapsed());
                     match seen.state {
@@ -349,10 +349,7 @@ fn update_bar(dir: &Path, worker: &mut Worker) {
 
 /// `return 512.3 ± 4.1, cost 3.0 ± 1.2` from `dir/summary.json`.
 fn final_eval(dir: &Path) -> String {
-    let summary: Option<serde_json::Value> = std::fs::read_to_string(dir.join("summary.json"))
-        .ok()
-        .and_then(|t| serde_json::from_str(&t).ok());
-    let Some(summary) = summary else {
+    let Some(summary) = super::curves::read_summary(dir) else {
         return "no summary".into();
     };
     let get = |k: &str| summary["eval"][k].as_f64().unwrap_or(f64::NAN);
@@ -374,16 +371,6 @@ pub fn log_tail(dir: &Path, lines: usize) -> String {
         .map(|l| format!("    {l}"))
         .collect::<Vec<_>>()
         .join("\n")
-}
-
-/// The grid folders' absolute form, so that workers started elsewhere
-/// find them.
-pub fn absolute(path: &Path) -> anyhow::Result<PathBuf> {
-    Ok(if path.is_absolute() {
-        path.to_path_buf()
-    } else {
-        std::env::current_dir()?.join(path)
-    })
 }
 
 #[cfg(test)]

@@ -9,7 +9,7 @@ use std::sync::OnceLock;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::curves::{self, Limit, RunRef};
+use super::curves::{self, RunRef};
 
 /// What `aec plot` draws.
 #[derive(Clone, Debug)]
@@ -112,15 +112,8 @@ pub fn draw(runs: &[RunRef], request: &PlotRequest) -> anyhow::Result<()> {
     let mut panels: Vec<Vec<Panel>> = Vec::new();
     for task in &tasks {
         let members: Vec<usize> = (0..runs.len()).filter(|&i| &runs[i].task == task).collect();
-        let limits: Vec<Limit> = members
-            .iter()
-            .filter_map(|&i| curves::limit(&runs[i].dir))
-            .collect();
-        let limit = limits
-            .first()
-            .copied()
-            .filter(|l| limits.iter().all(|m| m == l));
-        let discounted = limit.is_some_and(|l| l.kind == aec_core::LimitKind::Discounted);
+        let limit = curves::shared_limit(members.iter().map(|&i| &runs[i]));
+        let discounted = curves::bounds_discounted_cost(limit.as_ref());
         let cost = if discounted {
             "discounted_cost"
         } else {

@@ -67,13 +67,9 @@ pub fn observe(dir: &Path, planned_hash: &str) -> Observation {
     }
 }
 
-/// Whether `dir/checkpoints` holds a complete checkpoint folder.
+/// Whether the run in `dir` holds a complete checkpoint folder.
 pub fn has_checkpoint(dir: &Path) -> bool {
-    std::fs::read_dir(dir.join("checkpoints"))
-        .into_iter()
-        .flatten()
-        .filter_map(|e| e.ok())
-        .any(|e| e.file_name().to_string_lossy().starts_with("step_"))
+    aec_train::checkpoint::steps(dir).is_ok_and(|steps| !steps.is_empty())
 }
 
 /// The first column of the last row of `dir/metrics.csv`.

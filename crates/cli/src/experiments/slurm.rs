@@ -104,9 +104,6 @@ pub fn submit(
         if seen.state == RunState::Done {
             continue;
         }
-        if seen.config_changed {
-            anyhow::bail!("{}: {}", entry.id, seen.detail.unwrap_or_default());
-        }
         if let Some(state) = entry.slurm_task.as_ref().and_then(|t| live.get(t)) {
             entry.state = *state;
             busy += 1;

@@ -5,7 +5,7 @@
 
 use serde::Serialize;
 
-use super::curves::{self, Limit, RunRef};
+use super::curves::{self, RunRef};
 use super::stats;
 
 /// Which policy's final evaluation the table reports.
@@ -83,17 +83,11 @@ pub fn build(runs: &[RunRef], policy: Policy, with_iqm: bool) -> anyhow::Result<
     let mut columns = Vec::new();
     for task in &tasks {
         let in_task: Vec<&RunRef> = runs.iter().filter(|r| &r.task == task).collect();
-        let limits: Vec<Limit> = in_task
-            .iter()
-            .filter_map(|r| curves::limit(&r.dir))
-            .collect();
-        let limit = limits
-            .first()
-            .copied()
-            .filter(|l| limits.iter().all(|m| m == l));
+        let limit = curves::shared_limit(in_task.iter().copied());
+        let discounted = curves::bounds_discounted_cost(limit.as_ref());
         columns.push(TaskColumn {
             task: task.clone(),
-            limit: limit.map(|l| l.describe()),
+            limit: limit.map(|l| format!("<= {}", l.describe())),
         });
         for algorithm in &algorithms {
             let group: Vec<&&RunRef> = in_task.iter().filter(|r| &r.variant == algorithm).collect();
@@ -102,7 +96,6 @@ pub fn build(runs: &[RunRef], policy: Policy, with_iqm: bool) -> anyhow::Result<
             }
             let mut rewards = Vec::new();
             let mut costs = Vec::new();
-            let discounted = limit.is_some_and(|l| l.kind == aec_core::LimitKind::Discounted);
             for run in &group {
                 let Some(summary) = curves::read_summary(&run.dir) else {
                     continue;
