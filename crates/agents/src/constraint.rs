@@ -42,7 +42,7 @@ use aec_core::{
 use serde::{Deserialize, Serialize};
 use tch::{Kind, Tensor};
 
-use crate::critic::{td_target, Critic, CriticConfig, CriticSlots};
+use crate::critic::{Critic, CriticConfig, CriticSlots};
 
 /// The slot the head's plugins fill: their metrics are logged under it.
 pub const SLOT: &str = "cost_critic";
@@ -223,14 +223,15 @@ pub struct ConstraintHead {
     rng: Rng,
 }
 
-/// γ_c, and the refusal of one that differs from a discounted limit's.
-fn cost_gamma(
-    config: &ConstraintConfig,
+/// γ_c from the block's own `gamma` (`own`), and the refusal of one that
+/// differs from a discounted limit's; `ctx` is the block's key path.
+pub(crate) fn cost_gamma(
+    own: Option<f64>,
     ctx: &BuildContext,
     limit: &CostLimit,
     agent_gamma: f64,
 ) -> Result<f64> {
-    match (config.gamma, limit.discount()) {
+    match (own, limit.discount()) {
         (Some(own), Some(limit_gamma)) if (own - limit_gamma).abs() > 1e-12 => {
             Err(Error::InvalidValue {
                 key: ctx.key("gamma"),
@@ -249,6 +250,16 @@ fn cost_gamma(
     }
 }
 
+/// The task's cost limit, or the error that a cost critic needs one.
+pub(crate) fn required_limit(spec: &AgentSpec, ctx: &BuildContext) -> Result<CostLimit> {
+    spec.cost_limit.ok_or_else(|| {
+        Error::Env(format!(
+            "{} needs a task with a cost limit, and this one has none",
+            ctx.path()
+        ))
+    })
+}
+
 impl ConstraintHead {
     /// Builds the plugins for `spec`; `ctx` is the block's key path
     /// (`agent.cost_critic`), and `gamma` the agent's discount, γ_c's
@@ -259,19 +270,14 @@ impl ConstraintHead {
         spec: &AgentSpec,
         gamma: f64,
     ) -> Result<Self> {
-        let cost_limit = spec.cost_limit.ok_or_else(|| {
-            Error::Env(format!(
-                "{} needs a task with a cost limit, and this one has none",
-                ctx.path()
-            ))
-        })?;
+        let cost_limit = required_limit(spec, ctx)?;
         let (obs_dim, act_dim) = (spec.observation_space.dim(), spec.action_space.dim());
         let critic_config = CriticConfig {
             ensemble: clone_via_yaml(&config.ensemble),
             reducer: clone_via_yaml(&config.reducer),
         };
         let critic = Critic::build(&critic_config, ctx, &CriticSpec { obs_dim, act_dim }, SLOT)?;
-        let cost_gamma = cost_gamma(config, ctx, &cost_limit, gamma)?;
+        let cost_gamma = cost_gamma(config.gamma, ctx, &cost_limit, gamma)?;
         let per_episode_budget = cost_limit.kind == LimitKind::PerEpisode;
         let source = match config.jc_source {
             JcSource::Auto if per_episode_budget => JcSource::RecentEpisodes,
@@ -429,11 +435,8 @@ impl ConstraintHead {
     /// `c + γ_c (1 − terminated) reduce(C'(s', a'))`, `[B, kept]`. `action`
     /// and `next_action` are in the actor's units, `[B, A]`. Returns the loss.
     pub fn update_critic(&mut self, batch: &Batch, action: &Tensor, next_action: &Tensor) -> f64 {
-        let next_c = self.critic.target(&batch.next_obs, next_action);
-        let gamma = self.measure.gamma;
-        let target = tch::no_grad(|| td_target(&batch.cost, &batch.terminated, &next_c, gamma));
-        let loss = self.critic.td_loss(&batch.obs, action, &target);
-        self.critic.optimize(&loss)
+        self.critic
+            .td_step(batch, &batch.cost, action, next_action, self.measure.gamma)
     }
 
     /// The head's term of the actor loss, `β C(s, a)` `[B, 1]`: C the mean

@@ -8,8 +8,8 @@
 use aec_core::defaults;
 use aec_core::metrics::in_slot;
 use aec_core::{
-    check, BuildContext, CriticEnsemble, CriticEnsembleConfig, CriticSpec, Metrics, PluginState,
-    ReducerSpec, Result, TargetReducer, TargetReducerConfig,
+    check, Batch, BuildContext, CriticEnsemble, CriticEnsembleConfig, CriticSpec, Metrics,
+    PluginState, ReducerSpec, Result, TargetReducer, TargetReducerConfig,
 };
 use serde::{Deserialize, Deserializer, Serialize};
 use tch::{Kind, Tensor};
@@ -147,6 +147,35 @@ impl Critic {
     /// The critics' loss at `(obs, action)` against `target` ([`critic_loss`]).
     pub fn td_loss(&self, obs: &Tensor, action: &Tensor, target: &Tensor) -> Tensor {
         critic_loss(&self.ensemble.forward(obs, action), target)
+    }
+
+    /// One TD step: trains the critics at `(batch.obs, action)` toward
+    /// `signal + γ (1 − terminated) reduce(Q'(s', a'))` ([`td_target`]),
+    /// `signal` the reward or the cost `[B, 1]`, `action` and `next_action`
+    /// in the actor's units `[B, A]`. Returns the loss.
+    pub fn td_step(
+        &mut self,
+        batch: &Batch,
+        signal: &Tensor,
+        action: &Tensor,
+        next_action: &Tensor,
+        gamma: f64,
+    ) -> f64 {
+        let next_value = self.target(&batch.next_obs, next_action); // [B, kept]
+        let target = tch::no_grad(|| td_target(signal, &batch.terminated, &next_value, gamma));
+        let loss = self.td_loss(&batch.obs, action, &target);
+        self.optimize(&loss)
+    }
+
+    /// The reducer's value of the online critics, the mean of what it keeps:
+    /// `[B]`, outside the autograd graph (CVPO's E-step values its sampled
+    /// actions with it).
+    pub fn reduced_value(&self, obs: &Tensor, action: &Tensor) -> Tensor {
+        tch::no_grad(|| {
+            self.reducer
+                .reduce(&self.ensemble.forward(obs, action))
+                .mean_dim([-1i64].as_slice(), false, Kind::Float)
+        })
     }
 
     /// One optimiser step on `loss`; returns its value.

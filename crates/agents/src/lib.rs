@@ -1,4 +1,4 @@
-//! The off-policy learners: SAC, TQC and TD3, their critics and the
+//! The off-policy learners: SAC, TQC, TD3 and CVPO, their critics and the
 //! constraint head.
 //!
 //! The agents see the plugin roles only through their traits
@@ -10,6 +10,8 @@
 //! - [`sac`]: Soft Actor-Critic with automatic entropy tuning.
 //! - [`tqc`]: Truncated Quantile Critics, SAC's runtime with quantile critics.
 //! - [`td3`]: Twin Delayed DDPG, a deterministic-policy agent.
+//! - [`cvpo`]: Constrained Variational Policy Optimization, an EM method
+//!   whose critics are the same roles.
 //! - [`critic`]: the critic pair (ensemble + reducer) and its config: the
 //!   TD target, the loss and the actor's value, written once.
 //! - [`constraint`]: the constraint head (cost critic, β) any agent can hold.
@@ -22,6 +24,7 @@ pub mod actor;
 pub mod agent_core;
 pub mod constraint;
 pub mod critic;
+pub mod cvpo;
 pub mod noise;
 pub mod sac;
 pub mod td3;
@@ -30,6 +33,7 @@ pub mod tqc;
 pub use actor::PolicyConfig;
 pub use constraint::{ActorWeighting, ConstraintConfig, ConstraintHead, JcSource, Measure};
 pub use critic::{ActorValue, Critic, CriticConfig, CriticSlots};
+pub use cvpo::{Cvpo, CvpoConfig};
 pub use sac::{Sac, SacConfig, SacFamilyConfig};
 pub use td3::{Td3, Td3Config};
 pub use tqc::TqcConfig;

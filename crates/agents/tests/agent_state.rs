@@ -1,5 +1,5 @@
 //! An agent restored from a saved state continues exactly as the original:
-//! SAC, TQC and TD3.
+//! SAC, TQC, TD3 and CVPO.
 
 use aec_core::rng::{stream, Stream};
 use aec_core::{ActMode, AgentConfig, AgentSpec, BoxSpace, Metrics, ReplayBuffer, Transition};
@@ -9,7 +9,8 @@ fn spec() -> AgentSpec {
     AgentSpec {
         observation_space: BoxSpace::uniform(3, -f32::INFINITY, f32::INFINITY),
         action_space: BoxSpace::new(vec![-2.0, 0.0], vec![2.0, 1.0]).unwrap(),
-        cost_limit: None,
+        // Unconstrained agents ignore it; CVPO's cost critic needs it.
+        cost_limit: Some(aec_core::CostLimit::per_episode(5.0)),
         max_episode_steps: Some(50),
         seed: 4,
     }
@@ -26,7 +27,7 @@ fn filled_replay() -> ReplayBuffer {
             obs: &obs,
             action: &action,
             reward: obs[0] - action[1],
-            cost: 0.0,
+            cost: f32::from(u8::from(obs[1] > 0.5)),
             next_obs: &next,
             terminated: k % 50 == 49,
             truncated: false,
@@ -104,6 +105,27 @@ fn a_restored_td3_agent_continues_bit_for_bit() {
     restored_agent_continues_bit_for_bit(
         "{type: td3, batch_size: 32, actor: {hidden: [16]},
           reward_critic: {ensemble: {type: mlp, hidden: [16]}}}",
+    );
+}
+
+#[test]
+fn a_restored_cvpo_agent_continues_bit_for_bit() {
+    // Two M-step iterations and π_old refreshed every third update: the
+    // old policy, both duals and the multipliers all carry state.
+    restored_agent_continues_bit_for_bit(
+        "{type: cvpo, batch_size: 32, actor: {hidden: [16]}, old_policy_every: 3,
+          m_step: {iterations: 2},
+          reward_critic: {ensemble: {type: mlp, hidden: [16]}},
+          cost_critic: {ensemble: {type: mlp, hidden: [16]}}}",
+    );
+}
+
+#[test]
+fn a_restored_aec_cvpo_agent_continues_bit_for_bit() {
+    restored_agent_continues_bit_for_bit(
+        "{type: cvpo, batch_size: 32, actor: {hidden: [16]},
+          reward_critic: {ensemble: {type: mlp, hidden: [16]}},
+          cost_critic: {ensemble: {type: mlp, members: 5, hidden: [16]}, reducer: {type: aec}}}",
     );
 }
 

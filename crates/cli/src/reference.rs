@@ -66,14 +66,20 @@ pub fn metrics_page() -> String {
         "\n## Plugin metrics\n\nA plugin's metrics follow the columns above, prefixed by the slot it\n\
          fills: `reward_critic/` for the reward critic's reducer, `cost_critic/`\n\
          for the constraint head's reducer and multiplier. The same plugin in two\n\
-         slots therefore logs two columns.\n\n\
+         slots therefore logs two columns. An agent's own metrics fill no slot\n\
+         and keep their names.\n\n\
          | plugin | role | name | meaning |\n|---|---|---|---|\n",
     );
     for entry in registry::entries() {
         for (name, meaning) in entry.metrics {
+            let column = if entry.role == Role::Agent {
+                name.to_string()
+            } else {
+                format!("<slot>/{name}")
+            };
             let _ = writeln!(
                 page,
-                "| `{}` | {} | `<slot>/{name}` | {meaning} |",
+                "| `{}` | {} | `{column}` | {meaning} |",
                 entry.name, entry.role
             );
         }

@@ -64,6 +64,7 @@ fn plugins_json_lists_every_role_and_builtin_plugin() {
         ("Agent", "sac"),
         ("Agent", "tqc"),
         ("Agent", "td3"),
+        ("Agent", "cvpo"),
     ] {
         assert!(
             has(role, name),

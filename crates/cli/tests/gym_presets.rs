@@ -1,4 +1,5 @@
-//! Every preset of the paper's nine tasks (and the Pendulum smoke test)
+//! Every preset of the paper's nine tasks, CVPO's on the circle tasks
+//! included (and the Pendulum smoke test),
 //! trains for 2 000 steps through the bridge without error: the config as
 //! shipped, with a warm-up that leaves 50 updates and one evaluation
 //! episode, so that CI stays short.
@@ -52,6 +53,8 @@ fn trains_for_2000_steps(task: &str, algorithms: &[&str]) {
 }
 
 const PAPER: &[&str] = &["aecsac", "saclag", "aectqc"];
+/// The circle tasks also have the CVPO baseline of the paper's Figure 3.
+const CIRCLE: &[&str] = &["aecsac", "saclag", "aectqc", "cvpo"];
 
 #[test]
 fn ant_velocity() {
@@ -85,12 +88,12 @@ fn walker2d_velocity() {
 
 #[test]
 fn ant_circle() {
-    trains_for_2000_steps("ant_circle", PAPER);
+    trains_for_2000_steps("ant_circle", CIRCLE);
 }
 
 #[test]
 fn humanoid_circle() {
-    trains_for_2000_steps("humanoid_circle", PAPER);
+    trains_for_2000_steps("humanoid_circle", CIRCLE);
 }
 
 #[test]

@@ -37,6 +37,11 @@ pub mod slots {
     pub const COST_MULTIPLIER: &str = "cost_critic.multiplier";
     /// The constraint head's start-state buffer.
     pub const COST_START_STATES: &str = "cost_critic.start_states";
+    /// CVPO's cost critic ensemble (the constraint head's default, 10
+    /// members, is AEC's; CVPO's own critics are a plain pair).
+    pub const CVPO_COST_ENSEMBLE: &str = "cvpo.cost_critic.ensemble";
+    /// CVPO's cost critic reducer.
+    pub const CVPO_COST_REDUCER: &str = "cvpo.cost_critic.reducer";
     /// The cost wrapper of a `gymnasium` env that names none.
     pub const GYMNASIUM_WRAPPER: &str = "gymnasium.wrapper";
 }

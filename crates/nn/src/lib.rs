@@ -9,12 +9,15 @@
 //! - [`EnsembleCritic`]: the runtime of the ensemble critic plugins.
 //! - [`quantile_huber_loss`]: the loss of distributional (quantile) critics.
 //! - [`DeterministicActor`]: TD3's tanh-bounded policy.
+//! - [`GaussianActor`]: CVPO's Gaussian policy, and MPO's decoupled KL
+//!   ([`decoupled_gaussian_kl`]).
 
 pub mod actor;
 pub mod adam;
 pub mod critic;
 pub mod deterministic_actor;
 pub mod ensemble;
+pub mod gaussian_actor;
 pub mod mlp;
 pub mod polyak;
 pub mod quantile;
@@ -25,6 +28,7 @@ pub use adam::{Adam, AdamConfig};
 pub use critic::{EnsembleCritic, EnsembleCriticShape};
 pub use deterministic_actor::DeterministicActor;
 pub use ensemble::EnsembleMlp;
+pub use gaussian_actor::{decoupled_gaussian_kl, Gaussian, GaussianActor};
 pub use mlp::Mlp;
 pub use polyak::polyak_update;
 pub use quantile::{quantile_huber_loss, quantile_huber_loss_pairwise, quantile_midpoints};

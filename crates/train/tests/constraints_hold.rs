@@ -107,9 +107,11 @@ fn keeps_the_limit(task: &Task, algorithm: &str, seed: u64) {
             task.name
         );
     }
-    // The machinery ran: the probe fed AEC.
+    // The machinery ran: the probe fed the cost critic's reducer.
     assert!(last_value(&metrics, "probe/c_bias").is_some());
-    assert!(last_value(&metrics, "cost_critic/aec/k").is_some());
+    if algorithm.starts_with("aec") {
+        assert!(last_value(&metrics, "cost_critic/aec/k").is_some());
+    }
 }
 
 #[test]
@@ -120,6 +122,11 @@ fn aecsac_keeps_point_runs_discounted_limit() {
 #[test]
 fn aecsac_keeps_point_circles_budget_per_episode() {
     keeps_the_limit(&POINT_CIRCLE, "aecsac", 0);
+}
+
+#[test]
+fn cvpo_keeps_point_runs_discounted_limit() {
+    keeps_the_limit(&POINT_RUN, "cvpo", 0);
 }
 
 #[test]
@@ -178,4 +185,37 @@ fn saclag_sacpid_and_the_ablations_run_to_completion() {
             "{algorithm} never probed"
         );
     }
+}
+
+#[test]
+fn aec_cvpo_runs_to_completion_with_aecs_k_and_the_probe_logged() {
+    let (summary, metrics) = run_preset(
+        "aeccvpo",
+        &[
+            "train.steps=1500",
+            "train.warmup_steps=500",
+            "train.eval_every=0",
+            "train.eval_episodes=1",
+            "agent.cost_critic.probe_every=500",
+            "agent.cost_critic.jc_every=50",
+        ],
+    );
+    assert_eq!(summary.steps, 1500);
+    assert!(summary.eval.discounted_cost_mean.is_finite());
+    for column in [
+        "cost_critic/aec/k",
+        "probe/c_bias",
+        "constraint/jc_estimate",
+        "cvpo/eta",
+        "cvpo/lambda",
+        "cvpo/ess",
+        "cvpo/kl_mean",
+    ] {
+        assert!(
+            last_value(&metrics, column).is_some(),
+            "AEC-CVPO never logged {column}"
+        );
+    }
+    let ess = last_value(&metrics, "cvpo/ess").unwrap();
+    assert!((1.0..=16.0).contains(&ess), "effective sample size {ess}");
 }

@@ -156,6 +156,28 @@ fn saclag_resumes_exactly_with_the_gradient_multiplier_and_replay_start_states()
 }
 
 #[test]
+fn aec_cvpo_resumes_exactly_with_its_duals_old_policy_and_aec_state() {
+    // A tight limit, so that λ must rise; π_old refreshed every 7 updates
+    // and two M-step iterations, so that the stop falls between refreshes
+    // and the KL multipliers move.
+    let extra = [
+        SMALL_COST,
+        &[
+            "env.cost.limit=0.5",
+            "agent.old_policy_every=7",
+            "agent.m_step.iterations=2",
+        ],
+    ]
+    .concat();
+    let rows = resumes_exactly("aeccvpo", &extra, 1130);
+    let k = column(&rows, "cost_critic/aec/k");
+    assert!(k.iter().any(|v| *v != k[0]), "K never moved: {k:?}");
+    assert!(column(&rows, "cvpo/lambda").iter().any(|l| *l > 0.0));
+    assert!(column(&rows, "cvpo/alpha_mean").iter().any(|a| *a > 0.0));
+    assert!(column(&rows, "probe/c_bias").len() >= 4);
+}
+
+#[test]
 fn a_truncated_newest_checkpoint_falls_back_to_the_previous_one_and_still_resumes_exactly() {
     let dir = tempfile::tempdir().unwrap();
     let (straight, split) = (dir.path().join("straight"), dir.path().join("split"));

@@ -18,6 +18,7 @@
 //! | `cost_critic.reducer` | `aec` |
 //! | `cost_critic.multiplier` | `pid` |
 //! | `cost_critic.start_states` | `first_c_buffer` |
+//! | `cvpo.cost_critic.ensemble`, `cvpo.cost_critic.reducer` | `mlp` (2 members), `min`: CVPO's cost critic pair |
 //! | `gymnasium.cost` | `velocity` |
 //!
 //! The gymnasium bridge (`aec-gym`) embeds Python, so it is linked by the
@@ -39,6 +40,8 @@ default_plugin!(slots::COST_ENSEMBLE, "{type: mlp, members: 10}");
 default_plugin!(slots::COST_REDUCER, "{type: aec}");
 default_plugin!(slots::COST_MULTIPLIER, "{type: pid}");
 default_plugin!(slots::COST_START_STATES, "{type: first_c_buffer}");
+default_plugin!(slots::CVPO_COST_ENSEMBLE, "{type: mlp}");
+default_plugin!(slots::CVPO_COST_REDUCER, "{type: min}");
 default_plugin!(slots::GYMNASIUM_WRAPPER, "{type: velocity}");
 
 /// References every built-in plugin crate, so that the linker keeps their

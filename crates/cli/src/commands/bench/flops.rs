@@ -15,6 +15,12 @@
 //! - A: 1 (a′ on s′, no gradient) + 1 (a on s) + 2 (backward).
 //!
 //! So `FLOPs = 6 Σ_C F(C) + 4 F(A)`, with F a forward pass.
+//!
+//! CVPO's critics do no actor pass, but its E-step values K sampled actions
+//! per state in one batched pass of K·B rows: 1 + 3 + K per ensemble. Its
+//! actor runs on s′ (1), as π_old on s (1), forward and backward in the
+//! M-step (3) and once more for the KL of the step taken (1):
+//! `FLOPs = (4 + K) Σ_C F(C) + 6 F(A)` with one M-step iteration.
 
 /// A critic ensemble's shape.
 #[derive(Clone, Debug, PartialEq)]
@@ -42,8 +48,9 @@ pub fn mlp_forward_flops(widths: &[usize], batch: usize) -> f64 {
     2.0 * (batch * macs) as f64
 }
 
-/// FLOPs of one update (see the module documentation).
-pub fn update_flops(shape: &UpdateShape) -> f64 {
+/// FLOPs of one forward pass of the actor and of every ensemble together,
+/// on the batch.
+fn forward_flops(shape: &UpdateShape) -> (f64, f64) {
     let actor_widths: Vec<usize> = std::iter::once(shape.obs)
         .chain(shape.actor_hidden.iter().copied())
         .chain(std::iter::once(shape.actor_outputs))
@@ -60,7 +67,21 @@ pub fn update_flops(shape: &UpdateShape) -> f64 {
             e.members as f64 * mlp_forward_flops(&widths, shape.batch)
         })
         .sum();
+    (actor, critics)
+}
+
+/// FLOPs of one update of the SAC family and TD3 (see the module
+/// documentation).
+pub fn update_flops(shape: &UpdateShape) -> f64 {
+    let (actor, critics) = forward_flops(shape);
     6.0 * critics + 4.0 * actor
+}
+
+/// FLOPs of one CVPO update with `samples` (K) actions per state and one
+/// M-step iteration (see the module documentation).
+pub fn cvpo_update_flops(shape: &UpdateShape, samples: usize) -> f64 {
+    let (actor, critics) = forward_flops(shape);
+    (4.0 + samples as f64) * critics + 6.0 * actor
 }
 
 #[cfg(test)]
@@ -86,5 +107,7 @@ mod tests {
             }],
         };
         assert_eq!(update_flops(&shape), 1408.0);
+        // CVPO with K = 16: (4 + 16)·192 + 6·64 = 4224.
+        assert_eq!(cvpo_update_flops(&shape, 16), 4224.0);
     }
 }

@@ -1,5 +1,5 @@
 //! `aec bench [--quick] [--json]`: the matmul peak of this machine, one
-//! update of SAC, AECSAC, TQC and AECTQC at the standard sizes (with their
+//! update of SAC, AECSAC, TQC, AECTQC and CVPO at the standard sizes (with their
 //! GFLOP/s and fraction of the peak), what each optimisation buys, replay
 //! sampling and memory, and the speed of the native tasks. Each timing is
 //! the median of repeated runs, with their min and max. Timings are for comparing builds on one machine in one
@@ -18,7 +18,7 @@ use tch::{Device, Kind, Tensor};
 mod ablations;
 pub mod flops;
 
-use flops::{update_flops, EnsembleShape, UpdateShape};
+use flops::{cvpo_update_flops, update_flops, EnsembleShape, UpdateShape};
 use rand::Rng as _;
 use serde::Serialize;
 
@@ -130,8 +130,8 @@ pub fn run(quick: bool, json: bool) -> anyhow::Result<()> {
     drop(replay);
 
     let update_reps = if quick { 2 } else { 30 };
-    for (name, agent, ensembles) in UPDATES {
-        let gflop = update_flops(&standard_shape(ensembles())) / 1e9;
+    for (name, agent, flop_count) in UPDATES {
+        let gflop = flop_count() / 1e9;
         for threads in [1, 2] {
             tch::set_num_threads(threads as i32);
             let config: Box<dyn AgentConfig> = serde_yaml_ng::from_str(agent)?;
@@ -277,25 +277,31 @@ fn replay_sample_micros(replay: &mut ReplayBuffer, reps: usize) -> Vec<f64> {
 /// The agents whose update is timed, at their defaults: actor [256, 256];
 /// SAC critics 2 × [256, 256]; AECSAC adds 10 cost critics [256, 256]; TQC
 /// critics 5 × 25 atoms × [512, 512, 512]; AECTQC adds as many quantile cost
-/// critics. The constrained ones run AEC and the PID multiplier. The third
-/// entry gives the critic ensembles for the FLOP count.
-type UpdateEntry = (&'static str, &'static str, fn() -> Vec<EnsembleShape>);
-const UPDATES: [UpdateEntry; 4] = [
+/// critics; CVPO 2 reward and 2 cost critics [256, 256] with K = 16 samples
+/// per state. The constrained SAC-family ones run AEC and the PID
+/// multiplier. The third entry counts an update's FLOPs.
+type UpdateEntry = (&'static str, &'static str, fn() -> f64);
+const UPDATES: [UpdateEntry; 5] = [
     ("SAC, 2 critics [256, 256]", "{type: sac}", || {
-        vec![sac_critics(2)]
+        update_flops(&standard_shape(vec![sac_critics(2)]))
     }),
     (
         "AECSAC, + 10 cost critics",
         "{type: sac, cost_critic: {}}",
-        || vec![sac_critics(2), sac_critics(10)],
+        || update_flops(&standard_shape(vec![sac_critics(2), sac_critics(10)])),
     ),
     ("TQC, 5 x 25 [512, 512, 512]", "{type: tqc}", || {
-        vec![tqc_critics()]
+        update_flops(&standard_shape(vec![tqc_critics()]))
     }),
     (
         "AECTQC, + 5 x 25 cost critics",
         "{type: tqc, cost_critic: {ensemble: {type: quantile}}}",
-        || vec![tqc_critics(), tqc_critics()],
+        || update_flops(&standard_shape(vec![tqc_critics(), tqc_critics()])),
+    ),
+    (
+        "CVPO, 2 + 2 critics [256, 256], K = 16",
+        "{type: cvpo, actor: {hidden: [256, 256]}, e_step: {samples: 16}}",
+        || cvpo_update_flops(&standard_shape(vec![sac_critics(2), sac_critics(2)]), 16),
     ),
 ];
 

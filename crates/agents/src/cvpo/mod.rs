@@ -1,0 +1,251 @@
+//! Constrained Variational Policy Optimization (Liu et al., ICML 2022),
+//! an EM method, written against the plugin roles like the other agents.
+//!
+//! - [`config`]: the YAML block `agent: { type: cvpo, … }`.
+//! - [`e_step`]: the convex dual over (η, λ), solved exactly, and the
+//!   non-parametric weights q(a|s).
+//! - [`update`]: one update: TD for both critics, the E-step, the M-step.
+//! - [`cost`]: the cost critic with its bound q_c and its diagnostics.
+//! - this file: construction, acting, and saved state.
+//!
+//! Its reward and cost critics are each a CriticEnsemble plus a
+//! TargetReducer (`mlp` × 2 + `min` by default), so
+//! `cost_critic.reducer: {type: aec}` makes AEC-CVPO, with the probe
+//! feeding AEC's K as in AECSAC.
+
+pub mod config;
+pub mod cost;
+pub mod e_step;
+pub mod update;
+
+use aec_core::rng::Rng;
+use aec_core::{
+    ActMode, Agent, AgentSpec, BuildContext, ConstraintInfo, CriticValues, Metrics, PluginState,
+    ProbeReport, ProbeSettings, ReplayBuffer, Result, Stateful,
+};
+use aec_nn::{load_store, save_store, Adam, AdamConfig, GaussianActor};
+use tch::{nn, Device, Tensor};
+
+pub use config::{CvpoConfig, CvpoCostConfig, EStepConfig, MStepConfig};
+
+use crate::action_units::ActionUnits;
+use crate::agent_core::AgentCore;
+use crate::noise::standard_normal;
+use cost::CostCritic;
+
+/// The metrics CVPO reports itself, beside its critics' plugins.
+pub mod metric_names {
+    pub const ETA: &str = "cvpo/eta";
+    pub const LAMBDA: &str = "cvpo/lambda";
+    pub const E_STEP_KL: &str = "cvpo/e_step_kl";
+    pub const E_STEP_COST: &str = "cvpo/e_step_cost";
+    pub const ESS: &str = "cvpo/ess";
+    pub const KL_MEAN: &str = "cvpo/kl_mean";
+    pub const KL_STD: &str = "cvpo/kl_std";
+    pub const ALPHA_MEAN: &str = "cvpo/alpha_mean";
+    pub const ALPHA_STD: &str = "cvpo/alpha_std";
+    /// All of them, in column order.
+    pub const ALL: [&str; 9] = [
+        ETA,
+        LAMBDA,
+        E_STEP_KL,
+        E_STEP_COST,
+        ESS,
+        KL_MEAN,
+        KL_STD,
+        ALPHA_MEAN,
+        ALPHA_STD,
+    ];
+}
+
+/// The duals CVPO carries from one update to the next.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Duals {
+    /// The E-step's temperature η (the warm start of the next solve).
+    pub eta: f64,
+    /// The E-step's cost multiplier λ.
+    pub lambda: f64,
+    /// The M-step's multiplier of the mean's KL.
+    pub alpha_mean: f64,
+    /// The M-step's multiplier of the standard deviation's KL.
+    pub alpha_std: f64,
+}
+
+/// A CVPO agent: a Gaussian actor and its old copy π_old, a reward critic
+/// and a cost critic (each an ensemble with its reducer), and the duals.
+#[derive(Debug)]
+pub struct Cvpo {
+    pub(crate) config: CvpoConfig,
+    pub(crate) actor_store: nn::VarStore,
+    pub(crate) actor: GaussianActor,
+    pub(crate) old_store: nn::VarStore,
+    pub(crate) old_actor: GaussianActor,
+    pub(crate) actor_adam: Adam,
+    /// Units, random streams, the update counter and the reward critic
+    /// (its constraint head is empty: CVPO's cost side is [`CostCritic`]).
+    pub(crate) core: AgentCore,
+    pub(crate) cost: CostCritic,
+    pub(crate) duals: Duals,
+}
+
+impl Cvpo {
+    /// Builds the networks from libtorch's seeded generator (actor, then
+    /// reward critic, then cost critic) and the plugins from their configs.
+    pub fn new(config: &CvpoConfig, ctx: &BuildContext, spec: &AgentSpec) -> Result<Self> {
+        let obs_dim = spec.observation_space.dim();
+        let act_dim = spec.action_space.dim();
+        let build = |store: &nn::VarStore| {
+            GaussianActor::new(
+                &(store.root() / "actor"),
+                obs_dim,
+                &config.actor.hidden,
+                act_dim,
+            )
+        };
+        let actor_store = nn::VarStore::new(Device::Cpu);
+        let actor = build(&actor_store);
+        let mut old_store = nn::VarStore::new(Device::Cpu);
+        let old_actor = build(&old_store);
+        old_store
+            .copy(&actor_store)
+            .expect("the actor and its old copy have the same variables");
+        old_store.freeze();
+        let actor_adam = Adam::new(
+            actor_store.trainable_variables(),
+            AdamConfig::with_lr(config.actor.lr),
+        );
+        let core = AgentCore::new("CVPO", ctx, &config.reward_critic, None, spec, config.gamma)?;
+        let cost = CostCritic::new(
+            &config.cost_critic,
+            &ctx.child("cost_critic"),
+            spec,
+            config.gamma,
+        )?;
+        Ok(Cvpo {
+            config: config.clone(),
+            actor_store,
+            actor,
+            old_store,
+            old_actor,
+            actor_adam,
+            core,
+            cost,
+            duals: Duals {
+                eta: config.e_step.initial_eta,
+                lambda: 0.0,
+                alpha_mean: 0.0,
+                alpha_std: 0.0,
+            },
+        })
+    }
+
+    /// The duals after the last update.
+    pub fn duals(&self) -> Duals {
+        self.duals
+    }
+
+    /// A sample of the policy, clipped to the action box, noise from `rng`.
+    fn sample_with(
+        actor: &GaussianActor,
+        units: &ActionUnits,
+        obs: &[f32],
+        rng: &mut Rng,
+    ) -> Vec<f32> {
+        let obs = Tensor::from_slice(obs).view([1, -1]);
+        let noise = standard_normal(rng, 1, units.dim());
+        let unit = tch::no_grad(|| actor.sample_clipped(&obs, &noise));
+        units.to_env(&unit)
+    }
+
+    /// Makes π_old the current actor.
+    pub(crate) fn refresh_old_policy(&mut self) {
+        self.old_store
+            .copy(&self.actor_store)
+            .expect("the actor and its old copy have the same variables");
+    }
+}
+
+impl Agent for Cvpo {
+    fn act(&mut self, obs: &[f32], mode: ActMode) -> Vec<f32> {
+        match mode {
+            ActMode::Deterministic => {
+                let obs = Tensor::from_slice(obs).view([1, -1]);
+                let unit = tch::no_grad(|| self.actor.mode(&obs));
+                self.core.units.to_env(&unit)
+            }
+            ActMode::Explore => Cvpo::sample_with(
+                &self.actor,
+                &self.core.units,
+                obs,
+                &mut self.core.exploration_rng,
+            ),
+        }
+    }
+
+    fn act_sampled(&mut self, obs: &[f32], rng: &mut Rng) -> Vec<f32> {
+        Cvpo::sample_with(&self.actor, &self.core.units, obs, rng)
+    }
+
+    fn constraint(&self) -> Option<ConstraintInfo> {
+        Some(self.cost.info())
+    }
+
+    fn observe_episode_start(&mut self, obs: &[f32]) {
+        self.cost.observe_episode_start(obs);
+    }
+
+    fn update(&mut self, replay: &mut ReplayBuffer, metrics: &mut Metrics) -> Result<()> {
+        let batch = replay.sample(self.config.batch_size, &mut self.core.sampling_rng);
+        update::update(self, &batch, replay, metrics)
+    }
+
+    fn gamma(&self) -> f64 {
+        self.config.gamma
+    }
+
+    fn critic_values(&self, obs: &Tensor, action: &Tensor) -> CriticValues {
+        let unit_action = self.core.units.to_unit(action);
+        CriticValues {
+            reward: self.core.reward.values(obs, &unit_action),
+            cost: Some(self.cost.critic.values(obs, &unit_action)),
+        }
+    }
+
+    fn probe_settings(&self) -> Option<ProbeSettings> {
+        self.cost.probe_settings()
+    }
+
+    fn observe_probe(&mut self, report: &ProbeReport) {
+        self.cost.observe_probe(report);
+    }
+
+    fn extra_metric_names(&self) -> Vec<String> {
+        let mut all = self.core.metric_names();
+        all.extend(self.cost.metric_names());
+        all.extend(metric_names::ALL.iter().map(|n| n.to_string()));
+        all
+    }
+}
+
+impl Stateful for Cvpo {
+    fn state(&self) -> Result<PluginState> {
+        let mut state = PluginState::new();
+        state
+            .with_part("actor_adam", self.actor_adam.state()?)
+            .with_part("cost", self.cost.state()?)
+            .put("duals", self.duals);
+        self.core.save_into(&mut state)?;
+        save_store(&mut state, "actor", &self.actor_store);
+        save_store(&mut state, "old_actor", &self.old_store);
+        Ok(state)
+    }
+
+    fn load_state(&mut self, state: &PluginState) -> Result<()> {
+        load_store(state, "actor", &self.actor_store)?;
+        load_store(state, "old_actor", &self.old_store)?;
+        self.actor_adam.load_state(&state.part("actor_adam")?)?;
+        self.cost.load_state(&state.part("cost")?)?;
+        self.duals = state.get("duals")?;
+        self.core.load_from(state)
+    }
+}
