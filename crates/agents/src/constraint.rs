@@ -250,6 +250,26 @@ pub(crate) fn cost_gamma(
     }
 }
 
+/// Ĵc = mean C(s0, π(s0)) over `batch` states drawn from `start_states`,
+/// the mean over members and atoms, actions from `policy` (`[B, O] → [B,
+/// A]`); `None` while the buffer holds no state.
+pub(crate) fn estimate_at_start_states(
+    critic: &Critic,
+    start_states: &mut dyn StartStateBuffer,
+    batch: usize,
+    replay: &mut ReplayBuffer,
+    rng: &mut Rng,
+    policy: impl FnOnce(&Tensor) -> Tensor,
+) -> Option<f64> {
+    let states = start_states.sample(batch, replay, rng)?;
+    Some(tch::no_grad(|| {
+        critic
+            .values(&states, &policy(&states))
+            .mean(Kind::Float)
+            .double_value(&[])
+    }))
+}
+
 /// The task's cost limit, or the error that a cost critic needs one.
 pub(crate) fn required_limit(spec: &AgentSpec, ctx: &BuildContext) -> Result<CostLimit> {
     spec.cost_limit.ok_or_else(|| {
@@ -372,19 +392,14 @@ impl ConstraintHead {
                     .collect();
                 (!costs.is_empty()).then(|| costs.iter().sum::<f64>() / costs.len() as f64)
             }
-            _ => {
-                let states = self.start_states.sample(
-                    self.config.multiplier_batch,
-                    replay,
-                    &mut self.rng,
-                )?;
-                Some(tch::no_grad(|| {
-                    let action = policy(&states);
-                    self.values(&states, &action)
-                        .mean(Kind::Float)
-                        .double_value(&[])
-                }))
-            }
+            _ => estimate_at_start_states(
+                &self.critic,
+                self.start_states.as_mut(),
+                self.config.multiplier_batch,
+                replay,
+                &mut self.rng,
+                policy,
+            ),
         }
     }
 

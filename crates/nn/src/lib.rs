@@ -32,4 +32,4 @@ pub use gaussian_actor::{decoupled_gaussian_kl, Gaussian, GaussianActor};
 pub use mlp::Mlp;
 pub use polyak::polyak_update;
 pub use quantile::{quantile_huber_loss, quantile_huber_loss_pairwise, quantile_midpoints};
-pub use store_state::{load_store, save_store, sorted_variables};
+pub use store_state::{load_store, save_store, sorted_variables, with_frozen_copy};

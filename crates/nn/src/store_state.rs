@@ -29,3 +29,20 @@ pub fn load_store(state: &PluginState, prefix: &str, store: &nn::VarStore) -> Re
         Ok(())
     })
 }
+
+/// A network and a frozen copy of it (a target network, or an old policy),
+/// each in its own store: `build` makes the network in a store, and the
+/// copy starts with the network's weights.
+pub fn with_frozen_copy<T>(
+    build: impl Fn(&nn::VarStore) -> T,
+) -> ((nn::VarStore, T), (nn::VarStore, T)) {
+    let store = nn::VarStore::new(tch::Device::Cpu);
+    let network = build(&store);
+    let mut copy_store = nn::VarStore::new(tch::Device::Cpu);
+    let copy = build(&copy_store);
+    copy_store
+        .copy(&store)
+        .expect("a network and its copy have the same variables");
+    copy_store.freeze();
+    ((store, network), (copy_store, copy))
+}

@@ -17,10 +17,10 @@ use aec_core::{
     AgentSpec, BiasFeedback, BuildContext, ConstraintInfo, CriticSpec, Metrics, PluginState,
     ProbeReport, ProbeSettings, ReplayBuffer, Result, StartStateBuffer, Stateful,
 };
-use tch::{Kind, Tensor};
+use tch::Tensor;
 
 use super::config::CvpoCostConfig;
-use crate::constraint::{cost_gamma, required_limit, SLOT};
+use crate::constraint::{cost_gamma, estimate_at_start_states, required_limit, SLOT};
 use crate::critic::{Critic, CriticConfig};
 
 /// The built cost side of a CVPO agent.
@@ -144,16 +144,14 @@ impl CostCritic {
     ) {
         self.updates += 1;
         if self.updates % self.config.jc_every as u64 == 0 {
-            if let Some(states) =
-                self.start_states
-                    .sample(self.config.jc_batch, replay, &mut self.rng)
-            {
-                let jc = tch::no_grad(|| {
-                    self.critic
-                        .values(&states, &policy(&states))
-                        .mean(Kind::Float)
-                        .double_value(&[])
-                });
+            if let Some(jc) = estimate_at_start_states(
+                &self.critic,
+                self.start_states.as_mut(),
+                self.config.jc_batch,
+                replay,
+                &mut self.rng,
+                policy,
+            ) {
                 self.jc_estimate = Some(jc);
                 metrics.push(names::CONSTRAINT_JC_ESTIMATE, jc);
             }

@@ -23,8 +23,8 @@ use aec_core::{
     ActMode, Agent, AgentSpec, BuildContext, ConstraintInfo, CriticValues, Metrics, PluginState,
     ProbeReport, ProbeSettings, ReplayBuffer, Result, Stateful,
 };
-use aec_nn::{load_store, save_store, Adam, AdamConfig, GaussianActor};
-use tch::{nn, Device, Tensor};
+use aec_nn::{load_store, save_store, with_frozen_copy, Adam, AdamConfig, GaussianActor};
+use tch::{nn, Tensor};
 
 pub use config::{CvpoConfig, CvpoCostConfig, EStepConfig, MStepConfig};
 
@@ -102,14 +102,7 @@ impl Cvpo {
                 act_dim,
             )
         };
-        let actor_store = nn::VarStore::new(Device::Cpu);
-        let actor = build(&actor_store);
-        let mut old_store = nn::VarStore::new(Device::Cpu);
-        let old_actor = build(&old_store);
-        old_store
-            .copy(&actor_store)
-            .expect("the actor and its old copy have the same variables");
-        old_store.freeze();
+        let ((actor_store, actor), (old_store, old_actor)) = with_frozen_copy(build);
         let actor_adam = Adam::new(
             actor_store.trainable_variables(),
             AdamConfig::with_lr(config.actor.lr),

@@ -15,8 +15,11 @@ use aec_core::{
     EstimatedPolicy, Metrics, PluginState, ProbeReport, ProbeSettings, ReplayBuffer, Result,
     Stateful,
 };
-use aec_nn::{load_store, save_store, sorted_variables, Adam, AdamConfig, DeterministicActor};
-use tch::{nn, Device, Tensor};
+use aec_nn::{
+    load_store, save_store, sorted_variables, with_frozen_copy, Adam, AdamConfig,
+    DeterministicActor,
+};
+use tch::{nn, Tensor};
 
 use crate::action_units::ActionUnits;
 use crate::agent_core::AgentCore;
@@ -54,14 +57,7 @@ impl Td3 {
                 act_dim,
             )
         };
-        let actor_store = nn::VarStore::new(Device::Cpu);
-        let actor = build(&actor_store);
-        let mut target_actor_store = nn::VarStore::new(Device::Cpu);
-        let target_actor = build(&target_actor_store);
-        target_actor_store
-            .copy(&actor_store)
-            .expect("online and target actors have the same variables");
-        target_actor_store.freeze();
+        let ((actor_store, actor), (target_actor_store, target_actor)) = with_frozen_copy(build);
         let params = |store: &nn::VarStore| -> Vec<Tensor> {
             sorted_variables(store)
                 .into_iter()
