@@ -1,6 +1,6 @@
 //! Refactors change no behaviour: four seeded presets (SAC, AECSAC, AECTQC
 //! and TD3Lag on `point_run`, 3000 steps) log exactly the metrics recorded
-//! in `tests/fixtures/behaviour/` (see its README), bit for bit.
+//! in `tests/fixtures/behaviour/<vendor>/` (see its README), bit for bit.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -24,9 +24,31 @@ const ADDED: &[&str] = &[
     "eval/stochastic_discounted_cost",
 ];
 
+/// The fixtures of this host's CPU vendor. Pinned to AVX2, MKL still takes
+/// other code paths on AMD than on Intel, so each vendor has its own
+/// recording (see the fixtures' README).
+fn vendor() -> &'static str {
+    let info = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
+    let vendor = info
+        .lines()
+        .find_map(|line| line.strip_prefix("vendor_id"))
+        .and_then(|rest| rest.split(':').nth(1))
+        .map(str::trim)
+        .unwrap_or("unknown");
+    match vendor {
+        "GenuineIntel" => "intel",
+        "AuthenticAMD" => "amd",
+        other => panic!(
+            "no behaviour fixtures for CPU vendor `{other}`: record them as \
+             tests/fixtures/behaviour/README.md says"
+        ),
+    }
+}
+
 fn fixture(algorithm: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("tests/fixtures/behaviour")
+        .join(vendor())
         .join(algorithm)
 }
 
