@@ -66,7 +66,7 @@ mod tests {
     fn every_default_names_a_registered_plugin_of_its_role() {
         super::link_all();
         let all = aec_core::defaults::all();
-        assert_eq!(all.len(), 11, "{all:?}");
+        assert_eq!(all.len(), 13, "{all:?}");
         for default in all {
             let yaml: serde_yaml_ng::Value = serde_yaml_ng::from_str(default.yaml).unwrap();
             let name = yaml["type"].as_str().unwrap();
