@@ -129,8 +129,9 @@ impl DualProblem<'_> {
     /// The `ln η` in the box at which the weights' KL is ε for this λ,
     /// from `start`: Newton's method on the monotone KL(ln η), whose slope
     /// is −Var_w(z), bisecting where a step leaves the bracket or the slope
-    /// vanishes (one-hot weights). The 2-D solve starts from it, since from
-    /// a temperature far too small the dual is flat to first order.
+    /// vanishes (one-hot weights, where a temperature far too small leaves
+    /// the dual flat to first order). The solve over λ calls it at every λ
+    /// it tries.
     fn fit_temperature(&self, start: f64, lambda: f64) -> (f64, DualPoint) {
         let (mut low, mut high) = self.log_eta_bounds();
         let mut u = start.clamp(low, high);
