@@ -242,3 +242,18 @@ impl Stateful for Cvpo {
         self.core.load_from(state)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use aec_core::registry::{self, Role};
+
+    /// The names the update logs and the ones the plugin declares (with
+    /// their meanings, for the metric reference) are written in two places,
+    /// since `plugin!` takes literals: they must be the same list.
+    #[test]
+    fn the_logged_metric_names_are_the_declared_ones() {
+        let entry = registry::find(Role::Agent, "cvpo").unwrap();
+        let declared: Vec<&str> = entry.metrics.iter().map(|(name, _)| *name).collect();
+        assert_eq!(declared, super::metric_names::ALL.to_vec());
+    }
+}
