@@ -51,6 +51,7 @@ fn sigint_leaves_a_checkpoint_that_resumes() {
         &TrainOptions {
             progress: false,
             pause_at: Some(step + 10),
+            observer: None,
             ..TrainOptions::new(&run_dir)
         },
         &[],

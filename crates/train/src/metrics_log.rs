@@ -181,6 +181,14 @@ impl MetricsLog {
     /// Writes the interval's means as the row of `step`, returns them, and
     /// starts a new interval. Metrics without a column still reach
     /// TensorBoard.
+    /// The means the next row would write, without writing it.
+    pub fn pending_means(&self) -> HashMap<String, f64> {
+        self.pending
+            .iter()
+            .map(|(name, (sum, count))| (name.clone(), sum / *count as f64))
+            .collect()
+    }
+
     pub fn write_row(&mut self, step: u64) -> Result<HashMap<String, f64>> {
         let means: HashMap<String, f64> = self
             .pending

@@ -1,5 +1,7 @@
 //! How to run a training session, and how it ended.
 
+use std::collections::HashMap;
+use std::fmt;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
@@ -22,6 +24,46 @@ pub struct TrainOptions {
     /// Stop the same way once this many steps are done: a run can be split
     /// into sessions, and tests stop runs at an exact step.
     pub pause_at: Option<u64>,
+    /// Sees every evaluation, the final one included, with the metrics of
+    /// the log row written at that step (or, between rows, the evaluation
+    /// and the means gathered so far for the next row); returning
+    /// [`Verdict::Stop`] stops the run as a pause does, with a checkpoint.
+    /// The Python binding's callback and Ray Tune's schedulers act through it.
+    pub observer: Option<EvaluationObserver>,
+}
+
+/// What an [`EvaluationObserver`] says after a row.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Verdict {
+    /// Train on.
+    Continue,
+    /// Write a checkpoint and return [`Outcome::Stopped`].
+    Stop,
+}
+
+/// A function of `(step, metrics)`, the metrics by their `metrics.csv`
+/// names; see [`TrainOptions::observer`].
+#[derive(Clone)]
+pub struct EvaluationObserver(Arc<ObserverFn>);
+
+type ObserverFn = dyn Fn(u64, &HashMap<String, f64>) -> Verdict + Send + Sync;
+
+impl EvaluationObserver {
+    /// Wraps `f`.
+    pub fn new(f: impl Fn(u64, &HashMap<String, f64>) -> Verdict + Send + Sync + 'static) -> Self {
+        EvaluationObserver(Arc::new(f))
+    }
+
+    /// Shows the row at `step` to the observer.
+    pub fn observe(&self, step: u64, row: &HashMap<String, f64>) -> Verdict {
+        (self.0)(step, row)
+    }
+}
+
+impl fmt::Debug for EvaluationObserver {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("EvaluationObserver(..)")
+    }
 }
 
 impl TrainOptions {
@@ -32,6 +74,7 @@ impl TrainOptions {
             progress: true,
             stop: None,
             pause_at: None,
+            observer: None,
         }
     }
 

@@ -2,6 +2,7 @@
 //! updates per iteration, the Monte-Carlo probe, periodic evaluation, log
 //! rows and checkpoints, and the end of the run.
 
+use std::collections::HashMap;
 use std::sync::atomic::Ordering;
 use std::time::Instant;
 
@@ -11,7 +12,7 @@ use rand::Rng as _;
 
 use crate::cursor::Cursor;
 use crate::metrics_log::MetricsLog;
-use crate::options::{Outcome, TrainOptions};
+use crate::options::{Outcome, TrainOptions, Verdict};
 use crate::probe::probe;
 use crate::progress::{Progress, RowSummary};
 use crate::run::{check_finite, Run};
@@ -56,6 +57,7 @@ impl Run {
         }
         let mut interval_start = (Instant::now(), cursor.step);
         let mut metrics = Metrics::new();
+        let mut observer_stop = false;
         let stop_requested = || {
             options
                 .stop
@@ -128,12 +130,15 @@ impl Run {
                     }
                 }
             }
-            if train.eval_every > 0 && done % train.eval_every as u64 == 0 && done < total {
+            let evaluated =
+                train.eval_every > 0 && done % train.eval_every as u64 == 0 && done < total;
+            if evaluated {
                 let e = self
                     .eval_plan
                     .run(self.agent.as_mut(), self.eval_env.as_mut())?;
                 e.record(log)?;
             }
+            let mut written_row = None;
             if done % train.log_every as u64 == 0 || done == total {
                 let elapsed = interval_start.0.elapsed().as_secs_f64().max(1e-9);
                 log.record(
@@ -148,6 +153,13 @@ impl Run {
                 last_row.update(&row);
                 progress.report(done, &last_row);
                 interval_start = (Instant::now(), done);
+                written_row = Some(row);
+            }
+            if let (true, Some(observer)) = (evaluated, &options.observer) {
+                // The row of this step when one was written, else the
+                // evaluation with the means gathered so far for the next.
+                let row = written_row.unwrap_or_else(|| log.pending_means());
+                observer_stop = observer.observe(done, &self.with_limit(row)) == Verdict::Stop;
             }
 
             cursor.step = done;
@@ -159,7 +171,7 @@ impl Run {
                          (interrupt again to stop at once)"
                     );
                 }
-                let stop = interrupted || options.pause_at == Some(done);
+                let stop = interrupted || observer_stop || options.pause_at == Some(done);
                 let periodic =
                     train.checkpoint_every > 0 && done % train.checkpoint_every as u64 == 0;
                 if stop || periodic {
@@ -183,8 +195,12 @@ impl Run {
             .eval_plan
             .run(self.agent.as_mut(), self.eval_env.as_mut())?;
         final_eval.record(log)?;
-        log.write_row(total)?;
+        let row = log.write_row(total)?;
         log.flush()?;
+        if let Some(observer) = &options.observer {
+            // The run ends here whatever the observer says.
+            let _ = observer.observe(total, &self.with_limit(row));
+        }
         progress.finish();
 
         let wall_s = wall_before + started.elapsed().as_secs_f64();
@@ -204,5 +220,18 @@ impl Run {
         let json = serde_json::to_string_pretty(&summary).expect("summaries serialise");
         run_dir::write_atomic(&self.dir.join("summary.json"), json.as_bytes())?;
         Ok(Outcome::Finished(summary))
+    }
+}
+
+impl Run {
+    /// `row` with `constraint/limit`, which rows log at their own steps
+    /// only: an observer comparing the evaluation with the limit finds it
+    /// at every evaluation, the final one included.
+    fn with_limit(&self, mut row: HashMap<String, f64>) -> HashMap<String, f64> {
+        if let Some(l) = &self.limit {
+            row.entry(names::CONSTRAINT_LIMIT.to_string())
+                .or_insert(l.bound.unwrap_or(l.limit));
+        }
+        row
     }
 }

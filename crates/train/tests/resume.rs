@@ -97,6 +97,7 @@ fn resumes_exactly(algorithm: &str, extra: &[&str], pause_at: u64) -> Vec<Vec<St
         &config(algorithm, extra),
         &TrainOptions {
             pause_at: Some(pause_at),
+            observer: None,
             ..quiet(&split)
         },
     )
@@ -186,6 +187,7 @@ fn a_truncated_newest_checkpoint_falls_back_to_the_previous_one_and_still_resume
         &config("sac", &[]),
         &TrainOptions {
             pause_at: Some(1000),
+            observer: None,
             ..quiet(&split)
         },
     )
@@ -365,6 +367,7 @@ fn resumed_controllers_take_their_gains_from_the_config() {
             &config("aecsac", &extra),
             &TrainOptions {
                 pause_at: Some(800),
+                observer: None,
                 ..quiet(&run)
             },
         )
@@ -382,4 +385,73 @@ fn resumed_controllers_take_their_gains_from_the_config() {
     assert_ne!(same.1, new.1, "β's new integral gain changed nothing");
     // Up to the pause both logged the same.
     assert_eq!(same.1[..6], new.1[..6]);
+}
+
+#[test]
+fn an_observer_sees_every_evaluation_between_rows_and_its_stop_is_a_pause() {
+    use std::sync::{Arc, Mutex};
+
+    use aec_train::{EvaluationObserver, Verdict};
+
+    let dir = tempfile::tempdir().unwrap();
+    // Evaluations at 300 and 600 fall between the rows of every 400 steps.
+    let config = config(
+        "saclag",
+        &[
+            "train.eval_every=300",
+            "train.log_every=400",
+            SMALL_COST[0],
+            SMALL_COST[1],
+            SMALL_COST[2],
+        ],
+    );
+    /// Each evaluation's step and metric names.
+    type Seen = Vec<(u64, Vec<String>)>;
+    let seen: Arc<Mutex<Seen>> = Arc::default();
+    let record = seen.clone();
+    let observer = EvaluationObserver::new(move |step, metrics| {
+        let mut names: Vec<String> = metrics.keys().cloned().collect();
+        names.sort();
+        let mut seen = record.lock().unwrap();
+        seen.push((step, names));
+        if seen.len() == 2 {
+            Verdict::Stop
+        } else {
+            Verdict::Continue
+        }
+    });
+    let run = dir.path().join("run");
+    let options = TrainOptions {
+        observer: Some(observer.clone()),
+        ..quiet(&run)
+    };
+    let outcome = train(&config, &options).unwrap();
+    assert!(
+        matches!(outcome, Outcome::Stopped { step: 600, .. }),
+        "{outcome:?}"
+    );
+    let seen_steps: Vec<u64> = seen.lock().unwrap().iter().map(|(s, _)| *s).collect();
+    assert_eq!(seen_steps, [300, 600]);
+    for (_, names) in seen.lock().unwrap().iter() {
+        for name in ["eval/return", "eval/stochastic_cost", "constraint/limit"] {
+            assert!(names.iter().any(|n| n == name), "{name} not in {names:?}");
+        }
+    }
+
+    // Resumed, it sees the rest, the final evaluation last, and logs what
+    // an uninterrupted run logs.
+    let resumed = resume(
+        &TrainOptions {
+            observer: Some(observer),
+            ..quiet(&run)
+        },
+        &[],
+    )
+    .unwrap();
+    assert!(resumed.summary().is_some());
+    let seen_steps: Vec<u64> = seen.lock().unwrap().iter().map(|(s, _)| *s).collect();
+    assert_eq!(seen_steps, [300, 600, 900, 1200, 1500]);
+    let whole = dir.path().join("whole");
+    train(&config, &quiet(&whole)).unwrap();
+    assert_eq!(metrics_without_timing(&run), metrics_without_timing(&whole));
 }

@@ -3,17 +3,18 @@
 use aec_core::registry::{self, Role};
 use serde::Serialize;
 
-#[derive(Serialize)]
-struct Listed {
-    role: Role,
-    name: &'static str,
-    summary: &'static str,
-    default_yaml: String,
+/// One registered plugin, as `aec plugins --json` lists it.
+#[derive(Debug, Serialize)]
+pub struct Listed {
+    pub role: Role,
+    pub name: &'static str,
+    pub summary: &'static str,
+    pub default_yaml: String,
 }
 
-/// Prints every registered plugin, grouped by role.
-pub fn run(json: bool) -> anyhow::Result<()> {
-    let listed: Vec<Listed> = registry::entries()
+/// Every registered plugin, in the registry's order.
+pub fn listing() -> Vec<Listed> {
+    registry::entries()
         .into_iter()
         .map(|e| Listed {
             role: e.role,
@@ -21,7 +22,12 @@ pub fn run(json: bool) -> anyhow::Result<()> {
             summary: e.summary,
             default_yaml: serde_yaml_ng::to_string(&(e.default_config)()).unwrap_or_default(),
         })
-        .collect();
+        .collect()
+}
+
+/// Prints every registered plugin, grouped by role.
+pub fn run(json: bool) -> anyhow::Result<()> {
+    let listed = listing();
     if json {
         out!("{}", serde_json::to_string_pretty(&listed)?);
         return Ok(());

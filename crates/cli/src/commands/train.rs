@@ -16,7 +16,97 @@ pub struct Session {
     pub pause_at: Option<u64>,
 }
 
-/// Loads the config (or the embedded default), trains, prints the summary.
+/// Where a run's config comes from.
+#[derive(Clone, Copy, Debug)]
+pub enum ConfigSource<'a> {
+    /// The embedded default ([`crate::DEFAULT_CONFIG`]).
+    Default,
+    /// A YAML file; its name (`aecsac` of `aecsac.yaml`) starts default run names.
+    File(&'a Path),
+    /// YAML text, from the Python binding's dicts: `name` is used in
+    /// messages, `preset` starts default run names.
+    Text {
+        name: &'a str,
+        text: &'a str,
+        preset: &'a str,
+    },
+}
+
+impl ConfigSource<'_> {
+    /// Loads the config and applies `overrides`.
+    pub fn load(self, overrides: &[String]) -> aec_core::Result<config::RunConfig> {
+        let source = match self {
+            ConfigSource::Default => Source::Text {
+                name: "the embedded default config",
+                text: crate::DEFAULT_CONFIG,
+            },
+            ConfigSource::File(path) => Source::File(path),
+            ConfigSource::Text { name, text, .. } => Source::Text { name, text },
+        };
+        config::load(source, overrides)
+    }
+
+    fn preset(self) -> String {
+        match self {
+            ConfigSource::Default => crate::DEFAULT_CONFIG_NAME.to_string(),
+            ConfigSource::File(path) => path.file_stem().map_or_else(
+                || crate::DEFAULT_CONFIG_NAME.to_string(),
+                |stem| stem.to_string_lossy().into_owned(),
+            ),
+            ConfigSource::Text { preset, .. } => preset.to_string(),
+        }
+    }
+}
+
+/// Loads the config, claims the run directory (`out`, or a new
+/// `runs/<preset>-<env>-<UTC time>`) and trains with the options that
+/// `options` makes for it. A run that fails before writing anything leaves
+/// no folder behind.
+pub fn train(
+    source: ConfigSource<'_>,
+    overrides: &[String],
+    out: Option<PathBuf>,
+    options: impl FnOnce(&Path) -> TrainOptions,
+) -> anyhow::Result<(PathBuf, Outcome)> {
+    let run_config = source.load(overrides)?;
+    for warning in run_config.warnings() {
+        eprintln!("warning: {warning}");
+    }
+    let (run_dir, claimed) = match out {
+        Some(dir) => (dir, false),
+        None => (
+            aec_train::run_dir::claim(&default_run_name(&source.preset(), &run_config)?)?,
+            true,
+        ),
+    };
+    let outcome = aec_train::train(&run_config, &options(&run_dir));
+    if outcome.is_err() && claimed {
+        let _ = std::fs::remove_dir(&run_dir);
+    }
+    let outcome = outcome.with_context(|| format!("training run {}", run_dir.display()))?;
+    Ok((run_dir, outcome))
+}
+
+/// Continues the run in `run_dir` from its newest valid checkpoint.
+pub fn resume_with(
+    run_dir: &Path,
+    overrides: &[String],
+    options: TrainOptions,
+) -> anyhow::Result<Outcome> {
+    aec_train::resume(&options, overrides)
+        .with_context(|| format!("resuming run {}", run_dir.display()))
+}
+
+/// Evaluates a checkpoint of `run_dir`.
+pub fn evaluate(
+    run_dir: &Path,
+    request: aec_train::EvalRequest,
+) -> anyhow::Result<aec_train::CheckpointEvaluation> {
+    aec_train::evaluate_checkpoint(run_dir, request)
+        .with_context(|| format!("evaluating run {}", run_dir.display()))
+}
+
+/// `aec train`: loads the config (or the embedded default), trains, prints the summary.
 pub fn run(
     config: Option<&Path>,
     overrides: &[String],
@@ -24,57 +114,24 @@ pub fn run(
     dry_run: bool,
     session: Session,
 ) -> anyhow::Result<()> {
-    let source = match config {
-        Some(path) => Source::File(path),
-        None => Source::Text {
-            name: "the embedded default config",
-            text: crate::DEFAULT_CONFIG,
-        },
-    };
-    let run_config = config::load(source, overrides)?;
+    let source = config.map_or(ConfigSource::Default, ConfigSource::File);
     if dry_run {
-        out!("{}", run_config.to_yaml().trim_end());
+        out!("{}", source.load(overrides)?.to_yaml().trim_end());
         return Ok(());
     }
-    for warning in run_config.warnings() {
-        eprintln!("warning: {warning}");
-    }
-    let (run_dir, claimed) = match out {
-        Some(dir) => (dir, false),
-        None => {
-            let preset = config
-                .and_then(|path| path.file_stem())
-                .map_or(crate::DEFAULT_CONFIG_NAME.to_string(), |stem| {
-                    stem.to_string_lossy().into_owned()
-                });
-            (
-                aec_train::run_dir::claim(&default_run_name(&preset, &run_config)?)?,
-                true,
-            )
-        }
-    };
-    let options = options(&run_dir, session);
-    let outcome = aec_train::train(&run_config, &options);
-    if outcome.is_err() && claimed {
-        // A run that failed before writing anything leaves no folder behind.
-        let _ = std::fs::remove_dir(&run_dir);
-    }
-    let outcome = outcome.with_context(|| format!("training run {}", run_dir.display()))?;
+    let (run_dir, outcome) = train(source, overrides, out, |dir| options(dir, session))?;
     report(&run_dir, &outcome)
 }
 
-/// Continues the run in `run_dir` from its newest valid checkpoint.
+/// `aec resume`: continues the run in `run_dir` and prints how it ended.
 pub fn resume(run_dir: PathBuf, overrides: &[String], session: Session) -> anyhow::Result<()> {
-    let options = options(&run_dir, session);
-    let outcome = aec_train::resume(&options, overrides)
-        .with_context(|| format!("resuming run {}", run_dir.display()))?;
+    let outcome = resume_with(&run_dir, overrides, options(&run_dir, session))?;
     report(&run_dir, &outcome)
 }
 
-/// Evaluates a checkpoint of `run_dir` and prints the result.
+/// `aec eval`: evaluates a checkpoint of `run_dir` and prints the result.
 pub fn eval(run_dir: &Path, request: aec_train::EvalRequest) -> anyhow::Result<()> {
-    let result = aec_train::evaluate_checkpoint(run_dir, request)
-        .with_context(|| format!("evaluating run {}", run_dir.display()))?;
+    let result = evaluate(run_dir, request)?;
     out!("{}", serde_json::to_string_pretty(&result)?);
     Ok(())
 }
@@ -85,27 +142,29 @@ fn options(run_dir: &Path, session: Session) -> TrainOptions {
         progress: !session.quiet,
         stop: Some(aec_train::stop_on_signals()),
         pause_at: session.pause_at,
+        observer: None,
     }
 }
 
 /// Prints the summary of a finished run, or how to continue a stopped one.
 fn report(run_dir: &Path, outcome: &Outcome) -> anyhow::Result<()> {
-    match outcome {
-        Outcome::Finished(summary) => out!("{}", serde_json::to_string_pretty(summary)?),
-        Outcome::Stopped { step, checkpoint } => {
-            if let Some(message) = outcome.how_to_continue(run_dir) {
-                eprintln!("{message}");
-            }
-            out!(
-                "{}",
-                serde_json::to_string_pretty(&serde_json::json!({
-                    "stopped_at_step": step,
-                    "checkpoint": checkpoint,
-                }))?
-            );
-        }
+    if let Some(message) = outcome.how_to_continue(run_dir) {
+        eprintln!("{message}");
     }
+    out!("{}", serde_json::to_string_pretty(&outcome_json(outcome))?);
     Ok(())
+}
+
+/// What `aec train` and `aec resume` print: the summary of a finished run,
+/// the step and checkpoint of a stopped one.
+pub fn outcome_json(outcome: &Outcome) -> serde_json::Value {
+    match outcome {
+        Outcome::Finished(summary) => serde_json::to_value(summary).expect("summaries serialise"),
+        Outcome::Stopped { step, checkpoint } => serde_json::json!({
+            "stopped_at_step": step,
+            "checkpoint": checkpoint,
+        }),
+    }
 }
 
 /// `runs/<preset>-<env>-<UTC time>`: the preset (the config file's name,

@@ -1,0 +1,63 @@
+"""The book's Python chapter: every Python block is one of the example
+files, and each example runs to its end (with a small budget)."""
+
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+
+from conftest import ROOT
+
+CHAPTER = ROOT / "book/src/python.md"
+EXAMPLES = ROOT / "python/examples"
+
+
+def run_example(name: str, cwd, **env: str) -> str:
+    # The examples name configs relative to the repository root and write
+    # runs/ below the current folder: run them in a scratch folder that sees
+    # the examples.
+    (cwd / "examples").symlink_to(ROOT / "examples")
+    done = subprocess.run(
+        [sys.executable, str(EXAMPLES / name)],
+        cwd=cwd,
+        env={**os.environ, **env},
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert done.returncode == 0, done.stdout + done.stderr
+    return done.stdout
+
+
+def test_every_python_block_of_the_chapter_is_an_example_that_runs_here():
+    text = CHAPTER.read_text()
+    blocks = re.findall(r"```python\n(.*?)```", text, flags=re.S)
+    assert blocks
+    included = []
+    for block in blocks:
+        match = re.fullmatch(r"\{\{#include \.\./\.\./python/examples/([a-z_]+\.py)(:[a-z_]+)?\}\}\n", block)
+        assert match, f"a Python block that no test runs:\n{block}"
+        included.append(match.group(1))
+    assert set(included) == {"train_and_read.py", "tune_search.py"}
+
+
+def test_train_and_read_stops_resumes_and_prints_the_evaluations(tmp_path):
+    out = run_example("train_and_read.py", tmp_path, AEC_EXAMPLE_STEPS="800")
+    assert "stopped at step 400" in out
+    assert "final return" in out
+    assert re.search(r"^\s*800\s", out, flags=re.M), out
+
+
+def test_tune_search_prints_the_best_configuration(tmp_path, ray_cluster):
+    out = run_example(
+        "tune_search.py",
+        tmp_path,
+        AEC_EXAMPLE_STEPS="600",
+        AEC_EXAMPLE_TRIALS="2",
+        AEC_EXAMPLE_STORAGE=str(tmp_path / "tune"),
+        RAY_ADDRESS=ray_cluster,
+    )
+    assert "best configuration: {'agent.cost_critic.multiplier.kp'" in out, out
+    assert "run folder " in out

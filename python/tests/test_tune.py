@@ -1,0 +1,57 @@
+"""aec.tune against a real Ray cluster, started on loopback for this module."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+ray = pytest.importorskip("ray")
+from ray import tune  # noqa: E402
+from ray.tune.schedulers import ASHAScheduler  # noqa: E402
+
+import aec.tune  # noqa: E402
+from conftest import PRESET, TINY  # noqa: E402
+
+def test_trials_ask_for_train_threads_cpus():
+    assert aec.tune.trainable(PRESET, {"train.threads": 2}).default_resource_request({}).required_resources == {
+        "CPU": 2
+    }
+    with pytest.raises(aec.ConfigError, match="train.stepz"):
+        aec.tune.trainable(PRESET, {"train.stepz": 2})
+
+
+def test_a_two_trial_search_completes_and_asha_stops_the_worse_trial_early(ray_cluster, tmp_path):
+    budget = {**TINY, "train.steps": 1500}  # evaluations at 300, 600, 900, 1200 and the final one
+    scheduler = ASHAScheduler(max_t=5, grace_period=1, reduction_factor=2)
+    tuner = tune.Tuner(
+        aec.tune.trainable(PRESET, budget),
+        # The logged limit is the metric, so that which trial is worse is
+        # certain; one trial at a time, so that the second meets the first's
+        # results at ASHA's first rung.
+        param_space={"env.cost.limit": tune.grid_search([10.0, 5.0])},
+        tune_config=tune.TuneConfig(
+            metric="constraint/limit", mode="max", scheduler=scheduler, max_concurrent_trials=1
+        ),
+        run_config=tune.RunConfig(storage_path=str(tmp_path), name="search", verbose=0),
+    )
+    results = tuner.fit()
+    assert results.num_errors == 0, [r.error for r in results]
+    by_limit = {r.config["env.cost.limit"]: r for r in results}
+
+    full, stopped = by_limit[10.0], by_limit[5.0]
+    assert full.metrics["training_iteration"] == 5
+    assert full.metrics["step"] == 1500
+    full_run = Path(full.path) / aec.tune.RUN_FOLDER
+    summary = json.loads((full_run / "summary.json").read_text())
+    assert summary["steps"] == 1500
+    assert full.metrics["eval/return"] == pytest.approx(summary["eval"]["return_mean"])
+
+    # ASHA stopped the other at its first result; its run wrote a checkpoint.
+    assert stopped.metrics["training_iteration"] == 1
+    assert stopped.metrics["step"] == 300
+    stopped_run = Path(stopped.path) / aec.tune.RUN_FOLDER
+    assert not (stopped_run / "summary.json").exists()
+    assert [p.name for p in (stopped_run / "checkpoints").iterdir() if p.name.startswith("step")]
+    assert (stopped_run / "config.yaml").read_text().count("limit: 5.0") == 1
