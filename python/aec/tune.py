@@ -106,7 +106,9 @@ class _AecTrainable(tune.Trainable):
         def work() -> None:
             try:
                 if resuming:
-                    outcome = aec.resume(self.run_dir, callback=callback, quiet=True)
+                    # The trainable's budget holds for a restored run too.
+                    budget = {"train.steps": self.total_steps}
+                    outcome = aec.resume(self.run_dir, budget, callback=callback, quiet=True)
                 else:
                     outcome = aec.train(
                         self.base_config, overrides, out=self.run_dir, callback=callback, quiet=True

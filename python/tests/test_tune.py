@@ -55,3 +55,66 @@ def test_a_two_trial_search_completes_and_asha_stops_the_worse_trial_early(ray_c
     assert not (stopped_run / "summary.json").exists()
     assert [p.name for p in (stopped_run / "checkpoints").iterdir() if p.name.startswith("step")]
     assert (stopped_run / "config.yaml").read_text().count("limit: 5.0") == 1
+
+
+DRIVER = """
+import sys
+import ray
+from ray import tune
+import aec.tune
+ray.init(address=sys.argv[1], logging_level="ERROR")
+overrides = {**__import__("json").loads(sys.argv[3]), "train.steps": 1_000_000}
+tuner = tune.Tuner(
+    aec.tune.trainable(sys.argv[2], overrides),
+    param_space={"seed": tune.grid_search([1, 2])},
+    run_config=tune.RunConfig(storage_path=sys.argv[4], name="restored", verbose=0),
+)
+tuner.fit()
+"""
+
+
+def test_an_interrupted_search_restored_resumes_each_run_from_its_checkpoint(ray_cluster, tmp_path):
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    from conftest import logged_rows
+
+    # A driver whose trials would run for hours, interrupted once both
+    # trials have logged rows: Tune stops the trials, whose runs write their
+    # checkpoints.
+    driver = subprocess.Popen(
+        [sys.executable, "-c", DRIVER, ray_cluster, str(PRESET), json.dumps(TINY), str(tmp_path)],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    deadline = time.monotonic() + 180
+    while True:
+        logs = list(tmp_path.glob("restored/*/run/metrics.csv"))
+        if len(logs) == 2 and all(len(p.read_text().splitlines()) > 4 for p in logs):
+            break
+        assert driver.poll() is None, driver.stderr.read()
+        assert time.monotonic() < deadline, "the trials logged nothing in 180 s"
+        time.sleep(0.2)
+    driver.send_signal(signal.SIGINT)
+    driver.communicate(timeout=180)
+    for log in logs:
+        assert list((log.parent / "checkpoints").iterdir()), log.parent
+
+    # Restored with a budget the runs can finish: each continues its run.
+    budget = {**TINY, "train.steps": 2000}
+    tuner = tune.Tuner.restore(
+        str(tmp_path / "restored"),
+        trainable=aec.tune.trainable(PRESET, budget),
+        resume_unfinished=True,
+    )
+    results = tuner.fit()
+    assert results.num_errors == 0, [r.error for r in results]
+    for result in results:
+        run = Path(result.path) / aec.tune.RUN_FOLDER
+        assert json.loads((run / "summary.json").read_text())["steps"] == 2000
+        whole = tmp_path / f"whole-{result.config['seed']}"
+        aec.train(PRESET, {**budget, "seed": result.config["seed"]}, out=whole, quiet=True)
+        assert logged_rows(run) == logged_rows(whole)
