@@ -82,7 +82,7 @@ fn resume_run(
     let work = session::Work::new(callback, quiet);
     session::run(py, work, move |options| {
         let options = options.for_dir(&run_dir);
-        let outcome = train::resume_with(&run_dir, &overrides, options)?;
+        let outcome = train::resume_with(options, &overrides)?;
         Ok((run_dir, outcome))
     })
 }

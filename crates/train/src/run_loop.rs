@@ -57,7 +57,6 @@ impl Run {
         }
         let mut interval_start = (Instant::now(), cursor.step);
         let mut metrics = Metrics::new();
-        let mut observer_stop = false;
         let stop_requested = || {
             options
                 .stop
@@ -139,6 +138,7 @@ impl Run {
                 e.record(log)?;
             }
             let mut written_row = None;
+            let mut observer_stop = false;
             if done % train.log_every as u64 == 0 || done == total {
                 let elapsed = interval_start.0.elapsed().as_secs_f64().max(1e-9);
                 log.record(

@@ -87,14 +87,10 @@ pub fn train(
     Ok((run_dir, outcome))
 }
 
-/// Continues the run in `run_dir` from its newest valid checkpoint.
-pub fn resume_with(
-    run_dir: &Path,
-    overrides: &[String],
-    options: TrainOptions,
-) -> anyhow::Result<Outcome> {
+/// Continues the run in `options.run_dir` from its newest valid checkpoint.
+pub fn resume_with(options: TrainOptions, overrides: &[String]) -> anyhow::Result<Outcome> {
     aec_train::resume(&options, overrides)
-        .with_context(|| format!("resuming run {}", run_dir.display()))
+        .with_context(|| format!("resuming run {}", options.run_dir.display()))
 }
 
 /// Evaluates a checkpoint of `run_dir`.
@@ -125,7 +121,7 @@ pub fn run(
 
 /// `aec resume`: continues the run in `run_dir` and prints how it ended.
 pub fn resume(run_dir: PathBuf, overrides: &[String], session: Session) -> anyhow::Result<()> {
-    let outcome = resume_with(&run_dir, overrides, options(&run_dir, session))?;
+    let outcome = resume_with(options(&run_dir, session), overrides)?;
     report(&run_dir, &outcome)
 }
 
