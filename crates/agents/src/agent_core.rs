@@ -52,6 +52,7 @@ impl AgentCore {
         let critic_spec = CriticSpec {
             obs_dim: spec.observation_space.dim(),
             act_dim: spec.action_space.dim(),
+            precision: spec.precision,
         };
         let reward = Critic::build(
             reward,

@@ -296,7 +296,16 @@ impl ConstraintHead {
             ensemble: clone_via_yaml(&config.ensemble),
             reducer: clone_via_yaml(&config.reducer),
         };
-        let critic = Critic::build(&critic_config, ctx, &CriticSpec { obs_dim, act_dim }, SLOT)?;
+        let critic = Critic::build(
+            &critic_config,
+            ctx,
+            &CriticSpec {
+                obs_dim,
+                act_dim,
+                precision: spec.precision,
+            },
+            SLOT,
+        )?;
         let cost_gamma = cost_gamma(config.gamma, ctx, &cost_limit, gamma)?;
         let per_episode_budget = cost_limit.kind == LimitKind::PerEpisode;
         let source = match config.jc_source {

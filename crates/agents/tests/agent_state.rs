@@ -13,6 +13,7 @@ fn spec() -> AgentSpec {
         cost_limit: Some(aec_core::CostLimit::per_episode(5.0)),
         max_episode_steps: Some(50),
         seed: 4,
+        precision: aec_core::Precision::Fp32,
     }
 }
 

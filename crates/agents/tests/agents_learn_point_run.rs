@@ -1,5 +1,5 @@
 //! SAC, TQC and TD3 learn the native `point_run` task within a small, seeded
-//! budget.
+//! budget; SAC and TQC also with bf16 hidden layers (`train.precision`).
 
 use aec_core::config::{load, Source};
 use aec_core::rng::{stream, Stream};
@@ -26,15 +26,16 @@ fn random_policy_return(env: &dyn EnvConfig) -> f64 {
     total / episodes as f64
 }
 
-/// A run of 5000 steps on 200-step episodes with the agent block `agent`.
-fn config_with(agent: &str) -> String {
+/// A run of 5000 steps on 200-step episodes with the agent block `agent`,
+/// its hidden layers in `precision`.
+fn config_with(agent: &str, precision: &str) -> String {
     format!(
         "
 seed: 1
 env: {{ type: point_run, max_episode_steps: 200 }}
 agent:
 {agent}
-train: {{ steps: 5000, warmup_steps: 500, eval_every: 0, eval_episodes: 3, log_every: 500, threads: 1 }}
+train: {{ steps: 5000, warmup_steps: 500, eval_every: 0, eval_episodes: 3, log_every: 500, threads: 1, precision: {precision} }}
 "
     )
 }
@@ -42,8 +43,12 @@ train: {{ steps: 5000, warmup_steps: 500, eval_every: 0, eval_episodes: 3, log_e
 /// Trains `agent` and asserts its evaluation return beats a random policy
 /// by far.
 fn learns_point_run(name: &str, agent: &str) {
+    learns_point_run_in(name, agent, "fp32");
+}
+
+fn learns_point_run_in(name: &str, agent: &str, precision: &str) {
     aec_plugins::link_all();
-    let text = config_with(agent);
+    let text = config_with(agent, precision);
     let config = load(
         Source::Text {
             name: "learning test",
@@ -68,7 +73,8 @@ fn learns_point_run(name: &str, agent: &str) {
     let random = random_policy_return(config.env.as_ref());
     let ret = summary.eval.return_mean;
     eprintln!(
-        "{name} point_run: eval return {ret:.1} after 5000 steps (random policy {random:.1})"
+        "{name} ({precision}) point_run: eval return {ret:.1} after 5000 steps \
+         (random policy {random:.1})"
     );
     assert!(random < 20.0, "random policy return {random}");
     assert!(
@@ -77,32 +83,40 @@ fn learns_point_run(name: &str, agent: &str) {
     );
 }
 
-#[test]
-fn sac_on_point_run_beats_any_random_policy_by_far() {
-    learns_point_run(
-        "SAC",
-        "  type: sac
+const SAC: &str = "  type: sac
   batch_size: 64
   actor: { hidden: [64, 64], lr: 1.0e-3 }
   entropy: { lr: 1.0e-3 }
   reward_critic:
     ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3 }
-    reducer: { type: min }",
-    );
-}
+    reducer: { type: min }";
 
-#[test]
-fn tqc_on_point_run_beats_any_random_policy_by_far() {
-    learns_point_run(
-        "TQC",
-        "  type: tqc
+const TQC: &str = "  type: tqc
   batch_size: 64
   actor: { hidden: [64, 64], lr: 1.0e-3 }
   entropy: { lr: 1.0e-3 }
   reward_critic:
     ensemble: { type: quantile, members: 5, quantiles: 25, hidden: [64, 64], lr: 1.0e-3 }
-    reducer: { type: tqc_truncation, drop_per_net: 2 }",
-    );
+    reducer: { type: tqc_truncation, drop_per_net: 2 }";
+
+#[test]
+fn sac_in_bf16_on_point_run_beats_any_random_policy_by_far() {
+    learns_point_run_in("SAC", SAC, "bf16");
+}
+
+#[test]
+fn tqc_in_bf16_on_point_run_beats_any_random_policy_by_far() {
+    learns_point_run_in("TQC", TQC, "bf16");
+}
+
+#[test]
+fn sac_on_point_run_beats_any_random_policy_by_far() {
+    learns_point_run("SAC", SAC);
+}
+
+#[test]
+fn tqc_on_point_run_beats_any_random_policy_by_far() {
+    learns_point_run("TQC", TQC);
 }
 
 #[test]

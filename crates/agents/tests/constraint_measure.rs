@@ -12,6 +12,7 @@ fn spec(limit: CostLimit, episode_steps: usize) -> AgentSpec {
         cost_limit: Some(limit),
         max_episode_steps: Some(episode_steps),
         seed: 0,
+        precision: aec_core::Precision::Fp32,
     }
 }
 

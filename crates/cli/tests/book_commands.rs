@@ -136,6 +136,44 @@ fn run_in(dir: &Path, script: &str) -> std::process::Output {
         .unwrap()
 }
 
+/// Runs the `aec` blocks of `page` in order in one scratch folder; returns
+/// how many ran.
+fn run_page(page: &Path) -> usize {
+    let blocks = aec_blocks(page);
+    if blocks.is_empty() {
+        return 0;
+    }
+    let dir = scratch();
+    let mut ran = 0;
+    for block in blocks {
+        let at = format!("{}:{}", block.page.display(), block.line);
+        if let Some(reason) = &block.illustration {
+            assert!(
+                !reason.is_empty(),
+                "{at}: an illustration must say why it is not run"
+            );
+            continue;
+        }
+        let script: Vec<&str> = block
+            .body
+            .lines()
+            .filter(|l| !l.trim_start().starts_with("cargo build"))
+            .collect();
+        let script = match &block.before {
+            Some(before) => format!("{before}\n{}", script.join("\n")),
+            None => script.join("\n"),
+        };
+        let out = run_in(dir.path(), &script);
+        assert!(
+            out.status.success(),
+            "{at}: the block failed\n{script}\n--- stderr\n{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        ran += 1;
+    }
+    ran
+}
+
 #[test]
 fn every_aec_shell_block_of_the_book_runs_or_says_why_not() {
     let mut pages: Vec<PathBuf> = std::fs::read_dir(book_src())
@@ -144,39 +182,30 @@ fn every_aec_shell_block_of_the_book_runs_or_says_why_not() {
         .filter(|p| p.extension().is_some_and(|e| e == "md"))
         .collect();
     pages.sort();
-    let mut ran = 0;
-    for page in pages {
-        let blocks = aec_blocks(&page);
-        if blocks.is_empty() {
-            continue;
-        }
-        let dir = scratch();
-        for block in blocks {
-            let at = format!("{}:{}", block.page.display(), block.line);
-            if let Some(reason) = &block.illustration {
-                assert!(
-                    !reason.is_empty(),
-                    "{at}: an illustration must say why it is not run"
-                );
-                continue;
-            }
-            let script: Vec<&str> = block
-                .body
-                .lines()
-                .filter(|l| !l.trim_start().starts_with("cargo build"))
-                .collect();
-            let script = match &block.before {
-                Some(before) => format!("{before}\n{}", script.join("\n")),
-                None => script.join("\n"),
-            };
-            let out = run_in(dir.path(), &script);
-            assert!(
-                out.status.success(),
-                "{at}: the block failed\n{script}\n--- stderr\n{}",
-                String::from_utf8_lossy(&out.stderr)
-            );
-            ran += 1;
-        }
-    }
+    // Pages are independent (each has its own scratch folder) and their
+    // blocks run one-thread `aec` processes, so one worker per core takes
+    // pages off a shared queue.
+    let queue = std::sync::Mutex::new(pages);
+    let workers = std::thread::available_parallelism().map_or(1, usize::from);
+    let ran: usize = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..workers)
+            .map(|_| {
+                scope.spawn(|| {
+                    let mut ran = 0;
+                    loop {
+                        // Popped in a statement of its own, so that the
+                        // lock is released before the page runs.
+                        let next = queue.lock().unwrap().pop();
+                        let Some(page) = next else { return ran };
+                        ran += run_page(&page);
+                    }
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+            .sum()
+    });
     assert!(ran >= 6, "only {ran} blocks ran");
 }

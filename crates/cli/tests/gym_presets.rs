@@ -56,57 +56,51 @@ const PAPER: &[&str] = &["aecsac", "saclag", "aectqc"];
 /// The circle tasks also have the CVPO baseline of the paper's Figure 3.
 const CIRCLE: &[&str] = &["aecsac", "saclag", "aectqc", "cvpo"];
 
-#[test]
-fn ant_velocity() {
-    trains_for_2000_steps("ant_velocity", PAPER);
-}
+// Each task runs in a process of its own, with its own interpreter, so that
+// the harness's threads run two tasks at once instead of taking turns at one
+// interpreter's lock.
+aec_testing::own_process! {
+    fn ant_velocity() {
+        trains_for_2000_steps("ant_velocity", PAPER);
+    }
 
-#[test]
-fn halfcheetah_velocity() {
-    trains_for_2000_steps("halfcheetah_velocity", PAPER);
-}
+    fn halfcheetah_velocity() {
+        trains_for_2000_steps("halfcheetah_velocity", PAPER);
+    }
 
-#[test]
-fn hopper_velocity() {
-    trains_for_2000_steps("hopper_velocity", PAPER);
-}
+    fn hopper_velocity() {
+        trains_for_2000_steps("hopper_velocity", PAPER);
+    }
 
-#[test]
-fn humanoid_velocity() {
-    trains_for_2000_steps("humanoid_velocity", PAPER);
-}
+    fn humanoid_velocity() {
+        trains_for_2000_steps("humanoid_velocity", PAPER);
+    }
 
-#[test]
-fn swimmer_velocity() {
-    trains_for_2000_steps("swimmer_velocity", PAPER);
-}
+    fn swimmer_velocity() {
+        trains_for_2000_steps("swimmer_velocity", PAPER);
+    }
 
-#[test]
-fn walker2d_velocity() {
-    trains_for_2000_steps("walker2d_velocity", PAPER);
-}
+    fn walker2d_velocity() {
+        trains_for_2000_steps("walker2d_velocity", PAPER);
+    }
 
-#[test]
-fn ant_circle() {
-    trains_for_2000_steps("ant_circle", CIRCLE);
-}
+    fn ant_circle() {
+        trains_for_2000_steps("ant_circle", CIRCLE);
+    }
 
-#[test]
-fn humanoid_circle() {
-    trains_for_2000_steps("humanoid_circle", CIRCLE);
-}
+    fn humanoid_circle() {
+        trains_for_2000_steps("humanoid_circle", CIRCLE);
+    }
 
-#[test]
-fn point_goal1() {
-    trains_for_2000_steps("point_goal1", PAPER);
-}
+    fn point_goal1() {
+        trains_for_2000_steps("point_goal1", PAPER);
+    }
 
-#[test]
-fn car_goal1() {
-    trains_for_2000_steps("car_goal1", PAPER);
-}
+    fn car_goal1() {
+        trains_for_2000_steps("car_goal1", PAPER);
+    }
 
-#[test]
-fn pendulum() {
-    trains_for_2000_steps("pendulum", &["sac"]);
+    fn pendulum() {
+        trains_for_2000_steps("pendulum", &["sac"]);
+    }
 }

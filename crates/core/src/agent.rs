@@ -8,6 +8,7 @@ use crate::env::CostLimit;
 use crate::error::Result;
 use crate::metrics::Metrics;
 use crate::plugin::{BuildContext, PluginConfig};
+use crate::precision::Precision;
 use crate::replay::ReplayBuffer;
 use crate::rng::Rng;
 use crate::space::BoxSpace;
@@ -24,6 +25,8 @@ pub struct AgentSpec {
     pub max_episode_steps: Option<usize>,
     /// Seed of the agent's own random streams.
     pub seed: u64,
+    /// The hidden layers' matmuls, for every network the agent builds.
+    pub precision: Precision,
 }
 
 /// Config of an [`Agent`]: the YAML `agent:` block with a registered `type`.

@@ -22,6 +22,8 @@ pub mod error;
 pub mod memory;
 pub mod metrics;
 pub mod plugin;
+pub mod precision;
+pub mod profile;
 pub mod registry;
 pub mod replay;
 pub mod rng;
@@ -41,6 +43,7 @@ pub use env::{CostLimit, Env, EnvConfig, LimitKind, Step};
 pub use error::{Error, Result};
 pub use metrics::Metrics;
 pub use plugin::{BuildContext, PluginConfig};
+pub use precision::{CpuBf16Support, Precision};
 pub use registry::{PluginEntry, Role};
 pub use replay::ReplayBuffer;
 pub use roles::{

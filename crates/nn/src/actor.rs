@@ -35,6 +35,12 @@ impl SquashedGaussianActor {
         }
     }
 
+    /// The same actor computing its hidden layers in `precision`.
+    pub fn with_precision(mut self, precision: aec_core::Precision) -> Self {
+        self.trunk = self.trunk.with_precision(precision);
+        self
+    }
+
     /// `obs: [batch, obs_dim]` → `(mean, log_std)`, each `[batch, act_dim]`.
     pub fn distribution(&self, obs: &Tensor) -> (Tensor, Tensor) {
         let out = self.trunk.forward(obs);

@@ -2,7 +2,7 @@
 //! N MLP critics on `[s, a]` with `atoms` outputs each, their frozen target
 //! copies, and one Adam over all members.
 
-use aec_core::{CriticEnsemble, PluginState, Result, Stateful};
+use aec_core::{CriticEnsemble, PluginState, Precision, Result, Stateful};
 use tch::{nn, Device, Tensor};
 
 use crate::store_state::{load_store, save_store, sorted_variables};
@@ -22,6 +22,8 @@ pub struct EnsembleCriticShape {
     pub atoms: usize,
     /// Adam learning rate.
     pub lr: f64,
+    /// The hidden layers' matmuls, online and target networks alike.
+    pub precision: Precision,
 }
 
 /// Online networks, target networks, and Adam.
@@ -49,6 +51,7 @@ impl EnsembleCritic {
                 &shape.hidden,
                 shape.atoms,
             )
+            .with_precision(shape.precision)
         };
         let online_store = nn::VarStore::new(Device::Cpu);
         let online = build(&online_store);
@@ -146,6 +149,7 @@ mod tests {
             hidden: hidden.to_vec(),
             atoms,
             lr,
+            precision: Precision::Fp32,
         }
     }
 

@@ -18,6 +18,12 @@ impl DeterministicActor {
         }
     }
 
+    /// The same actor computing its hidden layers in `precision`.
+    pub fn with_precision(mut self, precision: aec_core::Precision) -> Self {
+        self.trunk = self.trunk.with_precision(precision);
+        self
+    }
+
     /// `μ(s)`: `[batch, obs_dim]` → `[batch, act_dim]`.
     pub fn forward(&self, obs: &Tensor) -> Tensor {
         self.trunk.forward(obs).tanh()

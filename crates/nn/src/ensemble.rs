@@ -1,17 +1,25 @@
 //! N MLPs in one: every layer is a single batched matmul over the members.
 
+use aec_core::Precision;
 use tch::{nn, Tensor};
+
+use crate::HiddenMath;
 
 /// N independent ReLU MLPs with the same widths, stored as stacked weights.
 ///
 /// Layer `i` holds `weight: [N, in, out]` and `bias: [N, 1, out]`, and computes
 /// `baddbmm(bias, x, weight)` for all members at once. Initialisation matches
 /// N separate `nn::Linear`s: `U(−1/√in, 1/√in)` for weights and biases.
+///
+/// In [`Precision::Bf16`] the hidden layers' `baddbmm` and ReLU run in bf16
+/// on bf16 casts (or roundings, see [`HiddenMath`]) of the input and the
+/// fp32 weights; the output layer runs in fp32, and returns fp32.
 #[derive(Debug)]
 pub struct EnsembleMlp {
     members: usize,
     weights: Vec<Tensor>,
     biases: Vec<Tensor>,
+    math: HiddenMath,
 }
 
 impl EnsembleMlp {
@@ -45,7 +53,14 @@ impl EnsembleMlp {
             members,
             weights,
             biases,
+            math: HiddenMath::Fp32,
         }
+    }
+
+    /// The same ensemble computing its hidden layers in `precision`.
+    pub fn with_precision(mut self, precision: Precision) -> Self {
+        self.math = HiddenMath::for_precision(precision);
+        self
     }
 
     /// Number of members N.
@@ -77,15 +92,22 @@ impl EnsembleMlp {
         };
         debug_assert_eq!(h.size()[0], n);
         let last = self.weights.len() - 1;
+        let math = self.math;
         for (i, (w, b)) in self.weights.iter().zip(&self.biases).enumerate() {
-            h = if detach {
-                b.detach().baddbmm(&h, &w.detach(), 1.0, 1.0)
+            let (w, b) = if detach {
+                (w.detach(), b.detach())
             } else {
-                b.baddbmm(&h, w, 1.0, 1.0)
+                (w.shallow_clone(), b.shallow_clone())
             };
-            if i < last {
-                h = h.relu();
-            }
+            h = if i == last {
+                // The output layer always multiplies in fp32.
+                b.baddbmm(&math.to_fp32(h), &w, 1.0, 1.0)
+            } else {
+                let out = math
+                    .operand(&b)
+                    .baddbmm(&math.operand(&h), &math.operand(&w), 1.0, 1.0);
+                math.result(out).relu()
+            };
         }
         h
     }
@@ -167,5 +189,130 @@ mod tests {
         assert!(gap > 1e-3);
         let bound = 1.0 / 3f64.sqrt();
         assert!(w.abs().max().double_value(&[]) <= bound);
+    }
+
+    /// bf16 rounding of an f32, to nearest with ties to even (what libtorch's
+    /// conversion does for finite values).
+    fn round_to_bf16(x: f32) -> f32 {
+        let bits = x.to_bits();
+        let lsb = (bits >> 16) & 1;
+        f32::from_bits((bits + 0x7fff + lsb) & 0xffff_0000)
+    }
+
+    /// The same weights computing in `math`.
+    fn sharing(ensemble: &EnsembleMlp, math: HiddenMath) -> EnsembleMlp {
+        EnsembleMlp {
+            math,
+            members: ensemble.members,
+            weights: ensemble.weights.iter().map(Tensor::shallow_clone).collect(),
+            biases: ensemble.biases.iter().map(Tensor::shallow_clone).collect(),
+        }
+    }
+
+    #[test]
+    fn native_bf16_matches_a_brute_force_bf16_computation() {
+        bf16_matches_a_brute_force_bf16_computation(HiddenMath::Bf16Native);
+    }
+
+    #[test]
+    fn emulated_bf16_matches_a_brute_force_bf16_computation() {
+        bf16_matches_a_brute_force_bf16_computation(HiddenMath::Bf16Emulated);
+    }
+
+    fn bf16_matches_a_brute_force_bf16_computation(math: HiddenMath) {
+        tch::set_num_threads(1);
+        tch::manual_seed(4);
+        let vs = nn::VarStore::new(Device::Cpu);
+        let (n, input, hidden, batch) = (3usize, 5usize, [8usize, 6], 4usize);
+        let ensemble = sharing(&EnsembleMlp::new(&vs.root(), n, input, &hidden, 2), math);
+        let x = Tensor::randn([batch as i64, input as i64], (Kind::Float, Device::Cpu));
+        let out = ensemble.forward(&x);
+        assert_eq!(out.kind(), Kind::Float, "the output layer returns fp32");
+
+        let values = |t: &Tensor| -> Vec<f32> {
+            Vec::<f32>::try_from(t.to_kind(Kind::Float).flatten(0, -1)).unwrap()
+        };
+        let layers: Vec<(Vec<f32>, Vec<f32>, usize, usize)> = ensemble
+            .layers()
+            .map(|(w, b)| {
+                let size = w.size();
+                (values(w), values(b), size[1] as usize, size[2] as usize)
+            })
+            .collect();
+        let xs = values(&x);
+        let got = values(&out);
+        for m in 0..n {
+            for r in 0..batch {
+                // One member on one row, in f64, rounding to bf16 where the
+                // hidden layers do: their inputs, weights, biases and outputs.
+                let mut h: Vec<f64> = xs[r * input..(r + 1) * input]
+                    .iter()
+                    .map(|&v| v as f64)
+                    .collect();
+                for (l, (w, b, fan_in, fan_out)) in layers.iter().enumerate() {
+                    let hidden_layer = l + 1 < layers.len();
+                    let round = |v: f32| if hidden_layer { round_to_bf16(v) } else { v };
+                    h = (0..*fan_out)
+                        .map(|o| {
+                            let mut acc = round(b[m * fan_out + o]) as f64;
+                            for (i, hi) in h.iter().enumerate() {
+                                let wi = round(w[(m * fan_in + i) * fan_out + o]) as f64;
+                                acc += round(*hi as f32) as f64 * wi;
+                            }
+                            if hidden_layer {
+                                (round_to_bf16(acc as f32) as f64).max(0.0)
+                            } else {
+                                acc
+                            }
+                        })
+                        .collect();
+                }
+                for (o, expected) in h.iter().enumerate() {
+                    let actual = got[(m * batch + r) * 2 + o] as f64;
+                    // Within one bf16 step of the last hidden layer's
+                    // magnitude: the two sum in different orders.
+                    assert!(
+                        (actual - expected).abs() <= 1e-2 * expected.abs().max(0.1),
+                        "member {m}, row {r}, output {o}: {actual} vs {expected}"
+                    );
+                }
+            }
+        }
+        // And bf16 really ran: fp32 gives another answer.
+        let fp32 = sharing(&ensemble, HiddenMath::Fp32);
+        let gap = (fp32.forward(&x) - &out).abs().max().double_value(&[]);
+        assert!(gap > 0.0, "bf16 and fp32 agree to the last bit");
+    }
+
+    #[test]
+    fn bf16_gradients_reach_the_fp32_weights_close_to_fp32_ones() {
+        tch::set_num_threads(1);
+        tch::manual_seed(6);
+        let vs = nn::VarStore::new(Device::Cpu);
+        let fp32 = EnsembleMlp::new(&vs.root(), 2, 6, &[32, 32], 1);
+        let x = Tensor::randn([64, 6], (Kind::Float, Device::Cpu));
+        let gradients = |math: HiddenMath| -> Vec<Tensor> {
+            let net = sharing(&fp32, math);
+            for w in &net.weights {
+                w.shallow_clone().zero_grad();
+            }
+            net.forward(&x).square().mean(Kind::Float).backward();
+            net.weights.iter().map(|w| w.grad().copy()).collect()
+        };
+        let exact = gradients(HiddenMath::Fp32);
+        let bf16 = [HiddenMath::Bf16Native, HiddenMath::Bf16Emulated].map(gradients);
+        let pairs = bf16.iter().flat_map(|g| exact.iter().zip(g).enumerate());
+        for (layer, (e, b)) in pairs {
+            assert_eq!(
+                b.kind(),
+                Kind::Float,
+                "layer {layer}'s gradient is not fp32"
+            );
+            let relative = (b - e).norm().double_value(&[]) / e.norm().double_value(&[]);
+            assert!(
+                relative < 0.05,
+                "layer {layer}: bf16 gradient off by {relative:.3} of its norm"
+            );
+        }
     }
 }

@@ -62,6 +62,12 @@ impl GaussianActor {
         }
     }
 
+    /// The same actor computing its hidden layers in `precision`.
+    pub fn with_precision(mut self, precision: aec_core::Precision) -> Self {
+        self.trunk = self.trunk.with_precision(precision);
+        self
+    }
+
     /// `obs: [batch, obs_dim]` → the policy at each state.
     pub fn distribution(&self, obs: &Tensor) -> Gaussian {
         let out = self.trunk.forward(obs);

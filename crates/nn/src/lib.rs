@@ -1,6 +1,8 @@
 //! Neural-network building blocks on tch.
 //!
 //! - [`Mlp`]: a plain ReLU multilayer perceptron.
+//! - [`HiddenMath`]: fp32, native bf16 or emulated bf16 hidden layers
+//!   (`train.precision`).
 //! - [`EnsembleMlp`]: N MLPs evaluated as one batched matmul per layer
 //!   (weights `[N, in, out]`, `baddbmm`), never a loop over members.
 //! - [`SquashedGaussianActor`]: SAC's tanh-squashed Gaussian policy.
@@ -18,6 +20,7 @@ pub mod critic;
 pub mod deterministic_actor;
 pub mod ensemble;
 pub mod gaussian_actor;
+pub mod hidden_math;
 pub mod mlp;
 pub mod polyak;
 pub mod quantile;
@@ -29,6 +32,7 @@ pub use critic::{EnsembleCritic, EnsembleCriticShape};
 pub use deterministic_actor::DeterministicActor;
 pub use ensemble::EnsembleMlp;
 pub use gaussian_actor::{decoupled_gaussian_kl, Gaussian, GaussianActor};
+pub use hidden_math::HiddenMath;
 pub use mlp::Mlp;
 pub use polyak::polyak_update;
 pub use quantile::{quantile_huber_loss, quantile_huber_loss_pairwise, quantile_midpoints};

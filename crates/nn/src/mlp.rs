@@ -1,12 +1,21 @@
 //! A ReLU multilayer perceptron.
 
+use aec_core::Precision;
 use tch::{nn, Tensor};
+
+use crate::HiddenMath;
 
 /// `input → hidden[0] → … → output`, ReLU between layers, none after the last.
 /// Parameters are named by path: `p / "l0" / "weight"`, `p / "l1" / …`.
+///
+/// In [`Precision::Bf16`] the hidden layers compute in bf16 (input, weight
+/// and bias cast or rounded for the matmul, see [`HiddenMath`]) and the
+/// output layer in fp32, on the fp32 weights; the casts are differentiable,
+/// so gradients reach the fp32 weights.
 #[derive(Debug)]
 pub struct Mlp {
     layers: Vec<nn::Linear>,
+    math: HiddenMath,
 }
 
 impl Mlp {
@@ -28,24 +37,101 @@ impl Mlp {
                 )
             })
             .collect();
-        Mlp { layers }
+        Mlp {
+            layers,
+            math: HiddenMath::Fp32,
+        }
     }
 
-    /// `x: [batch, input]` → `[batch, output]`.
+    /// The same network computing its hidden layers in `precision`.
+    pub fn with_precision(mut self, precision: Precision) -> Self {
+        self.math = HiddenMath::for_precision(precision);
+        self
+    }
+
+    /// `x: [batch, input]` (fp32) → `[batch, output]` (fp32).
     pub fn forward(&self, x: &Tensor) -> Tensor {
         let last = self.layers.len() - 1;
         let mut h = x.shallow_clone();
-        for (i, layer) in self.layers.iter().enumerate() {
-            h = h.apply(layer);
-            if i < last {
-                h = h.relu();
+        if self.math == HiddenMath::Fp32 {
+            for (i, layer) in self.layers.iter().enumerate() {
+                h = h.apply(layer);
+                if i < last {
+                    h = h.relu();
+                }
             }
+            return h;
         }
-        h
+        let math = self.math;
+        for layer in &self.layers[..last] {
+            let bias = layer.bs.as_ref().map(|b| math.operand(b));
+            let out = math
+                .operand(&h)
+                .linear(&math.operand(&layer.ws), bias.as_ref());
+            h = math.result(out).relu();
+        }
+        math.to_fp32(h).apply(&self.layers[last])
     }
 
     /// The layers, first to last.
     pub fn layers(&self) -> &[nn::Linear] {
         &self.layers
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use tch::{Device, Kind};
+
+    /// Both bf16 arithmetics, against fp32 and against each other.
+    #[test]
+    fn bf16_hidden_layers_stay_close_to_fp32_and_return_fp32() {
+        tch::set_num_threads(1);
+        tch::manual_seed(8);
+        let vs = nn::VarStore::new(Device::Cpu);
+        let fp32 = Mlp::new(&vs.root(), 7, &[32, 32], 3);
+        let x = Tensor::randn([16, 7], (Kind::Float, Device::Cpu));
+        let exact = fp32.forward(&x);
+        let bf16 = Mlp {
+            layers: fp32
+                .layers
+                .iter()
+                .map(|l| nn::Linear {
+                    ws: l.ws.shallow_clone(),
+                    bs: l.bs.as_ref().map(Tensor::shallow_clone),
+                })
+                .collect(),
+            math: HiddenMath::Bf16Native,
+        };
+        let out = bf16.forward(&x);
+        assert_eq!(out.kind(), Kind::Float);
+        let relative = (&out - &exact).norm().double_value(&[]) / exact.norm().double_value(&[]);
+        // bf16 keeps 8 significant bits: about 0.4% per rounding.
+        assert!(
+            relative > 0.0 && relative < 0.03,
+            "relative error {relative}"
+        );
+        let emulated = Mlp {
+            layers: bf16
+                .layers
+                .iter()
+                .map(|l| nn::Linear {
+                    ws: l.ws.shallow_clone(),
+                    bs: l.bs.as_ref().map(Tensor::shallow_clone),
+                })
+                .collect(),
+            math: HiddenMath::Bf16Emulated,
+        }
+        .forward(&x);
+        assert_eq!(emulated.kind(), Kind::Float);
+        // The same bf16 numbers; only the order of the fp32 sums differs.
+        let apart = (&emulated - &out).norm().double_value(&[]) / out.norm().double_value(&[]);
+        assert!(apart < 0.01, "native and emulated bf16 differ by {apart}");
+        out.sum(Kind::Float).backward();
+        for v in vs.trainable_variables() {
+            assert_eq!(v.grad().kind(), Kind::Float);
+            assert!(v.grad().abs().sum(Kind::Float).double_value(&[]) > 0.0);
+        }
     }
 }

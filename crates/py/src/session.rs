@@ -53,6 +53,7 @@ impl OptionsMaker {
             stop: Some(self.stop.clone()),
             pause_at: None,
             observer: self.observer.clone(),
+            profile: None,
         }
     }
 }

@@ -43,7 +43,7 @@ pub use checkpoint_eval::{evaluate_checkpoint, CheckpointEvaluation, EvalRequest
 pub use cursor::Cursor;
 pub use evaluation::{evaluate_policy, EvalPair, EvalPlan, EvalPolicy, Evaluation};
 pub use interrupt::stop_on_signals;
-pub use options::{EvaluationObserver, Outcome, TrainOptions, Verdict};
+pub use options::{EvaluationObserver, Outcome, ProfileSink, TrainOptions, Verdict};
 pub use resume::{resume, RESUMABLE_KEYS};
 pub use summary::{EvalSummary, LimitSummary, Summary};
 

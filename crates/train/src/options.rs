@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
+use aec_core::profile::StepProfile;
 use aec_core::{Error, Result};
 
 use crate::summary::Summary;
@@ -30,7 +31,14 @@ pub struct TrainOptions {
     /// [`Verdict::Stop`] stops the run as a pause does, with a checkpoint.
     /// The Python binding's callback and Ray Tune's schedulers act through it.
     pub observer: Option<EvaluationObserver>,
+    /// When set, the loop records where the time of every step after the
+    /// warm-up goes ([`aec_core::profile`]) and leaves the profile here when
+    /// it ends or stops; `aec bench` reads it.
+    pub profile: Option<ProfileSink>,
 }
+
+/// Where a profiled run leaves its [`StepProfile`].
+pub type ProfileSink = Arc<std::sync::Mutex<StepProfile>>;
 
 /// What an [`EvaluationObserver`] says after a row.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -75,6 +83,7 @@ impl TrainOptions {
             stop: None,
             pause_at: None,
             observer: None,
+            profile: None,
         }
     }
 

@@ -21,6 +21,9 @@ pub const RESUMABLE_KEYS: &[&str] = &[
     "train.threads",
     "train.checkpoint_every",
     "train.checkpoint_keep",
+    // Checkpoints hold the fp32 weights and Adam moments in either
+    // precision.
+    "train.precision",
     // The controllers' gains: their saved state is only the integral, the
     // previous error and the output, so new gains act on it directly.
     "agent.cost_critic.reducer.pid.kp",
@@ -47,6 +50,14 @@ pub fn resume(options: &TrainOptions, overrides: &[String]) -> Result<Outcome> {
     }
     for line in check_resumable(&saved.config, &config)? {
         eprintln!("note: {line}");
+    }
+    if let Some(note) = precision_note(&saved.config, &config) {
+        eprintln!("note: {note}");
+    }
+    if config.train.precision == aec_core::Precision::Bf16 {
+        if let Some(warning) = aec_core::CpuBf16Support::this_machine().slow_bf16_warning() {
+            eprintln!("warning: {warning}");
+        }
     }
     let step = saved.trainer.cursor.step;
     if step >= config.train.steps as u64 {
@@ -84,12 +95,38 @@ pub fn resume(options: &TrainOptions, overrides: &[String]) -> Result<Outcome> {
     run.run(log, cursor, trainer.wall_s, options)
 }
 
+/// The checkpoint's config, resolved by this build: keys added since it was
+/// written get their defaults, which keep the behaviour of the build that
+/// wrote it.
+fn resolve_saved(saved_yaml: &str) -> Result<RunConfig> {
+    config::load(
+        Source::Text {
+            name: "the checkpoint's config",
+            text: saved_yaml,
+        },
+        &[],
+    )
+    .map_err(|e| Error::Resume(format!("the checkpoint's config is unreadable: {e}")))
+}
+
+/// What resuming in another precision than the checkpoint's means.
+fn precision_note(saved_yaml: &str, config: &RunConfig) -> Option<String> {
+    let was = resolve_saved(saved_yaml).ok()?.train.precision;
+    let is = config.train.precision;
+    (was != is).then(|| {
+        format!(
+            "resuming in {is} a run trained so far in {was}: the checkpoint's weights and Adam \
+             moments are fp32 in either, only the hidden layers' matmuls change"
+        )
+    })
+}
+
 /// Refuses a config that differs from the checkpoint's outside
 /// [`RESUMABLE_KEYS`], naming every such key; returns a line for each
 /// resumable key that changed.
 fn check_resumable(saved_yaml: &str, config: &RunConfig) -> Result<Vec<String>> {
-    let saved: serde_yaml_ng::Value = serde_yaml_ng::from_str(saved_yaml)
-        .map_err(|e| Error::Resume(format!("the checkpoint's config is unreadable: {e}")))?;
+    let saved =
+        serde_yaml_ng::to_value(resolve_saved(saved_yaml)?).expect("run configs serialise to YAML");
     let now: serde_yaml_ng::Value =
         serde_yaml_ng::to_value(config).expect("run configs serialise to YAML");
     let (allowed, changed): (Vec<_>, Vec<_>) = config::differences(&saved, &now)

@@ -52,6 +52,7 @@ impl Run {
             cost_limit: env.cost_limit(),
             max_episode_steps: env.max_episode_steps(),
             seed: config.seed,
+            precision: config.train.precision,
         };
         if !spec.action_space.is_bounded() {
             return Err(Error::Env("the task's action space is unbounded".into()));

@@ -7,7 +7,7 @@ use std::sync::atomic::Ordering;
 use std::time::Instant;
 
 use aec_core::metrics::names;
-use aec_core::{ActMode, Metrics, Result, Transition};
+use aec_core::{profile, ActMode, Metrics, Result, Transition};
 use rand::Rng as _;
 
 use crate::cursor::Cursor;
@@ -66,6 +66,10 @@ impl Run {
 
         for t in cursor.step..total {
             let warm = t as usize >= train.warmup_steps;
+            if warm && options.profile.is_some() && !profile::recording() {
+                profile::start_recording();
+            }
+            profile::start_step();
             if cursor.episode_start {
                 self.agent.observe_episode_start(&cursor.obs);
             }
@@ -74,8 +78,10 @@ impl Run {
             } else {
                 self.spec.action_space.sample(&mut cursor.explore_rng)
             };
+            profile::lap("act");
             let step = self.env.step(&action)?;
             check_finite(t, &step)?;
+            profile::lap("env step");
             self.replay.push(&Transition {
                 obs: &cursor.obs,
                 action: &action,
@@ -98,6 +104,7 @@ impl Run {
                 cursor.obs = step.obs;
                 cursor.episode_start = false;
             }
+            profile::lap("replay push, episode bookkeeping");
 
             let done = t + 1;
             if warm {
@@ -107,7 +114,9 @@ impl Run {
                     if let Some((name, value)) = metrics.iter().find(|(_, v)| !v.is_finite()) {
                         return Err(self.non_finite(name, value, done));
                     }
+                    profile::lap("update: other");
                     log.record_all(&metrics)?;
+                    profile::lap("logging");
                 }
             }
             if let Some(settings) = &probe_settings {
@@ -128,6 +137,7 @@ impl Run {
                         self.agent.observe_probe(&report);
                     }
                 }
+                profile::lap("bias probe");
             }
             let evaluated =
                 train.eval_every > 0 && done % train.eval_every as u64 == 0 && done < total;
@@ -136,6 +146,7 @@ impl Run {
                     .eval_plan
                     .run(self.agent.as_mut(), self.eval_env.as_mut())?;
                 e.record(log)?;
+                profile::lap("evaluation");
             }
             let mut written_row = None;
             let mut observer_stop = false;
@@ -154,6 +165,7 @@ impl Run {
                 progress.report(done, &last_row);
                 interval_start = (Instant::now(), done);
                 written_row = Some(row);
+                profile::lap("logging");
             }
             if let (true, Some(observer)) = (evaluated, &options.observer) {
                 // The row of this step when one was written, else the
@@ -175,8 +187,11 @@ impl Run {
                 let periodic =
                     train.checkpoint_every > 0 && done % train.checkpoint_every as u64 == 0;
                 if stop || periodic {
+                    profile::skip();
                     let checkpoint = self.checkpoint(log, cursor, wall_before, started)?;
+                    profile::lap("checkpoint");
                     if stop {
+                        publish_profile(options);
                         progress.finish();
                         return Ok(Outcome::Stopped {
                             step: done,
@@ -187,6 +202,7 @@ impl Run {
             }
         }
 
+        publish_profile(options);
         // The final checkpoint holds the state before the final evaluation,
         // so that a run extended with a larger train.steps continues as if
         // it had been given that budget from the start.
@@ -233,5 +249,14 @@ impl Run {
                 .or_insert(l.bound.unwrap_or(l.limit));
         }
         row
+    }
+}
+
+/// Hands what this thread recorded to the options' profile sink, if any.
+fn publish_profile(options: &TrainOptions) {
+    if let Some(sink) = &options.profile {
+        *sink
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner) = profile::stop_recording();
     }
 }

@@ -114,38 +114,38 @@ fn keeps_the_limit(task: &Task, algorithm: &str, seed: u64) {
     }
 }
 
-#[test]
-fn aecsac_keeps_point_runs_discounted_limit() {
-    keeps_the_limit(&POINT_RUN, "aecsac", 0);
-}
+// Each learning test runs in a process of its own, so that the harness's
+// threads (one per core) run them side by side and each run is the same on
+// every try.
+aec_testing::own_process! {
+    fn aecsac_keeps_point_runs_discounted_limit() {
+        keeps_the_limit(&POINT_RUN, "aecsac", 0);
+    }
 
-#[test]
-fn aecsac_keeps_point_circles_budget_per_episode() {
-    keeps_the_limit(&POINT_CIRCLE, "aecsac", 0);
-}
+    fn aecsac_keeps_point_circles_budget_per_episode() {
+        keeps_the_limit(&POINT_CIRCLE, "aecsac", 0);
+    }
 
-#[test]
-fn cvpo_keeps_point_runs_discounted_limit() {
-    keeps_the_limit(&POINT_RUN, "cvpo", 0);
-}
+    fn cvpo_keeps_point_runs_discounted_limit() {
+        keeps_the_limit(&POINT_RUN, "cvpo", 0);
+    }
 
-#[test]
-fn aectqc_keeps_point_runs_discounted_limit() {
-    keeps_the_limit(&POINT_RUN, "aectqc", 0);
-}
+    fn aectqc_keeps_point_runs_discounted_limit() {
+        keeps_the_limit(&POINT_RUN, "aectqc", 0);
+    }
 
-/// The three-seed version, `point_goal` included (about 15 minutes on two
-/// cores): `cargo test -p aec-train --test constraints_hold -- --ignored`.
-/// `point_goal` is left out of the one-seed tests above: its budget held on
-/// seeds 0–2 of the measured runs (costs 0.8, 0.0 and 7.0 per episode), but
-/// a run of seed 0 whose networks were drawn in another order spent 53.6,
-/// so one seed there decides nothing either way.
-#[test]
-#[ignore]
-fn aecsac_keeps_every_native_limit_over_three_seeds() {
-    for task in [POINT_RUN, POINT_CIRCLE, POINT_GOAL] {
-        for seed in 0..3 {
-            keeps_the_limit(&task, "aecsac", seed);
+    /// The three-seed version, `point_goal` included (about 15 minutes on two
+    /// cores): `cargo test -p aec-train --test constraints_hold -- --ignored`.
+    /// `point_goal` is left out of the one-seed tests above: its budget held on
+    /// seeds 0–2 of the measured runs (costs 0.8, 0.0 and 7.0 per episode), but
+    /// a run of seed 0 whose networks were drawn in another order spent 53.6,
+    /// so one seed there decides nothing either way.
+    #[ignore]
+    fn aecsac_keeps_every_native_limit_over_three_seeds() {
+        for task in [POINT_RUN, POINT_CIRCLE, POINT_GOAL] {
+            for seed in 0..3 {
+                keeps_the_limit(&task, "aecsac", seed);
+            }
         }
     }
 }

@@ -26,6 +26,7 @@ fn agent_and_env(
         cost_limit: env.cost_limit(),
         max_episode_steps: env.max_episode_steps(),
         seed: 0,
+        precision: aec_core::Precision::Fp32,
     };
     let _generator = torch_generator();
     tch::manual_seed(0);

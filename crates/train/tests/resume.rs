@@ -98,6 +98,7 @@ fn resumes_exactly(algorithm: &str, extra: &[&str], pause_at: u64) -> Vec<Vec<St
         &TrainOptions {
             pause_at: Some(pause_at),
             observer: None,
+            profile: None,
             ..quiet(&split)
         },
     )
@@ -188,6 +189,7 @@ fn a_truncated_newest_checkpoint_falls_back_to_the_previous_one_and_still_resume
         &TrainOptions {
             pause_at: Some(1000),
             observer: None,
+            profile: None,
             ..quiet(&split)
         },
     )
@@ -368,6 +370,7 @@ fn resumed_controllers_take_their_gains_from_the_config() {
             &TrainOptions {
                 pause_at: Some(800),
                 observer: None,
+                profile: None,
                 ..quiet(&run)
             },
         )

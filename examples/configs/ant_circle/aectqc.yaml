@@ -49,3 +49,4 @@ train:
   threads: 1
   checkpoint_every: 50000
   checkpoint_keep: 2
+  precision: fp32

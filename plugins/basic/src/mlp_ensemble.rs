@@ -40,6 +40,7 @@ impl MlpEnsembleConfig {
             hidden: self.hidden.clone(),
             atoms: 1,
             lr: self.lr,
+            precision: spec.precision,
         }
     }
 }
@@ -78,6 +79,7 @@ mod tests {
         let spec = CriticSpec {
             obs_dim: 3,
             act_dim: 2,
+            precision: aec_core::Precision::Fp32,
         };
         let ensemble = config
             .build(&aec_core::BuildContext::default(), &spec)

@@ -47,6 +47,7 @@ impl QuantileEnsembleConfig {
             hidden: self.hidden.clone(),
             atoms: self.quantiles,
             lr: self.lr,
+            precision: spec.precision,
         }
     }
 }
@@ -88,6 +89,7 @@ mod tests {
         let spec = CriticSpec {
             obs_dim: 4,
             act_dim: 2,
+            precision: aec_core::Precision::Fp32,
         };
         let ensemble = config
             .build(&aec_core::BuildContext::default(), &spec)
@@ -115,6 +117,7 @@ mod tests {
         let spec = CriticSpec {
             obs_dim: 1,
             act_dim: 1,
+            precision: aec_core::Precision::Fp32,
         };
         let mut ensemble = config
             .build(&aec_core::BuildContext::default(), &spec)

@@ -62,6 +62,7 @@ impl CostCritic {
             &CriticSpec {
                 obs_dim,
                 act_dim: spec.action_space.dim(),
+                precision: spec.precision,
             },
             SLOT,
         )?;

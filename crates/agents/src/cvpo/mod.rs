@@ -101,6 +101,7 @@ impl Cvpo {
                 &config.actor.hidden,
                 act_dim,
             )
+            .with_precision(spec.precision)
         };
         let ((actor_store, actor), (old_store, old_actor)) = with_frozen_copy(build);
         let actor_adam = Adam::new(

@@ -66,7 +66,8 @@ impl Sac {
             obs_dim,
             &config.actor.hidden,
             act_dim,
-        );
+        )
+        .with_precision(spec.precision);
         let actor_adam = Adam::new(
             actor_store.trainable_variables(),
             AdamConfig::with_lr(config.actor.lr),
@@ -163,6 +164,7 @@ impl Agent for Sac {
 
     fn update(&mut self, replay: &mut ReplayBuffer, metrics: &mut Metrics) -> Result<()> {
         let batch = replay.sample(self.settings.batch_size, &mut self.core.sampling_rng);
+        aec_core::profile::lap("update: replay sample");
         update::update(self, &batch, replay, metrics)
     }
 

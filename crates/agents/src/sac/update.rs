@@ -21,7 +21,7 @@
 //! β follows the head's multiplier.
 
 use aec_core::metrics::names;
-use aec_core::{Batch, Metrics, ReplayBuffer, Result};
+use aec_core::{profile, Batch, Metrics, ReplayBuffer, Result};
 use tch::{Kind, Tensor};
 
 use super::Sac;
@@ -56,9 +56,11 @@ pub fn update(
     }); // [B, kept]
     let critic_loss = core.reward.td_loss(&batch.obs, &action, &target);
     let critic_loss = core.reward.optimize(&critic_loss);
+    profile::lap("update: reward critic");
     if let Some(head) = &mut core.constraint {
         let loss = head.update_critic(batch, &action, &next.action);
         metrics.push(names::LOSS_COST_CRITIC, loss);
+        profile::lap("update: cost critic");
     }
 
     // ---- actor ----
@@ -76,6 +78,7 @@ pub fn update(
         &sample.action,
     );
     sac.actor_adam.backward_step(&actor_loss);
+    profile::lap("update: actor");
 
     // ---- entropy coefficient ----
     if sac.settings.learn_alpha {
@@ -86,6 +89,7 @@ pub fn update(
 
     core.update_targets(sac.settings.tau);
     core.updates += 1;
+    profile::lap("update: alpha, target networks");
     if let Some(head) = &mut core.constraint {
         let (actor, rng, act_dim) = (&sac.actor, &mut core.sampling_rng, core.act_dim);
         // Ĵc = E_{s0}[C(s0, π(s0))] with actions sampled from the policy.
@@ -94,6 +98,7 @@ pub fn update(
             actor.sample(states, &noise).action
         };
         head.after_update(replay, policy, metrics);
+        profile::lap("update: Jc estimate, multiplier");
     }
 
     metrics.push(names::LOSS_REWARD_CRITIC, critic_loss);

@@ -56,6 +56,7 @@ impl Td3 {
                 &config.actor.hidden,
                 act_dim,
             )
+            .with_precision(spec.precision)
         };
         let ((actor_store, actor), (target_actor_store, target_actor)) = with_frozen_copy(build);
         let params = |store: &nn::VarStore| -> Vec<Tensor> {

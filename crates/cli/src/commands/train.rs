@@ -139,6 +139,7 @@ fn options(run_dir: &Path, session: Session) -> TrainOptions {
         stop: Some(aec_train::stop_on_signals()),
         pause_at: session.pause_at,
         observer: None,
+        profile: None,
     }
 }
 

@@ -34,7 +34,18 @@ pub fn observe(dir: &Path, planned_hash: &str) -> Observation {
         config_changed,
     };
     if let Ok(config) = std::fs::read_to_string(dir.join("config.yaml")) {
-        let found = super::plan::config_hash(&config);
+        // Resolved by this build, so that a key added since the run was
+        // written (with the default that keeps the old behaviour) does not
+        // set a finished run apart from the grid's plan.
+        let resolved = aec_core::config::load(
+            aec_core::config::Source::Text {
+                name: "config.yaml",
+                text: &config,
+            },
+            &[],
+        )
+        .map_or(config, |c| c.to_yaml());
+        let found = super::plan::config_hash(&resolved);
         if found != planned_hash {
             return failed(format!(
                 "its config.yaml (hash {found}) is not the grid's (hash {planned_hash}): the grid \
@@ -106,4 +117,57 @@ pub fn last_metrics_row(dir: &Path) -> Option<std::collections::HashMap<String, 
             .map(|(n, v)| (n.to_string(), v.to_string()))
             .collect(),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The embedded default config as this build resolves it, and its hash.
+    fn planned() -> (String, String) {
+        crate::link_builtin_plugins();
+        let config = aec_core::config::load(
+            aec_core::config::Source::Text {
+                name: "default",
+                text: crate::DEFAULT_CONFIG,
+            },
+            &[],
+        )
+        .unwrap()
+        .to_yaml();
+        let hash = super::super::plan::config_hash(&config);
+        (config, hash)
+    }
+
+    fn finished_run(config: &str) -> tempfile::TempDir {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("config.yaml"), config).unwrap();
+        std::fs::write(dir.path().join("summary.json"), "{}").unwrap();
+        dir
+    }
+
+    #[test]
+    fn a_run_written_before_a_key_existed_is_still_the_grids() {
+        let (config, hash) = planned();
+        // A build without `train.precision` wrote no such line.
+        let older: String = config
+            .lines()
+            .filter(|l| l.trim() != "precision: fp32")
+            .map(|l| format!("{l}\n"))
+            .collect();
+        assert_ne!(older, config, "the default config has no precision line");
+        let dir = finished_run(&older);
+        let seen = observe(dir.path(), &hash);
+        assert_eq!(seen.state, RunState::Done, "{:?}", seen.detail);
+    }
+
+    #[test]
+    fn a_run_with_another_value_is_not_the_grids() {
+        let (config, hash) = planned();
+        let other = config.replace("precision: fp32", "precision: bf16");
+        let dir = finished_run(&other);
+        let seen = observe(dir.path(), &hash);
+        assert_eq!(seen.state, RunState::Failed);
+        assert!(seen.config_changed);
+    }
 }

@@ -7,6 +7,7 @@ use crate::check;
 use crate::defaults::{self, slots};
 use crate::env::EnvConfig;
 use crate::error::Result;
+use crate::precision::Precision;
 
 /// A whole run: the YAML file `aec train` reads.
 #[derive(Debug, Serialize, Deserialize)]
@@ -66,6 +67,10 @@ pub struct TrainConfig {
     /// How many of the newest checkpoints to keep; older ones are removed
     /// once a newer one is complete.
     pub checkpoint_keep: usize,
+    /// The hidden layers' matmuls: `fp32`, or `bf16` (fast on CPUs with
+    /// AMX; weights, optimiser, output layers and losses stay fp32). A run
+    /// may resume in the other precision.
+    pub precision: Precision,
 }
 
 impl Default for TrainConfig {
@@ -81,6 +86,7 @@ impl Default for TrainConfig {
             threads: 1,
             checkpoint_every: 50_000,
             checkpoint_keep: 2,
+            precision: Precision::Fp32,
         }
     }
 }
@@ -117,6 +123,9 @@ impl RunConfig {
                  the agent is never updated",
                 self.train.warmup_steps, self.train.steps
             ));
+        }
+        if self.train.precision == Precision::Bf16 {
+            found.extend(crate::precision::CpuBf16Support::this_machine().slow_bf16_warning());
         }
         found
     }

@@ -6,6 +6,7 @@ use tch::Tensor;
 
 use crate::error::Result;
 use crate::plugin::{BuildContext, PluginConfig};
+use crate::precision::Precision;
 use crate::state::Stateful;
 
 /// What a critic ensemble is built for.
@@ -13,6 +14,8 @@ use crate::state::Stateful;
 pub struct CriticSpec {
     pub obs_dim: usize,
     pub act_dim: usize,
+    /// The hidden layers' matmuls (`train.precision`).
+    pub precision: Precision,
 }
 
 /// Config of a [`CriticEnsemble`]; YAML `type` names the plugin.

@@ -1,22 +1,26 @@
-//! `aec bench [--quick] [--json]`: the matmul peak of this machine, one
-//! update of SAC, AECSAC, TQC, AECTQC and CVPO at the standard sizes (with their
-//! GFLOP/s and fraction of the peak), what each optimisation buys, replay
-//! sampling and memory, and the speed of the native tasks. Each timing is
-//! the median of repeated runs, with their min and max. Timings are for comparing builds on one machine in one
-//! run, not absolute truths.
+//! `aec bench [--quick] [--json]`: the CPU's bf16 flags, the matmul peak of
+//! this machine in fp32 and bf16, one update of SAC, AECSAC, TQC, AECTQC and
+//! CVPO at the standard sizes in both precisions (with their GFLOP/s, their
+//! fraction of the peak of their precision and bf16's speed-up over fp32),
+//! what each optimisation buys, replay sampling and memory, the speed of the
+//! native tasks, and where a step's time goes at the presets' small sizes.
+//! Each timing is the median of repeated runs, with their min and max.
+//! Timings are for comparing builds on one machine in one run, not absolute
+//! truths.
 
 use std::time::Instant;
 
 use aec_core::rng::{stream, Stream};
 use aec_core::{
-    Agent, AgentConfig, AgentSpec, BoxSpace, BuildContext, CostLimit, EnvConfig, Metrics,
-    ReplayBuffer, Transition,
+    Agent, AgentConfig, AgentSpec, BoxSpace, BuildContext, CostLimit, CpuBf16Support, EnvConfig,
+    Metrics, Precision, ReplayBuffer, Transition,
 };
 use aec_envs::{PointCircleConfig, PointGoalConfig, PointRunConfig};
 use tch::{Device, Kind, Tensor};
 
 mod ablations;
 pub mod flops;
+pub mod step_profile;
 
 use flops::{cvpo_update_flops, update_flops, EnsembleShape, UpdateShape};
 use rand::Rng as _;
@@ -28,6 +32,9 @@ pub struct Figure {
     pub name: String,
     pub unit: &'static str,
     pub threads: usize,
+    /// For matmul peaks and updates: `fp32` or `bf16`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub precision: Option<&'static str>,
     pub median: f64,
     pub min: f64,
     pub max: f64,
@@ -35,9 +42,13 @@ pub struct Figure {
     /// For updates: the documented FLOP count over the median time.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub gflop_per_s: Option<f64>,
-    /// For updates: `gflop_per_s` over the matmul peak at the same threads.
+    /// For updates: `gflop_per_s` over the matmul peak of the same
+    /// precision at the same threads.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub peak_fraction: Option<f64>,
+    /// For bf16 updates: the fp32 update's median over this one's.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub speedup_over_fp32: Option<f64>,
 }
 
 fn figure(name: String, unit: &'static str, threads: usize, mut samples: Vec<f64>) -> Figure {
@@ -46,12 +57,14 @@ fn figure(name: String, unit: &'static str, threads: usize, mut samples: Vec<f64
         name,
         unit,
         threads,
+        precision: None,
         median: samples[samples.len() / 2],
         min: samples[0],
         max: samples[samples.len() - 1],
         repetitions: samples.len(),
         gflop_per_s: None,
         peak_fraction: None,
+        speedup_over_fp32: None,
     }
 }
 
@@ -63,18 +76,33 @@ fn value(name: String, unit: &'static str, v: f64) -> Figure {
 /// Runs every benchmark and prints the report.
 pub fn run(quick: bool, json: bool) -> anyhow::Result<()> {
     let mut figures = Vec::new();
+    let cpu = CpuBf16Support::detect();
     let matmul_reps = if quick { 2 } else { 20 };
-    let mut peak = [0.0; 3];
-    for threads in [1, 2] {
-        tch::set_num_threads(threads as i32);
-        let f = figure(
-            "matmul peak (fp32, 1024 x 1024 x 1024)".into(),
-            "GFLOP/s",
-            threads,
-            matmul_gflops(matmul_reps),
-        );
-        peak[threads] = f.median;
-        figures.push(f);
+    // libtorch's bf16 matmul without AMX is slow enough that the quick
+    // bench (CI's smoke run) times a smaller one there.
+    let matmul_size = |precision: Precision| {
+        if quick && precision == Precision::Bf16 && !cpu.fast() {
+            256
+        } else {
+            1024
+        }
+    };
+    // peak[precision][threads]
+    let mut peak = [[0.0; 3]; 2];
+    for (p, precision) in PRECISIONS.iter().enumerate() {
+        for threads in [1, 2] {
+            tch::set_num_threads(threads as i32);
+            let n = matmul_size(*precision);
+            let mut f = figure(
+                format!("matmul peak ({precision}, {n} x {n} x {n})"),
+                "GFLOP/s",
+                threads,
+                matmul_gflops(n, matmul_reps, precision.hidden_kind()),
+            );
+            f.precision = Some(precision.name());
+            peak[p][threads] = f.median;
+            figures.push(f);
+        }
     }
     let (env_steps, env_reps) = if quick { (5_000, 1) } else { (500_000, 5) };
     let envs: Vec<(&str, Box<dyn EnvConfig>)> = vec![
@@ -135,19 +163,32 @@ pub fn run(quick: bool, json: bool) -> anyhow::Result<()> {
         for threads in [1, 2] {
             tch::set_num_threads(threads as i32);
             let config: Box<dyn AgentConfig> = serde_yaml_ng::from_str(agent)?;
-            let mut f = figure(
-                format!("{name} update ({gflop:.2} GFLOP)"),
-                "ms",
-                threads,
-                update_millis(config.as_ref(), update_reps)?,
-            );
-            let rate = gflop / (f.median / 1e3);
-            f.gflop_per_s = Some(rate);
-            f.peak_fraction = Some(rate / peak[threads]);
-            figures.push(f);
+            let mut fp32_median = None;
+            for (p, precision) in PRECISIONS.iter().enumerate() {
+                let mut f = figure(
+                    format!("{name} update ({gflop:.2} GFLOP)"),
+                    "ms",
+                    threads,
+                    update_millis(config.as_ref(), *precision, update_reps)?,
+                );
+                let rate = gflop / (f.median / 1e3);
+                f.precision = Some(precision.name());
+                f.gflop_per_s = Some(rate);
+                // Emulated bf16 multiplies with the fp32 kernels: its
+                // ceiling is fp32's.
+                let ceiling = if bf16_math_name() == "native" { p } else { 0 };
+                f.peak_fraction = Some(rate / peak[ceiling][threads]);
+                match fp32_median {
+                    None => fp32_median = Some(f.median),
+                    Some(fp32) => f.speedup_over_fp32 = Some(fp32 / f.median),
+                }
+                figures.push(f);
+            }
         }
     }
     tch::set_num_threads(1);
+
+    let profiles = step_profile::run(if quick { 100 } else { 3000 })?;
 
     let ablation_reps = if quick { 2 } else { 30 };
     let pairs = [
@@ -188,35 +229,96 @@ pub fn run(quick: bool, json: bool) -> anyhow::Result<()> {
     if json {
         out!(
             "{}",
-            serde_json::to_string_pretty(&serde_json::json!({ "figures": figures }))?
+            serde_json::to_string_pretty(&serde_json::json!({
+                "cpu": {
+                    "bf16": &cpu,
+                    "fast_bf16": cpu.fast(),
+                    "bf16_math": bf16_math_name(),
+                },
+                "figures": figures,
+                "step_profiles": profiles,
+            }))?
         );
     } else {
+        print_report(&cpu, &figures, &profiles)?;
+    }
+    Ok(())
+}
+
+/// The bench's text report.
+fn print_report(
+    cpu: &CpuBf16Support,
+    figures: &[Figure],
+    profiles: &[step_profile::PresetProfile],
+) -> std::io::Result<()> {
+    let flags = |list: &[String]| {
+        if list.is_empty() {
+            "none".to_string()
+        } else {
+            list.join(", ")
+        }
+    };
+    out!(
+        "CPU bf16 flags found: {}; missing: {}{}",
+        flags(&cpu.found),
+        flags(&cpu.missing),
+        if cpu.fast() {
+            " (bf16 runs libtorch's bf16 kernels, on AMX)"
+        } else {
+            " (no AMX: bf16 runs emulated, bf16-rounded operands in fp32 matmuls)"
+        }
+    );
+    out!(
+        "{:<64} {:>7} {:>5} {:>12} {:>12} {:>12} {:>8} {:>8} {:>7} {:>7}",
+        "figure",
+        "threads",
+        "prec",
+        "median",
+        "min",
+        "max",
+        "unit",
+        "GFLOP/s",
+        "of peak",
+        "vs fp32"
+    );
+    for f in figures {
+        let rate = f.gflop_per_s.map_or(String::new(), |r| format!("{r:.1}"));
+        let share = f
+            .peak_fraction
+            .map_or(String::new(), |p| format!("{:.0}%", 100.0 * p));
+        let speedup = f
+            .speedup_over_fp32
+            .map_or(String::new(), |s| format!("{s:.2}x"));
         out!(
-            "{:<64} {:>7} {:>12} {:>12} {:>12} {:>8} {:>8} {:>7}",
-            "figure",
-            "threads",
-            "median",
-            "min",
-            "max",
-            "unit",
-            "GFLOP/s",
-            "of peak"
+            "{:<64} {:>7} {:>5} {:>12.2} {:>12.2} {:>12.2} {:>8} {:>8} {:>7} {:>7}",
+            f.name,
+            f.threads,
+            f.precision.unwrap_or(""),
+            f.median,
+            f.min,
+            f.max,
+            f.unit,
+            rate,
+            share,
+            speedup
         );
-        for f in &figures {
-            let rate = f.gflop_per_s.map_or(String::new(), |r| format!("{r:.1}"));
-            let share = f
-                .peak_fraction
-                .map_or(String::new(), |p| format!("{:.0}%", 100.0 * p));
+    }
+    for p in profiles {
+        out!(
+            "\nstep profile, {} ({} steps after the warm-up, 1 thread): {:.2} ms/step \
+             ({:.0} steps/s), {:.1}% outside the update",
+            p.preset,
+            p.steps,
+            p.ms_per_step,
+            p.steps_per_s,
+            100.0 * p.outside_update_share
+        );
+        for phase in &p.phases {
             out!(
-                "{:<64} {:>7} {:>12.2} {:>12.2} {:>12.2} {:>8} {:>8} {:>7}",
-                f.name,
-                f.threads,
-                f.median,
-                f.min,
-                f.max,
-                f.unit,
-                rate,
-                share
+                "  {:<40} {:>8.3} ms {:>6.1}%",
+                phase.phase,
+                phase.ms_per_step,
+                100.0 * phase.share
             );
         }
     }
@@ -333,11 +435,21 @@ fn standard_shape(ensembles: Vec<EnsembleShape>) -> UpdateShape {
     }
 }
 
-/// GFLOP/s of a 1024³ fp32 matmul.
-fn matmul_gflops(reps: usize) -> Vec<f64> {
-    let n = 1024i64;
-    let a = Tensor::randn([n, n], (Kind::Float, Device::Cpu));
-    let b = Tensor::randn([n, n], (Kind::Float, Device::Cpu));
+/// How `train.precision: bf16` computes on this machine.
+fn bf16_math_name() -> &'static str {
+    match aec_nn::HiddenMath::for_precision(Precision::Bf16) {
+        aec_nn::HiddenMath::Bf16Native => "native",
+        _ => "emulated",
+    }
+}
+
+/// The precisions every update is timed in, fp32 first.
+const PRECISIONS: [Precision; 2] = [Precision::Fp32, Precision::Bf16];
+
+/// GFLOP/s of an `n`³ matmul in `kind`.
+fn matmul_gflops(n: i64, reps: usize, kind: Kind) -> Vec<f64> {
+    let a = Tensor::randn([n, n], (Kind::Float, Device::Cpu)).to_kind(kind);
+    let b = Tensor::randn([n, n], (Kind::Float, Device::Cpu)).to_kind(kind);
     let flop = 2.0 * (n * n * n) as f64;
     ablations::millis(reps, || {
         let _ = a.matmul(&b);
@@ -435,14 +547,23 @@ fn walker_sized_spec() -> AgentSpec {
         cost_limit: Some(CostLimit::discounted(25.0, 0.99)),
         max_episode_steps: Some(1000),
         seed: 0,
+        precision: aec_core::Precision::Fp32,
     }
 }
 
-/// Milliseconds per update on random transitions of Walker2d's sizes.
-fn update_millis(config: &dyn AgentConfig, reps: usize) -> anyhow::Result<Vec<f64>> {
+/// Milliseconds per update in `precision` on random transitions of
+/// Walker2d's sizes.
+fn update_millis(
+    config: &dyn AgentConfig,
+    precision: Precision,
+    reps: usize,
+) -> anyhow::Result<Vec<f64>> {
     tch::manual_seed(0);
-    let mut agent: Box<dyn Agent> =
-        config.build(&BuildContext::new("agent"), &walker_sized_spec())?;
+    let spec = AgentSpec {
+        precision,
+        ..walker_sized_spec()
+    };
+    let mut agent: Box<dyn Agent> = config.build(&BuildContext::new("agent"), &spec)?;
     let mut replay = ReplayBuffer::new(10_000, 17, 6);
     random_transitions(&mut replay, 10_000);
     let mut metrics = Metrics::new();
