@@ -180,3 +180,62 @@ fn a_state_missing_a_key_is_refused_with_the_keys_name() {
         .unwrap_err();
     assert!(err.to_string().contains("`critics`"), "{err}");
 }
+
+/// An agent's state is the same in both precisions: the same tensors, names,
+/// shapes and fp32 kinds, and from one seed the same initial values, so a
+/// checkpoint of one loads into the other. After updates the values part
+/// (bf16 changes the arithmetic), but stay fp32.
+#[test]
+fn the_state_is_the_same_in_fp32_and_bf16() {
+    tch::set_num_threads(1);
+    aec_plugins::link_all();
+    for yaml in [
+        "{type: sac, batch_size: 32, actor: {hidden: [16, 16]},
+          cost_critic: {ensemble: {type: mlp, members: 4, hidden: [16, 16]}}}",
+        "{type: td3, batch_size: 32, actor: {hidden: [16, 16]},
+          reward_critic: {ensemble: {type: mlp, hidden: [16, 16]}}}",
+        "{type: cvpo, batch_size: 32, actor: {hidden: [16, 16]},
+          reward_critic: {ensemble: {type: mlp, hidden: [16, 16]}},
+          cost_critic: {ensemble: {type: mlp, hidden: [16, 16]}}}",
+    ] {
+        let config: Box<dyn AgentConfig> = serde_yaml_ng::from_str(yaml).unwrap();
+        let build = |precision| {
+            tch::manual_seed(7);
+            let spec = AgentSpec {
+                precision,
+                ..spec()
+            };
+            config
+                .build(&aec_core::BuildContext::new("agent"), &spec)
+                .unwrap()
+        };
+        let fp32 = build(aec_core::Precision::Fp32);
+        let mut bf16 = build(aec_core::Precision::Bf16);
+        let (a, b) = (fp32.state().unwrap(), bf16.state().unwrap());
+        let names = |s: &aec_core::PluginState| -> Vec<String> {
+            s.tensors().iter().map(|(n, _)| n.clone()).collect()
+        };
+        assert_eq!(names(&a), names(&b), "{yaml}");
+        for (name, t) in a.tensors() {
+            assert!(t.equal(b.tensor(name).unwrap()), "{yaml}: {name} differs");
+        }
+        bf16.load_state(&a.deep_copy()).unwrap();
+
+        let mut replay = filled_replay();
+        let mut metrics = Metrics::new();
+        for _ in 0..3 {
+            bf16.update(&mut replay, &mut metrics).unwrap();
+        }
+        for (name, t) in bf16.state().unwrap().tensors() {
+            let kind = t.kind();
+            assert!(
+                matches!(
+                    kind,
+                    tch::Kind::Float | tch::Kind::Double | tch::Kind::Int64
+                ),
+                "{yaml}: {name} is {kind:?} after bf16 updates"
+            );
+        }
+        assert!(metrics.iter().all(|(_, v)| v.is_finite()), "{yaml}");
+    }
+}

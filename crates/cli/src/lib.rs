@@ -195,6 +195,10 @@ enum Command {
         /// Which policy's final evaluation.
         #[arg(long, value_enum, default_value_t = experiments::table::Policy::Deterministic)]
         policy: experiments::table::Policy,
+        /// Also tabulate a metrics.csv column: its last logged value, mean ±
+        /// std over seeds (`--metric probe/c_bias --metric loss/reward_critic`).
+        #[arg(long = "metric", value_name = "NAME")]
+        metrics: Vec<String>,
         /// Write to this file instead of stdout.
         #[arg(long)]
         out: Option<PathBuf>,
@@ -394,8 +398,18 @@ where
                 format,
                 iqm,
                 policy,
+                metrics,
                 out,
-            } => commands::table::run(&inputs, format, policy, iqm, out.as_deref()),
+            } => commands::table::run(
+                &inputs,
+                format,
+                &experiments::table::Options {
+                    policy,
+                    iqm,
+                    metrics,
+                },
+                out.as_deref(),
+            ),
             Command::Bench { quick, json } => commands::bench::run(quick, json),
             Command::Theory {
                 n,

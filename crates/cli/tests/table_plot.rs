@@ -192,6 +192,65 @@ fn the_table_reports_hand_computed_means_stds_iqms_and_marks_costs_above_the_lim
 }
 
 #[test]
+fn a_metric_column_is_the_mean_and_std_of_each_runs_last_logged_value() {
+    let tmp = tempfile::tempdir().unwrap();
+    fixture(tmp.path());
+    let out = aec()
+        .arg("table")
+        .arg(tmp.path())
+        .args(["--format", "json", "--metric", "eval/return"])
+        .args(["--metric", "probe/c_bias"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", text(&out));
+    let table: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let a = table["cells"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["task"] == "point_circle" && c["algorithm"] == "aecsac")
+        .unwrap()
+        .clone();
+    // eval/return's last row is the final reward of each seed.
+    let ret = &a["metrics"][0];
+    assert_eq!(ret["name"], "eval/return");
+    assert_eq!(ret["seeds"], 5);
+    assert!(close(&ret["mean"], 220.0), "{ret}");
+    assert!(close(&ret["std"], (761_000.0f64 / 4.0).sqrt()), "{ret}");
+    // A column no run logged.
+    assert_eq!(a["metrics"][1]["seeds"], 0);
+
+    let out = aec()
+        .arg("table")
+        .arg(tmp.path())
+        .args(["--metric", "eval/return", "--metric", "probe/c_bias"])
+        .output()
+        .unwrap();
+    let md = String::from_utf8_lossy(&out.stdout).to_string();
+    assert!(md.contains("| point_circle eval/return |"), "{md}");
+    let sac_row = md.lines().find(|l| l.starts_with("| sac")).unwrap();
+    assert!(sac_row.contains("| 100.0 ± 0.0 | - |"), "{sac_row}");
+    assert!(md.contains("the last value each run logged"), "{md}");
+
+    let out = aec()
+        .arg("table")
+        .arg(tmp.path())
+        .args(["--format", "csv", "--metric", "eval/return"])
+        .output()
+        .unwrap();
+    let csv = String::from_utf8_lossy(&out.stdout).to_string();
+    assert!(csv
+        .lines()
+        .next()
+        .unwrap()
+        .ends_with(",eval/return mean,eval/return std"));
+    assert!(
+        csv.lines().skip(1).all(|l| l.split(',').count() == 19),
+        "{csv}"
+    );
+}
+
+#[test]
 fn the_plot_is_an_image_of_the_requested_size_with_the_curves_drawn() {
     let tmp = tempfile::tempdir().unwrap();
     fixture(tmp.path());

@@ -84,6 +84,19 @@ mod tests {
     use super::*;
     use tch::{Device, Kind};
 
+    /// The same weights computing in `math`.
+    fn sharing(mlp: &Mlp, math: HiddenMath) -> Mlp {
+        let layers = mlp
+            .layers
+            .iter()
+            .map(|l| nn::Linear {
+                ws: l.ws.shallow_clone(),
+                bs: l.bs.as_ref().map(Tensor::shallow_clone),
+            })
+            .collect();
+        Mlp { layers, math }
+    }
+
     /// Both bf16 arithmetics, against fp32 and against each other.
     #[test]
     fn bf16_hidden_layers_stay_close_to_fp32_and_return_fp32() {
@@ -93,18 +106,7 @@ mod tests {
         let fp32 = Mlp::new(&vs.root(), 7, &[32, 32], 3);
         let x = Tensor::randn([16, 7], (Kind::Float, Device::Cpu));
         let exact = fp32.forward(&x);
-        let bf16 = Mlp {
-            layers: fp32
-                .layers
-                .iter()
-                .map(|l| nn::Linear {
-                    ws: l.ws.shallow_clone(),
-                    bs: l.bs.as_ref().map(Tensor::shallow_clone),
-                })
-                .collect(),
-            math: HiddenMath::Bf16Native,
-        };
-        let out = bf16.forward(&x);
+        let out = sharing(&fp32, HiddenMath::Bf16Native).forward(&x);
         assert_eq!(out.kind(), Kind::Float);
         let relative = (&out - &exact).norm().double_value(&[]) / exact.norm().double_value(&[]);
         // bf16 keeps 8 significant bits: about 0.4% per rounding.
@@ -112,18 +114,7 @@ mod tests {
             relative > 0.0 && relative < 0.03,
             "relative error {relative}"
         );
-        let emulated = Mlp {
-            layers: bf16
-                .layers
-                .iter()
-                .map(|l| nn::Linear {
-                    ws: l.ws.shallow_clone(),
-                    bs: l.bs.as_ref().map(Tensor::shallow_clone),
-                })
-                .collect(),
-            math: HiddenMath::Bf16Emulated,
-        }
-        .forward(&x);
+        let emulated = sharing(&fp32, HiddenMath::Bf16Emulated).forward(&x);
         assert_eq!(emulated.kind(), Kind::Float);
         // The same bf16 numbers; only the order of the fp32 sums differs.
         let apart = (&emulated - &out).norm().double_value(&[]) / out.norm().double_value(&[]);

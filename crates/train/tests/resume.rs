@@ -1,7 +1,8 @@
 //! Checkpoints and resuming: a run stopped at step S and resumed to T logs
 //! exactly what an uninterrupted run logs; a damaged newest checkpoint falls
 //! back to the one before; a config change that breaks the saved state is
-//! refused; a NaN loss stops the run with the quantity and the step.
+//! refused; a NaN loss stops the run with the quantity and the step. The
+//! run options' observer and profile see what they should.
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -457,4 +458,41 @@ fn an_observer_sees_every_evaluation_between_rows_and_its_stop_is_a_pause() {
     let whole = dir.path().join("whole");
     train(&config, &quiet(&whole)).unwrap();
     assert_eq!(metrics_without_timing(&run), metrics_without_timing(&whole));
+}
+
+#[test]
+fn a_profiled_run_charges_every_step_after_the_warm_up_to_its_phases() {
+    // AECSAC, 1500 steps with a 200-step warm-up: 1300 profiled steps.
+    let config = config("aecsac", SMALL_COST);
+    let sink = aec_train::ProfileSink::default();
+    let dir = tempfile::tempdir().unwrap();
+    train(
+        &config,
+        &TrainOptions {
+            profile: Some(sink.clone()),
+            ..quiet(&dir.path().join("run"))
+        },
+    )
+    .unwrap();
+    let profile = sink.lock().unwrap().clone();
+    assert_eq!(profile.steps, 1300);
+    let phases: Vec<&str> = profile.phases.iter().map(|(name, _)| *name).collect();
+    for phase in [
+        "act",
+        "env step",
+        "update: replay sample",
+        "update: reward critic",
+        "update: cost critic",
+        "update: actor",
+        "update: Jc estimate, multiplier",
+        "logging",
+        "bias probe",
+        "evaluation",
+        "checkpoint",
+    ] {
+        assert!(phases.contains(&phase), "no {phase} in {phases:?}");
+    }
+    // Every phase took some time, and the recording ended with the run.
+    assert!(profile.phases.iter().all(|(_, t)| !t.is_zero()));
+    assert!(!aec_core::profile::recording());
 }

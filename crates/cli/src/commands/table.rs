@@ -1,9 +1,10 @@
-//! `aec table GRID_DIR… [--format md|csv|json] [--iqm] [--out FILE]`.
+//! `aec table GRID_DIR… [--format md|csv|json] [--iqm] [--metric NAME]…
+//! [--out FILE]`.
 
 use std::path::{Path, PathBuf};
 
 use crate::experiments::curves;
-use crate::experiments::table::{self, Policy};
+use crate::experiments::table;
 
 /// Output formats.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -18,8 +19,7 @@ pub enum Format {
 pub fn run(
     inputs: &[PathBuf],
     format: Option<Format>,
-    policy: Policy,
-    iqm: bool,
+    options: &table::Options,
     out: Option<&Path>,
 ) -> anyhow::Result<()> {
     let format = match (
@@ -32,7 +32,7 @@ pub fn run(
         (None, _) => Format::Markdown,
     };
     let runs = curves::discover(inputs)?;
-    let table = table::build(&runs, policy, iqm)?;
+    let table = table::build(&runs, options)?;
     let missing = table.cells.iter().map(|c| c.runs - c.seeds).sum::<usize>();
     if missing > 0 {
         eprintln!("note: {missing} run(s) have no summary.json yet and are left out");

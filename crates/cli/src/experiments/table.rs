@@ -17,6 +17,16 @@ pub enum Policy {
     Stochastic,
 }
 
+/// What a table shows besides reward and cost.
+#[derive(Clone, Debug)]
+pub struct Options {
+    pub policy: Policy,
+    /// Add each cell's IQM with a bootstrap interval.
+    pub iqm: bool,
+    /// metrics.csv columns to tabulate by their last logged value.
+    pub metrics: Vec<String>,
+}
+
 /// Bootstrap resamples of an IQM interval.
 pub const RESAMPLES: usize = 5000;
 
@@ -43,6 +53,19 @@ pub struct Cell {
     pub reward_iqm: Option<Interval>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cost_iqm: Option<Interval>,
+    /// The `--metric` columns, in their order.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub metrics: Vec<MetricCell>,
+}
+
+/// A metrics.csv column's last logged value, over a cell's finished seeds.
+#[derive(Clone, Debug, Serialize)]
+pub struct MetricCell {
+    pub name: String,
+    /// Seeds that logged it.
+    pub seeds: usize,
+    pub mean: f64,
+    pub std: f64,
 }
 
 /// An IQM and its 95% bootstrap interval.
@@ -60,6 +83,9 @@ pub struct Table {
     pub algorithms: Vec<String>,
     pub cells: Vec<Cell>,
     pub policy: &'static str,
+    /// The `--metric` columns.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub metrics: Vec<String>,
 }
 
 /// A task's column header.
@@ -72,7 +98,8 @@ pub struct TaskColumn {
 
 /// Builds the table of `runs`; unfinished runs are counted but left out
 /// of the statistics.
-pub fn build(runs: &[RunRef], policy: Policy, with_iqm: bool) -> anyhow::Result<Table> {
+pub fn build(runs: &[RunRef], options: &Options) -> anyhow::Result<Table> {
+    let (policy, with_iqm) = (options.policy, options.iqm);
     let tasks = curves::ordered(runs.iter().map(|r| r.task.as_str()));
     let algorithms = curves::ordered(runs.iter().map(|r| r.variant.as_str()));
     let key = match policy {
@@ -96,10 +123,19 @@ pub fn build(runs: &[RunRef], policy: Policy, with_iqm: bool) -> anyhow::Result<
             }
             let mut rewards = Vec::new();
             let mut costs = Vec::new();
+            let mut finals: Vec<Vec<f64>> = vec![Vec::new(); options.metrics.len()];
             for run in &group {
                 let Some(summary) = curves::read_summary(&run.dir) else {
                     continue;
                 };
+                if !options.metrics.is_empty() {
+                    let columns = curves::read_metrics(&run.dir)?;
+                    for (name, values) in options.metrics.iter().zip(&mut finals) {
+                        if let Some((_, last)) = columns.get(name).and_then(|c| c.last()) {
+                            values.push(*last);
+                        }
+                    }
+                }
                 let eval = &summary[key];
                 let (Some(reward), Some(cost)) = (
                     eval["return_mean"].as_f64(),
@@ -149,6 +185,20 @@ pub fn build(runs: &[RunRef], policy: Policy, with_iqm: bool) -> anyhow::Result<
                 exceeds: limit.is_some_and(|l| cost_mean > l.limit),
                 reward_iqm: interval(&rewards, 0),
                 cost_iqm: interval(&costs, 1),
+                metrics: options
+                    .metrics
+                    .iter()
+                    .zip(&finals)
+                    .map(|(name, values)| {
+                        let (mean, std) = stats_or_nan(values);
+                        MetricCell {
+                            name: name.clone(),
+                            seeds: values.len(),
+                            mean,
+                            std,
+                        }
+                    })
+                    .collect(),
             });
         }
     }
@@ -157,6 +207,7 @@ pub fn build(runs: &[RunRef], policy: Policy, with_iqm: bool) -> anyhow::Result<
         algorithms,
         cells,
         policy: key,
+        metrics: options.metrics.clone(),
     })
 }
 
@@ -185,6 +236,9 @@ impl Table {
                 Some(limit) => format!("{} cost ({limit})", column.task),
                 None => format!("{} cost", column.task),
             });
+            for metric in &self.metrics {
+                header.push(format!("{} {metric}", column.task));
+            }
         }
         let mut lines = vec![
             format!("| {} |", header.join(" | ")),
@@ -195,8 +249,7 @@ impl Table {
             for column in &self.tasks {
                 match self.cell(algorithm, &column.task) {
                     None => {
-                        row.push(String::new());
-                        row.push(String::new());
+                        row.extend(std::iter::repeat_n(String::new(), 2 + self.metrics.len()));
                     }
                     Some(cell) => {
                         let partial = if cell.seeds < cell.runs {
@@ -215,6 +268,9 @@ impl Table {
                             if cell.exceeds { " *" } else { "" },
                             iqm_text(cell.cost_iqm)
                         ));
+                        for metric in &cell.metrics {
+                            row.push(pm(metric.mean, metric.std));
+                        }
                     }
                 }
             }
@@ -230,6 +286,12 @@ impl Table {
                 "stochastic"
             }
         ));
+        if !self.metrics.is_empty() {
+            text.push_str(&format!(
+                " {}: the last value each run logged, mean ± std over the same seeds.",
+                self.metrics.join(", ")
+            ));
+        }
         if self.cells.iter().any(|c| c.reward_iqm.is_some()) {
             text.push_str(
                 " IQM: interquartile mean over seeds, [95% percentile-bootstrap interval].",
@@ -243,8 +305,12 @@ impl Table {
     pub fn csv(&self) -> String {
         let mut text = String::from(
             "algorithm,task,seeds,runs,reward_mean,reward_std,cost_mean,cost_std,cost_measure,limit,exceeds,\
-             reward_iqm,reward_iqm_low,reward_iqm_high,cost_iqm,cost_iqm_low,cost_iqm_high\n",
+             reward_iqm,reward_iqm_low,reward_iqm_high,cost_iqm,cost_iqm_low,cost_iqm_high",
         );
+        for metric in &self.metrics {
+            text.push_str(&format!(",{metric} mean,{metric} std"));
+        }
+        text.push('\n');
         let opt = |v: Option<f64>| v.map_or(String::new(), |x| x.to_string());
         for c in &self.cells {
             let iqm = |i: Option<Interval>| {
@@ -256,7 +322,7 @@ impl Table {
                 )
             };
             text.push_str(&format!(
-                "{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 c.algorithm,
                 c.task,
                 c.seeds,
@@ -271,6 +337,10 @@ impl Table {
                 iqm(c.reward_iqm),
                 iqm(c.cost_iqm)
             ));
+            for metric in &c.metrics {
+                text.push_str(&format!(",{},{}", metric.mean, metric.std));
+            }
+            text.push('\n');
         }
         text
     }

@@ -80,8 +80,16 @@ pub fn run(quick: bool, json: bool) -> anyhow::Result<()> {
     let matmul_reps = if quick { 2 } else { 20 };
     // libtorch's bf16 matmul without AMX is slow enough that the quick
     // bench (CI's smoke run) times a smaller one there.
+    let slow_bf16 = |precision: Precision| precision == Precision::Bf16 && !cpu.fast();
+    let reps_of = |precision: Precision| {
+        if slow_bf16(precision) {
+            matmul_reps.min(3)
+        } else {
+            matmul_reps
+        }
+    };
     let matmul_size = |precision: Precision| {
-        if quick && precision == Precision::Bf16 && !cpu.fast() {
+        if quick && slow_bf16(precision) {
             256
         } else {
             1024
@@ -97,7 +105,7 @@ pub fn run(quick: bool, json: bool) -> anyhow::Result<()> {
                 format!("matmul peak ({precision}, {n} x {n} x {n})"),
                 "GFLOP/s",
                 threads,
-                matmul_gflops(n, matmul_reps, precision.hidden_kind()),
+                matmul_gflops(n, reps_of(*precision), precision.hidden_kind()),
             );
             f.precision = Some(precision.name());
             peak[p][threads] = f.median;
