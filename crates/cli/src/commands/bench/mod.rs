@@ -196,7 +196,10 @@ pub fn run(quick: bool, json: bool) -> anyhow::Result<()> {
     }
     tch::set_num_threads(1);
 
-    let profiles = step_profile::run(if quick { 100 } else { 3000 })?;
+    // 8000 steps past the presets' 2000-step warm-up hold their evaluation
+    // and checkpoint at step 5000 (those at 10 000 are the run's last,
+    // outside the loop).
+    let profiles = step_profile::run(if quick { 100 } else { 8000 })?;
 
     let ablation_reps = if quick { 2 } else { 30 };
     let pairs = [

@@ -1,7 +1,8 @@
 //! Where a training step's time goes at the presets' small sizes: the
 //! `point_run` presets of SAC and AECSAC ([64, 64] networks, batch 128)
-//! trained for a few thousand steps past their warm-up with the loop's
-//! profile on ([`aec_core::profile`]).
+//! trained past their warm-up with the loop's profile on
+//! ([`aec_core::profile`]), long enough that an evaluation and a checkpoint
+//! of the preset's own schedule fall inside.
 
 use std::sync::{Arc, Mutex};
 
@@ -56,7 +57,6 @@ fn profile_preset(name: &'static str, text: &str, steps: usize) -> anyhow::Resul
     let overrides = [
         format!("train.steps={}", warmup + steps),
         "train.threads=1".to_string(),
-        "train.eval_episodes=1".to_string(),
     ];
     let config = config::load(Source::Text { name, text }, &overrides)?;
     let dir = tempfile::tempdir()?;
