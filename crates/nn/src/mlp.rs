@@ -53,15 +53,6 @@ impl Mlp {
     pub fn forward(&self, x: &Tensor) -> Tensor {
         let last = self.layers.len() - 1;
         let mut h = x.shallow_clone();
-        if self.math == HiddenMath::Fp32 {
-            for (i, layer) in self.layers.iter().enumerate() {
-                h = h.apply(layer);
-                if i < last {
-                    h = h.relu();
-                }
-            }
-            return h;
-        }
         let math = self.math;
         for layer in &self.layers[..last] {
             let bias = layer.bs.as_ref().map(|b| math.operand(b));

@@ -48,10 +48,11 @@ pub fn resume(options: &TrainOptions, overrides: &[String]) -> Result<Outcome> {
     for line in &skipped {
         eprintln!("warning: {line}; trying the one before");
     }
-    for line in check_resumable(&saved.config, &config)? {
+    let saved_config = resolve_saved(&saved.config)?;
+    for line in check_resumable(&saved_config, &config)? {
         eprintln!("note: {line}");
     }
-    if let Some(note) = precision_note(&saved.config, &config) {
+    if let Some(note) = precision_note(&saved_config, &config) {
         eprintln!("note: {note}");
     }
     if config.train.precision == aec_core::Precision::Bf16 {
@@ -110,8 +111,8 @@ fn resolve_saved(saved_yaml: &str) -> Result<RunConfig> {
 }
 
 /// What resuming in another precision than the checkpoint's means.
-fn precision_note(saved_yaml: &str, config: &RunConfig) -> Option<String> {
-    let was = resolve_saved(saved_yaml).ok()?.train.precision;
+fn precision_note(saved: &RunConfig, config: &RunConfig) -> Option<String> {
+    let was = saved.train.precision;
     let is = config.train.precision;
     (was != is).then(|| {
         format!(
@@ -124,9 +125,8 @@ fn precision_note(saved_yaml: &str, config: &RunConfig) -> Option<String> {
 /// Refuses a config that differs from the checkpoint's outside
 /// [`RESUMABLE_KEYS`], naming every such key; returns a line for each
 /// resumable key that changed.
-fn check_resumable(saved_yaml: &str, config: &RunConfig) -> Result<Vec<String>> {
-    let saved =
-        serde_yaml_ng::to_value(resolve_saved(saved_yaml)?).expect("run configs serialise to YAML");
+fn check_resumable(saved: &RunConfig, config: &RunConfig) -> Result<Vec<String>> {
+    let saved = serde_yaml_ng::to_value(saved).expect("run configs serialise to YAML");
     let now: serde_yaml_ng::Value =
         serde_yaml_ng::to_value(config).expect("run configs serialise to YAML");
     let (allowed, changed): (Vec<_>, Vec<_>) = config::differences(&saved, &now)

@@ -76,7 +76,7 @@ fn value(name: String, unit: &'static str, v: f64) -> Figure {
 /// Runs every benchmark and prints the report.
 pub fn run(quick: bool, json: bool) -> anyhow::Result<()> {
     let mut figures = Vec::new();
-    let cpu = CpuBf16Support::detect();
+    let cpu = CpuBf16Support::this_machine();
     let matmul_reps = if quick { 2 } else { 20 };
     // libtorch's bf16 matmul without AMX is slow enough that the quick
     // bench (CI's smoke run) times a smaller one there.
@@ -184,7 +184,7 @@ pub fn run(quick: bool, json: bool) -> anyhow::Result<()> {
                 f.gflop_per_s = Some(rate);
                 // Emulated bf16 multiplies with the fp32 kernels: its
                 // ceiling is fp32's.
-                let ceiling = if bf16_math_name() == "native" { p } else { 0 };
+                let ceiling = if cpu.fast() { p } else { 0 };
                 f.peak_fraction = Some(rate / peak[ceiling][threads]);
                 match fp32_median {
                     None => fp32_median = Some(f.median),
@@ -242,7 +242,7 @@ pub fn run(quick: bool, json: bool) -> anyhow::Result<()> {
             "{}",
             serde_json::to_string_pretty(&serde_json::json!({
                 "cpu": {
-                    "bf16": &cpu,
+                    "bf16": cpu,
                     "fast_bf16": cpu.fast(),
                     "bf16_math": bf16_math_name(),
                 },
@@ -251,7 +251,7 @@ pub fn run(quick: bool, json: bool) -> anyhow::Result<()> {
             }))?
         );
     } else {
-        print_report(&cpu, &figures, &profiles)?;
+        print_report(cpu, &figures, &profiles)?;
     }
     Ok(())
 }
