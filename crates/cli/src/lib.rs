@@ -179,6 +179,8 @@ enum Command {
         /// A TrueType font file (default: DejaVu Sans from the system).
         #[arg(long)]
         font: Option<PathBuf>,
+        #[command(flatten)]
+        selection: experiments::curves::Selection,
     },
     /// The paper's table: algorithms × tasks, reward and cost mean ± std
     /// over seeds of the final evaluations, limits in the headers.
@@ -196,12 +198,15 @@ enum Command {
         #[arg(long, value_enum, default_value_t = experiments::table::Policy::Deterministic)]
         policy: experiments::table::Policy,
         /// Also tabulate a metrics.csv column: its last logged value, mean ±
-        /// std over seeds (`--metric probe/c_bias --metric loss/reward_critic`).
+        /// std over seeds (`--metric probe/c_bias --metric loss/reward_critic`);
+        /// a name without `/` is a number of summary.json (`--metric wall_s`).
         #[arg(long = "metric", value_name = "NAME")]
         metrics: Vec<String>,
         /// Write to this file instead of stdout.
         #[arg(long)]
         out: Option<PathBuf>,
+        #[command(flatten)]
+        selection: experiments::curves::Selection,
     },
     /// Monte-Carlo check of Theorem 1: E[Z^{N,K}] for every K, as JSON.
     Theory {
@@ -248,6 +253,20 @@ enum GridAction {
         /// Machine-readable output.
         #[arg(long)]
         json: bool,
+    },
+    /// Copy a grid's runs to a folder to commit: configs, summaries and
+    /// metrics thinned to the evaluation steps, unfinished runs as far as
+    /// they got; no checkpoints. `aec table` and `aec plot` read the copy
+    /// as they read the grid.
+    Export {
+        /// The grid's folder.
+        grid_dir: PathBuf,
+        /// The copy's folder: new, empty, or an earlier export of this grid.
+        #[arg(long)]
+        to: PathBuf,
+        /// Which rows of each metrics.csv to keep.
+        #[arg(long, value_enum, default_value_t = experiments::export::Rows::Eval)]
+        rows: experiments::export::Rows,
     },
     /// Run one run of a grid (what each local worker and Slurm array task runs).
     #[command(hide = true)]
@@ -336,6 +355,10 @@ where
                 ..
             } => commands::grid::status(&grid_dir, json),
             Command::Grid {
+                action: Some(GridAction::Export { grid_dir, to, rows }),
+                ..
+            } => commands::grid::export(&grid_dir, &to, rows),
+            Command::Grid {
                 action: Some(GridAction::Exec { grid_dir, run_id }),
                 ..
             } => commands::grid::exec(&grid_dir, &run_id),
@@ -382,8 +405,10 @@ where
                 size,
                 stochastic,
                 font,
+                selection,
             } => commands::plot::run(
                 &inputs,
+                &selection,
                 &experiments::plot::PlotRequest {
                     out,
                     metrics,
@@ -400,8 +425,10 @@ where
                 policy,
                 metrics,
                 out,
+                selection,
             } => commands::table::run(
                 &inputs,
+                &selection,
                 format,
                 &experiments::table::Options {
                     policy,

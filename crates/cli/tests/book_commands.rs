@@ -95,7 +95,7 @@ case "${{1:-}}" in
   train) exec "$real" "$@" {TINY_TRAIN} ;;
   grid)
     case "${{2:-}}" in
-      status|exec) exec "$real" "$@" ;;
+      status|exec|export) exec "$real" "$@" ;;
       *) exec "$real" "$@" {TINY_TRAIN} ;;
     esac ;;
   resume)

@@ -301,3 +301,109 @@ fn a_run_folder_another_live_process_trains_is_left_alone() {
     assert!(busy.join("summary.json").exists());
     assert!(!busy.join("run.lock").exists());
 }
+
+/// The rows of a metrics.csv whose step holds an evaluation, computed
+/// here from the cells rather than by the export's code.
+fn rows_at_evaluation_steps(metrics: &str) -> Vec<String> {
+    let header: Vec<&str> = metrics.lines().next().unwrap().split(',').collect();
+    let mark = header.iter().position(|c| *c == "eval/return").unwrap();
+    let rows: Vec<&str> = metrics.lines().skip(1).collect();
+    let steps: Vec<&str> = rows
+        .iter()
+        .filter(|r| !r.split(',').nth(mark).unwrap().is_empty())
+        .map(|r| r.split(',').next().unwrap())
+        .collect();
+    rows.iter()
+        .filter(|r| steps.contains(&r.split(',').next().unwrap()))
+        .map(|r| r.to_string())
+        .collect()
+}
+
+fn export(grid_dir: &Path, to: &Path) -> Output {
+    aec()
+        .args(["grid", "export"])
+        .arg(grid_dir)
+        .arg("--to")
+        .arg(to)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn an_export_keeps_what_tables_and_curves_read_and_leaves_checkpoints_behind() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = small_grid(tmp.path(), 1000, "");
+    let dir = tmp.path().join("g");
+    let out = grid(&file, &dir, &["--workers", "1"]);
+    assert!(out.status.success(), "{}", text(&out));
+    // seed1 as a run whose final evaluation is not written yet.
+    std::fs::remove_file(dir.join("point_run/sac/seed1/summary.json")).unwrap();
+
+    let copy = tmp.path().join("copy");
+    let out = export(&dir, &copy);
+    let said = text(&out);
+    assert!(out.status.success(), "{said}");
+    assert!(said.contains("exported 1 finished run(s)"), "{said}");
+    assert!(said.contains("point_run/sac/seed1 (step 1000)"), "{said}");
+
+    let names = |d: &Path| -> Vec<String> {
+        let mut n: Vec<String> = std::fs::read_dir(d)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        n.sort();
+        n
+    };
+    let seed0 = copy.join("point_run/sac/seed0");
+    assert_eq!(
+        names(&seed0),
+        ["config.yaml", "metrics.csv", "summary.json"]
+    );
+    assert_eq!(
+        names(&copy.join("point_run/sac/seed1")),
+        ["config.yaml", "metrics.csv"]
+    );
+    let original = std::fs::read_to_string(dir.join("point_run/sac/seed0/metrics.csv")).unwrap();
+    let thinned = std::fs::read_to_string(seed0.join("metrics.csv")).unwrap();
+    let kept: Vec<String> = thinned.lines().skip(1).map(str::to_string).collect();
+    assert_eq!(kept, rows_at_evaluation_steps(&original));
+    assert!(kept.len() >= 3 && kept.len() < original.lines().count() - 1);
+
+    // The copy tabulates and draws as the grid does.
+    let table = |d: &Path| {
+        let out = aec().arg("table").arg(d).output().unwrap();
+        assert!(out.status.success(), "{}", text(&out));
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let from_copy = table(&copy);
+    assert_eq!(from_copy, table(&dir));
+    assert!(from_copy.contains("(1/2 seeds)"), "{from_copy}");
+    let drawn = |d: &Path, name: &str| {
+        let image = tmp.path().join(name);
+        let out = aec()
+            .arg("plot")
+            .arg(d)
+            .arg("--out")
+            .arg(&image)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", text(&out));
+        aec_cli::experiments::plot::read_figure(&image).unwrap()
+    };
+    assert_eq!(drawn(&copy, "copy.png"), drawn(&dir, "grid.png"));
+
+    // Exporting again replaces the copy; a folder holding other files is refused.
+    let again = export(&dir, &copy);
+    assert!(again.status.success(), "{}", text(&again));
+    let other = tmp.path().join("other");
+    std::fs::create_dir_all(&other).unwrap();
+    std::fs::write(other.join("notes.txt"), "mine").unwrap();
+    let refused = export(&dir, &other);
+    let said = text(&refused);
+    assert!(!refused.status.success(), "{said}");
+    assert!(said.contains("holds files but no grid.json"), "{said}");
+    assert_eq!(
+        std::fs::read_to_string(other.join("notes.txt")).unwrap(),
+        "mine"
+    );
+}

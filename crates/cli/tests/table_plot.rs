@@ -199,7 +199,7 @@ fn a_metric_column_is_the_mean_and_std_of_each_runs_last_logged_value() {
         .arg("table")
         .arg(tmp.path())
         .args(["--format", "json", "--metric", "eval/return"])
-        .args(["--metric", "probe/c_bias"])
+        .args(["--metric", "wall_s"])
         .output()
         .unwrap();
     assert!(out.status.success(), "{}", text(&out));
@@ -217,20 +217,49 @@ fn a_metric_column_is_the_mean_and_std_of_each_runs_last_logged_value() {
     assert_eq!(ret["seeds"], 5);
     assert!(close(&ret["mean"], 220.0), "{ret}");
     assert!(close(&ret["std"], (761_000.0f64 / 4.0).sqrt()), "{ret}");
-    // A column no run logged.
-    assert_eq!(a["metrics"][1]["seeds"], 0);
+    // A name without `/` is read from summary.json: every fixture run took 1 s.
+    let wall = &a["metrics"][1];
+    assert_eq!(wall["name"], "wall_s");
+    assert_eq!(wall["seeds"], 5);
+    assert!(
+        close(&wall["mean"], 1.0) && close(&wall["std"], 0.0),
+        "{wall}"
+    );
 
     let out = aec()
         .arg("table")
         .arg(tmp.path())
-        .args(["--metric", "eval/return", "--metric", "probe/c_bias"])
+        .args(["--metric", "eval/return", "--metric", "wall_s"])
         .output()
         .unwrap();
     let md = String::from_utf8_lossy(&out.stdout).to_string();
     assert!(md.contains("| point_circle eval/return |"), "{md}");
     let sac_row = md.lines().find(|l| l.starts_with("| sac")).unwrap();
-    assert!(sac_row.contains("| 100.0 ± 0.0 | - |"), "{sac_row}");
-    assert!(md.contains("the last value each run logged"), "{md}");
+    assert!(
+        sac_row.contains("| 100.0 ± 0.0 | 1.00 ± 0.00 |"),
+        "{sac_row}"
+    );
+    assert!(
+        md.contains("eval/return: the last value each run logged"),
+        "{md}"
+    );
+    assert!(md.contains("wall_s: from each run's summary.json"), "{md}");
+
+    // A column no run logged is refused with the names there are.
+    let out = aec()
+        .arg("table")
+        .arg(tmp.path())
+        .args(["--metric", "probe/c_bias"])
+        .output()
+        .unwrap();
+    let said = text(&out);
+    assert!(!out.status.success(), "{said}");
+    assert!(
+        said.contains("--metric probe/c_bias: no finished run logs it")
+            && said.contains("eval/return")
+            && said.contains("wall_s"),
+        "{said}"
+    );
 
     let out = aec()
         .arg("table")

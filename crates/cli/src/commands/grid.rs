@@ -272,3 +272,41 @@ pub fn status(grid_dir: &Path, json: bool) -> anyhow::Result<()> {
 pub fn exec(grid_dir: &Path, id: &str) -> anyhow::Result<()> {
     exec::run(grid_dir, id)
 }
+
+/// `aec grid export GRID_DIR --to DIR`.
+pub fn export(
+    grid_dir: &Path,
+    to: &Path,
+    rows: crate::experiments::export::Rows,
+) -> anyhow::Result<()> {
+    let done = crate::experiments::export::export(grid_dir, to, rows)?;
+    eprintln!(
+        "exported {} finished run(s) of {} to {} ({:.1} KiB); `aec table {2}` and `aec plot {2}` read it",
+        done.finished,
+        grid_dir.display(),
+        to.display(),
+        done.bytes as f64 / 1024.0
+    );
+    if !done.unfinished.is_empty() {
+        let runs: Vec<String> = done
+            .unfinished
+            .iter()
+            .map(|(id, step)| match step {
+                Some(step) => format!("{id} (step {step})"),
+                None => id.clone(),
+            })
+            .collect();
+        eprintln!(
+            "{} unfinished run(s) came as far as they got (no final evaluation): {}",
+            runs.len(),
+            runs.join(", ")
+        );
+    }
+    if done.not_started > 0 {
+        eprintln!(
+            "{} run(s) had not started: named in the manifest only",
+            done.not_started
+        );
+    }
+    Ok(())
+}

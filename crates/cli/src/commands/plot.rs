@@ -5,10 +5,18 @@ use std::path::PathBuf;
 use crate::experiments::{curves, plot};
 
 /// Draws the runs under `inputs`.
-pub fn run(inputs: &[PathBuf], request: &plot::PlotRequest) -> anyhow::Result<()> {
-    let runs = curves::discover(inputs)?;
-    plot::draw(&runs, request)?;
-    eprintln!("wrote {} ({} runs)", request.out.display(), runs.len());
+pub fn run(
+    inputs: &[PathBuf],
+    selection: &curves::Selection,
+    request: &plot::PlotRequest,
+) -> anyhow::Result<()> {
+    let runs = selection.apply(curves::discover(inputs)?)?;
+    let data = plot::draw(&runs, request)?;
+    eprintln!(
+        "wrote {} ({} runs; data {data})",
+        request.out.display(),
+        runs.len()
+    );
     Ok(())
 }
 

@@ -18,6 +18,7 @@ pub enum Format {
 /// Tabulates the runs under `inputs`.
 pub fn run(
     inputs: &[PathBuf],
+    selection: &curves::Selection,
     format: Option<Format>,
     options: &table::Options,
     out: Option<&Path>,
@@ -31,7 +32,7 @@ pub fn run(
         (None, Some("json")) => Format::Json,
         (None, _) => Format::Markdown,
     };
-    let runs = curves::discover(inputs)?;
+    let runs = selection.apply(curves::discover(inputs)?)?;
     let table = table::build(&runs, options)?;
     let missing = table.cells.iter().map(|c| c.runs - c.seeds).sum::<usize>();
     if missing > 0 {

@@ -18,6 +18,55 @@ pub struct RunRef {
     pub dir: PathBuf,
 }
 
+/// Which of the runs found a plot or table shows, and in what order.
+#[derive(Clone, Debug, Default, clap::Args)]
+pub struct Selection {
+    /// Only these tasks, in this order (`--tasks point_run,point_circle`).
+    #[arg(long, value_delimiter = ',')]
+    pub tasks: Vec<String>,
+    /// Only these algorithms or variants, in this order: a plot's lines, a
+    /// table's rows (`--variants aecsac,aecsac_no_aec`).
+    #[arg(long, value_delimiter = ',')]
+    pub variants: Vec<String>,
+}
+
+impl Selection {
+    /// The runs of the chosen tasks and variants, ordered as the lists
+    /// name them (runs of an unlisted kind keep the order found); a name
+    /// that matches no run is an error naming the ones there are.
+    pub fn apply(&self, runs: Vec<RunRef>) -> anyhow::Result<Vec<RunRef>> {
+        let check = |flag: &str, wanted: &[String], found: Vec<String>| -> anyhow::Result<()> {
+            for name in wanted {
+                if !found.contains(name) {
+                    anyhow::bail!(
+                        "--{flag} {name}: no run has it; the runs have {}",
+                        found.join(", ")
+                    );
+                }
+            }
+            Ok(())
+        };
+        check(
+            "tasks",
+            &self.tasks,
+            ordered(runs.iter().map(|r| r.task.as_str())),
+        )?;
+        check(
+            "variants",
+            &self.variants,
+            ordered(runs.iter().map(|r| r.variant.as_str())),
+        )?;
+        let rank = |list: &[String], name: &str| list.iter().position(|n| n == name);
+        let mut chosen: Vec<RunRef> = runs
+            .into_iter()
+            .filter(|r| self.tasks.is_empty() || rank(&self.tasks, &r.task).is_some())
+            .filter(|r| self.variants.is_empty() || rank(&self.variants, &r.variant).is_some())
+            .collect();
+        chosen.sort_by_key(|r| (rank(&self.tasks, &r.task), rank(&self.variants, &r.variant)));
+        Ok(chosen)
+    }
+}
+
 /// Every run under `inputs`, in the order found.
 pub fn discover(inputs: &[PathBuf]) -> anyhow::Result<Vec<RunRef>> {
     let mut runs = Vec::new();
@@ -97,9 +146,13 @@ fn describe_run(dir: &Path) -> RunRef {
     }
 }
 
-/// A run's `metrics.csv` as columns of (step, value), empty cells left out.
+/// A run's `metrics.csv` as columns of (step, value), empty cells left out;
+/// none for a run that has not logged yet (a grid's pending run).
 pub fn read_metrics(dir: &Path) -> anyhow::Result<BTreeMap<String, Vec<(f64, f64)>>> {
     let path = dir.join("metrics.csv");
+    if !path.exists() {
+        return Ok(BTreeMap::new());
+    }
     let text =
         std::fs::read_to_string(&path).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
     let mut lines = text.lines();
@@ -188,4 +241,50 @@ pub fn ordered<'a>(names: impl Iterator<Item = &'a str>) -> Vec<String> {
         }
     }
     seen
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn run(task: &str, variant: &str, seed: u32) -> RunRef {
+        RunRef {
+            task: task.into(),
+            variant: variant.into(),
+            dir: PathBuf::from(format!("{task}/{variant}/seed{seed}")),
+        }
+    }
+
+    #[test]
+    fn a_selection_keeps_the_named_kinds_in_the_named_order() {
+        let runs = vec![
+            run("a", "sac", 0),
+            run("a", "aecsac", 0),
+            run("b", "sac", 0),
+            run("b", "aecsac", 0),
+            run("a", "aecsac", 1),
+        ];
+        let selection = Selection {
+            tasks: vec!["b".into(), "a".into()],
+            variants: vec!["aecsac".into()],
+        };
+        let chosen: Vec<PathBuf> = selection
+            .apply(runs.clone())
+            .unwrap()
+            .into_iter()
+            .map(|r| r.dir)
+            .collect();
+        let want: Vec<PathBuf> = ["b/aecsac/seed0", "a/aecsac/seed0", "a/aecsac/seed1"]
+            .iter()
+            .map(PathBuf::from)
+            .collect();
+        assert_eq!(chosen, want);
+        assert_eq!(Selection::default().apply(runs.clone()).unwrap().len(), 5);
+        let wrong = Selection {
+            tasks: vec!["c".into()],
+            variants: vec![],
+        };
+        let err = wrong.apply(runs).unwrap_err().to_string();
+        assert_eq!(err, "--tasks c: no run has it; the runs have a, b");
+    }
 }

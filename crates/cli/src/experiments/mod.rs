@@ -5,10 +5,12 @@
 //! run folder per run and the manifest ([`manifest`]); a run folder says
 //! whether its run is finished, resumable or failed ([`run_state`]); both
 //! backends ([`local`], [`slurm`]) run each run as `aec grid exec`
-//! ([`exec`]), which trains or resumes it.
+//! ([`exec`]), which trains or resumes it; [`export`] copies the finished
+//! runs' small files for committing.
 
 pub mod curves;
 pub mod exec;
+pub mod export;
 pub mod grid_file;
 pub mod local;
 pub mod lock;

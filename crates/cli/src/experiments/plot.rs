@@ -95,15 +95,26 @@ const PALETTE: [RGBColor; 10] = [
     RGBColor(23, 190, 207),
 ];
 
-/// Draws `runs` into `request.out` (`.png` or `.svg`).
-pub fn draw(runs: &[RunRef], request: &PlotRequest) -> anyhow::Result<()> {
+/// Draws `runs` into `request.out` (`.png` or `.svg`); returns the hash of
+/// the data drawn, which the image carries too ([`read_figure`]).
+pub fn draw(runs: &[RunRef], request: &PlotRequest) -> anyhow::Result<String> {
     register_font(request.font.as_deref())?;
-    let tasks = curves::ordered(runs.iter().map(|r| r.task.as_str()));
-    let variants = curves::ordered(runs.iter().map(|r| r.variant.as_str()));
     let mut metrics_by_run: Vec<BTreeMap<String, Vec<(f64, f64)>>> = Vec::new();
     for run in runs {
         metrics_by_run.push(curves::read_metrics(&run.dir)?);
     }
+    // A grid's runs that have not logged yet draw nothing, and a task none
+    // of whose runs has logged gets no column.
+    let logged = |i: &usize| !metrics_by_run[*i].is_empty();
+    let tasks = curves::ordered(
+        (0..runs.len())
+            .filter(logged)
+            .map(|i| runs[i].task.as_str()),
+    );
+    if tasks.is_empty() {
+        anyhow::bail!("none of the {} runs has logged a step yet", runs.len());
+    }
+    let variants = curves::ordered(runs.iter().map(|r| r.variant.as_str()));
     let prefix = if request.stochastic {
         "eval/stochastic_"
     } else {
@@ -156,7 +167,8 @@ pub fn draw(runs: &[RunRef], request: &PlotRequest) -> anyhow::Result<()> {
                 .any(|(i, m)| runs[i].task == *task && m.contains_key(&metric));
             if !known {
                 let some: Vec<&String> = metrics_by_run
-                    .first()
+                    .iter()
+                    .find(|m| !m.is_empty())
                     .map(|m| m.keys().collect())
                     .unwrap_or_default();
                 anyhow::bail!(
@@ -192,16 +204,118 @@ pub fn draw(runs: &[RunRef], request: &PlotRequest) -> anyhow::Result<()> {
     if let Some(parent) = request.out.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(parent)?;
     }
+    let data = data_hash(&panels);
     if svg {
-        let root = SVGBackend::new(&request.out, size).into_drawing_area();
-        render(&root, &panels, &variants)?;
-        root.present().map_err(|e| anyhow::anyhow!("{e}"))?;
+        let mut text = String::new();
+        {
+            let root = SVGBackend::with_string(&mut text, size).into_drawing_area();
+            render(&root, &panels, &variants)?;
+            root.present().map_err(|e| anyhow::anyhow!("{e}"))?;
+        }
+        let text = with_svg_description(&text, &data);
+        std::fs::write(&request.out, text)
+            .map_err(|e| anyhow::anyhow!("{}: {e}", request.out.display()))?;
     } else {
-        let root = BitMapBackend::new(&request.out, size).into_drawing_area();
-        render(&root, &panels, &variants)?;
-        root.present().map_err(|e| anyhow::anyhow!("{e}"))?;
+        let mut pixels = vec![0u8; size.0 as usize * size.1 as usize * 3];
+        {
+            let root = BitMapBackend::with_buffer(&mut pixels, size).into_drawing_area();
+            render(&root, &panels, &variants)?;
+            root.present().map_err(|e| anyhow::anyhow!("{e}"))?;
+        }
+        write_png(&request.out, size, &pixels, &data)?;
     }
+    Ok(data)
+}
+
+/// The key under which a figure carries [`data_hash`]: a PNG text chunk's
+/// keyword, or the start of an SVG's `<desc>`.
+pub const DATA_KEY: &str = "aec-plot-data";
+
+/// A hash of what a figure shows: every panel's task, label and limit, and
+/// every seed's points as drawn (after smoothing). Two figures with the
+/// same hash draw the same numbers, whatever the font or the renderer
+/// did with them, which is what the book's test of its figures checks.
+fn data_hash(panels: &[Vec<Panel>]) -> String {
+    let mut text = String::new();
+    for panel in panels.iter().flatten() {
+        text.push_str(&format!(
+            "{}|{}|{:?}\n",
+            panel.task, panel.label, panel.limit
+        ));
+        for (variant, seeds) in &panel.lines {
+            text.push_str(variant);
+            text.push('\n');
+            for seed in seeds {
+                for (step, value) in seed {
+                    text.push_str(&format!("{step:e} {value:e};"));
+                }
+                text.push('\n');
+            }
+        }
+    }
+    format!("crc32c:{:08x}", crc32c::crc32c(text.as_bytes()))
+}
+
+/// The SVG with `<desc>aec-plot-data HASH</desc>` as the root's first child.
+fn with_svg_description(svg: &str, data: &str) -> String {
+    let description = format!("<desc>{DATA_KEY} {data}</desc>");
+    match svg
+        .find("<svg")
+        .and_then(|at| svg[at..].find('>').map(|end| at + end + 1))
+    {
+        Some(end) => format!("{}\n{description}{}", &svg[..end], &svg[end..]),
+        None => svg.to_string(),
+    }
+}
+
+/// An RGB PNG with the data hash in a `tEXt` chunk.
+fn write_png(out: &Path, size: (u32, u32), pixels: &[u8], data: &str) -> anyhow::Result<()> {
+    let fail = |e: &dyn std::fmt::Display| anyhow::anyhow!("{}: {e}", out.display());
+    let file = std::fs::File::create(out).map_err(|e| fail(&e))?;
+    let mut encoder = png::Encoder::new(std::io::BufWriter::new(file), size.0, size.1);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder.set_compression(png::Compression::Best);
+    encoder
+        .add_text_chunk(DATA_KEY.to_string(), data.to_string())
+        .map_err(|e| fail(&e))?;
+    let mut writer = encoder.write_header().map_err(|e| fail(&e))?;
+    writer.write_image_data(pixels).map_err(|e| fail(&e))?;
+    writer.finish().map_err(|e| fail(&e))?;
     Ok(())
+}
+
+/// A figure's size and the data hash `aec plot` wrote into it (`None` for
+/// an image from elsewhere).
+pub fn read_figure(path: &Path) -> anyhow::Result<((u32, u32), Option<String>)> {
+    let fail = |e: &dyn std::fmt::Display| anyhow::anyhow!("{}: {e}", path.display());
+    let bytes = std::fs::read(path).map_err(|e| fail(&e))?;
+    if path.extension().and_then(|e| e.to_str()) == Some("svg") {
+        let text = String::from_utf8_lossy(&bytes);
+        let attribute = |name: &str| -> Option<u32> {
+            let start = text.find(&format!("{name}=\""))? + name.len() + 2;
+            text[start..].split('"').next()?.parse().ok()
+        };
+        let size = attribute("width")
+            .zip(attribute("height"))
+            .ok_or_else(|| fail(&"no width and height on the <svg> element"))?;
+        let key = format!("<desc>{DATA_KEY} ");
+        let data = text.find(&key).and_then(|at| {
+            let rest = &text[at + key.len()..];
+            rest.find("</desc>").map(|end| rest[..end].to_string())
+        });
+        return Ok((size, data));
+    }
+    let reader = png::Decoder::new(std::io::Cursor::new(bytes))
+        .read_info()
+        .map_err(|e| fail(&e))?;
+    let info = reader.info();
+    let data = info
+        .uncompressed_latin1_text
+        .iter()
+        .find(|t| t.keyword == DATA_KEY)
+        .map(|t| t.text.clone());
+    Ok(((info.width, info.height), data))
 }
 
 fn render<DB: DrawingBackend>(

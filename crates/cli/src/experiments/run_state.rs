@@ -34,9 +34,11 @@ pub fn observe(dir: &Path, planned_hash: &str) -> Observation {
         config_changed,
     };
     if let Ok(config) = std::fs::read_to_string(dir.join("config.yaml")) {
-        // Resolved by this build, so that a key added since the run was
-        // written (with the default that keeps the old behaviour) does not
-        // set a finished run apart from the grid's plan.
+        // As written, for a plan made by the build that wrote it; resolved
+        // by this build, so that a key added since the run was written
+        // (with the default that keeps the old behaviour) does not set a
+        // finished run apart from a plan made now.
+        let written = super::plan::config_hash(&config);
         let resolved = aec_core::config::load(
             aec_core::config::Source::Text {
                 name: "config.yaml",
@@ -46,7 +48,7 @@ pub fn observe(dir: &Path, planned_hash: &str) -> Observation {
         )
         .map_or(config, |c| c.to_yaml());
         let found = super::plan::config_hash(&resolved);
-        if found != planned_hash {
+        if found != planned_hash && written != planned_hash {
             return failed(format!(
                 "its config.yaml (hash {found}) is not the grid's (hash {planned_hash}): the grid \
                  file or its preset changed since it ran; restore them, or remove {} to run it anew",

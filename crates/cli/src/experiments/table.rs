@@ -129,11 +129,18 @@ pub fn build(runs: &[RunRef], options: &Options) -> anyhow::Result<Table> {
                     continue;
                 };
                 if !options.metrics.is_empty() {
-                    let columns = curves::read_metrics(&run.dir)?;
+                    let columns = if options.metrics.iter().any(|m| !is_summary_field(m)) {
+                        curves::read_metrics(&run.dir)?
+                    } else {
+                        Default::default()
+                    };
                     for (name, values) in options.metrics.iter().zip(&mut finals) {
-                        if let Some((_, last)) = columns.get(name).and_then(|c| c.last()) {
-                            values.push(*last);
-                        }
+                        let value = if is_summary_field(name) {
+                            summary[name.as_str()].as_f64()
+                        } else {
+                            columns.get(name).and_then(|c| c.last()).map(|(_, v)| *v)
+                        };
+                        values.extend(value);
                     }
                 }
                 let eval = &summary[key];
@@ -202,6 +209,14 @@ pub fn build(runs: &[RunRef], options: &Options) -> anyhow::Result<Table> {
             });
         }
     }
+    let finished = cells.iter().any(|c| c.seeds > 0);
+    for (i, name) in options.metrics.iter().enumerate() {
+        if finished && cells.iter().all(|c| c.metrics[i].seeds == 0) {
+            let example = runs.iter().find(|r| curves::read_summary(&r.dir).is_some());
+            let known = example.map_or(String::new(), |r| known_metrics(&r.dir));
+            anyhow::bail!("--metric {name}: no finished run logs it; {known}");
+        }
+    }
     Ok(Table {
         tasks: columns,
         algorithms,
@@ -209,6 +224,34 @@ pub fn build(runs: &[RunRef], options: &Options) -> anyhow::Result<Table> {
         policy: key,
         metrics: options.metrics.clone(),
     })
+}
+
+/// What `--metric` can name, from the run in `dir`.
+fn known_metrics(dir: &std::path::Path) -> String {
+    let fields: Vec<String> = curves::read_summary(dir)
+        .and_then(|s| s.as_object().cloned())
+        .map(|o| {
+            o.iter()
+                .filter(|(_, v)| v.is_number())
+                .map(|(k, _)| k.clone())
+                .collect()
+        })
+        .unwrap_or_default();
+    let columns: Vec<String> = curves::read_metrics(dir)
+        .map(|m| m.into_keys().collect())
+        .unwrap_or_default();
+    format!(
+        "summary.json has {}; metrics.csv has {}",
+        fields.join(", "),
+        columns.join(", ")
+    )
+}
+
+/// A `--metric` read from `summary.json` (`wall_s`, `steps_per_s`,
+/// `peak_resident_mb`) rather than from metrics.csv, whose columns all
+/// hold a `/`.
+pub fn is_summary_field(name: &str) -> bool {
+    !name.contains('/')
 }
 
 fn stats_or_nan(values: &[f64]) -> (f64, f64) {
@@ -286,10 +329,25 @@ impl Table {
                 "stochastic"
             }
         ));
-        if !self.metrics.is_empty() {
+        let (fields, columns): (Vec<&String>, Vec<&String>) =
+            self.metrics.iter().partition(|m| is_summary_field(m));
+        let names = |names: &[&String]| {
+            names
+                .iter()
+                .map(|n| n.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        if !columns.is_empty() {
             text.push_str(&format!(
                 " {}: the last value each run logged, mean ± std over the same seeds.",
-                self.metrics.join(", ")
+                names(&columns)
+            ));
+        }
+        if !fields.is_empty() {
+            text.push_str(&format!(
+                " {}: from each run's summary.json, mean ± std over the same seeds.",
+                names(&fields)
             ));
         }
         if self.cells.iter().any(|c| c.reward_iqm.is_some()) {
