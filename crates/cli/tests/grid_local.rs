@@ -406,4 +406,12 @@ fn an_export_keeps_what_tables_and_curves_read_and_leaves_checkpoints_behind() {
         std::fs::read_to_string(other.join("notes.txt")).unwrap(),
         "mine"
     );
+    // So is another grid's own folder, checkpoints and all.
+    let live = tmp.path().join("live");
+    let out = grid(&file, &live, &["--workers", "1"]);
+    assert!(out.status.success(), "{}", text(&out));
+    let refused = export(&dir, &live);
+    let said = text(&refused);
+    assert!(said.contains("it is a grid's own folder, not an export"), "{said}");
+    assert!(live.join("point_run/sac/seed0/summary.json").is_file());
 }

@@ -90,6 +90,7 @@ pub fn export(grid_dir: &Path, to: &Path, rows: Rows) -> anyhow::Result<Exported
     let copy = Manifest {
         grid_file: relative_to_here(&source.grid_file),
         runs: entries,
+        exported_from: Some(relative_to_here(&std::path::absolute(grid_dir)?)),
         ..source
     };
     copy.write(to)?;
@@ -97,7 +98,8 @@ pub fn export(grid_dir: &Path, to: &Path, rows: Rows) -> anyhow::Result<Exported
 }
 
 /// Removes the run folders of an earlier export of `name` at `to`; refuses
-/// a folder that holds anything else.
+/// a folder that holds anything else, a grid's own folder above all (its
+/// checkpoints are not for an export to remove).
 fn clear_earlier_export(to: &Path, name: &str) -> anyhow::Result<()> {
     if !to.exists() {
         return Ok(());
@@ -112,6 +114,12 @@ fn clear_earlier_export(to: &Path, name: &str) -> anyhow::Result<()> {
         }
         return Ok(());
     };
+    if earlier.exported_from.is_none() {
+        anyhow::bail!(
+            "--to {}: it is a grid's own folder, not an export; give another folder",
+            to.display()
+        );
+    }
     if earlier.name != name {
         anyhow::bail!(
             "--to {}: it holds the grid `{}`, not `{name}`; give another folder",

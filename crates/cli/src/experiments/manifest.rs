@@ -23,6 +23,10 @@ pub struct Manifest {
     /// The grid file it was planned from.
     pub grid_file: PathBuf,
     pub runs: Vec<RunEntry>,
+    /// Set on a copy made by `aec grid export`: the grid folder it was
+    /// copied from. Only such a folder may be exported into again.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub exported_from: Option<PathBuf>,
 }
 
 /// One run of the grid.
@@ -118,6 +122,7 @@ impl Manifest {
             name: name.to_string(),
             grid_file: grid_file.to_path_buf(),
             runs,
+            exported_from: None,
         }
     }
 
