@@ -202,6 +202,11 @@ enum Command {
         /// a name without `/` is a number of summary.json (`--metric wall_s`).
         #[arg(long = "metric", value_name = "NAME")]
         metrics: Vec<String>,
+        /// Each run's evaluation at this step instead of its final one:
+        /// runs compared at equal steps, unfinished ones included; a run
+        /// that has not reached it counts as a missing seed.
+        #[arg(long, value_name = "STEP")]
+        at_step: Option<u64>,
         /// Write to this file instead of stdout.
         #[arg(long)]
         out: Option<PathBuf>,
@@ -424,6 +429,7 @@ where
                 iqm,
                 policy,
                 metrics,
+                at_step,
                 out,
                 selection,
             } => commands::table::run(
@@ -434,6 +440,7 @@ where
                     policy,
                     iqm,
                     metrics,
+                    at_step,
                 },
                 out.as_deref(),
             ),

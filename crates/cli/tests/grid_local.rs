@@ -412,6 +412,9 @@ fn an_export_keeps_what_tables_and_curves_read_and_leaves_checkpoints_behind() {
     assert!(out.status.success(), "{}", text(&out));
     let refused = export(&dir, &live);
     let said = text(&refused);
-    assert!(said.contains("it is a grid's own folder, not an export"), "{said}");
+    assert!(
+        said.contains("it is a grid's own folder, not an export"),
+        "{said}"
+    );
     assert!(live.join("point_run/sac/seed0/summary.json").is_file());
 }

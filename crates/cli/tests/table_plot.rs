@@ -350,3 +350,72 @@ fn the_plot_is_an_image_of_the_requested_size_with_the_curves_drawn() {
         assert!(text(&out).contains(expected), "{args:?}: {}", text(&out));
     }
 }
+
+#[test]
+fn at_a_step_the_table_reads_each_runs_evaluation_there_unfinished_runs_included() {
+    let tmp = tempfile::tempdir().unwrap();
+    fixture(tmp.path());
+    // aecsac seed 4 on the budget task stopped at step 300, unfinished.
+    let stopped = tmp.path().join("point_circle/aecsac/seed4");
+    std::fs::remove_file(stopped.join("summary.json")).unwrap();
+    let metrics = std::fs::read_to_string(stopped.join("metrics.csv")).unwrap();
+    let kept: Vec<&str> = metrics.lines().take(1 + 3).collect();
+    std::fs::write(stopped.join("metrics.csv"), kept.join("\n") + "\n").unwrap();
+
+    let table_at = |step: &str, extra: &[&str]| {
+        let out = aec()
+            .arg("table")
+            .arg(tmp.path())
+            .args(["--format", "json", "--at-step", step])
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", text(&out));
+        let table: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        table["cells"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["task"] == "point_circle" && c["algorithm"] == "aecsac")
+            .unwrap()
+            .clone()
+    };
+    // At step 500 every value is half the final one; seed 4 never got there.
+    let a = table_at("500", &["--metric", "constraint/beta"]);
+    assert_eq!(
+        (a["seeds"].as_u64(), a["runs"].as_u64()),
+        (Some(4), Some(5))
+    );
+    assert!(
+        close(&a["reward_mean"], (5.0 + 10.0 + 15.0 + 20.0) / 4.0),
+        "{a}"
+    );
+    assert!(close(&a["cost_mean"], (2.5 + 3.0 + 3.5 + 4.0) / 4.0), "{a}");
+    assert_eq!(a["exceeds"], false, "{a}");
+    assert!(close(&a["metrics"][0]["mean"], 0.5), "{a}");
+    // At step 300 the stopped run counts: 0.3 × (10, 20, 30, 40, 1000).
+    let a = table_at("300", &[]);
+    assert_eq!(a["seeds"], 5);
+    assert!(close(&a["reward_mean"], 0.3 * 220.0), "{a}");
+
+    let out = aec()
+        .arg("table")
+        .arg(tmp.path())
+        .args(["--at-step", "500"])
+        .output()
+        .unwrap();
+    let md = String::from_utf8_lossy(&out.stdout).to_string();
+    assert!(md.contains("each run's evaluation at step 500"), "{md}");
+    assert!(md.contains("(4/5 seeds)"), "{md}");
+    let out = aec()
+        .arg("table")
+        .arg(tmp.path())
+        .args(["--at-step", "500", "--metric", "wall_s"])
+        .output()
+        .unwrap();
+    let said = text(&out);
+    assert!(
+        !out.status.success() && said.contains("--metric wall_s with --at-step"),
+        "{said}"
+    );
+}

@@ -36,7 +36,12 @@ pub fn run(
     let table = table::build(&runs, options)?;
     let missing = table.cells.iter().map(|c| c.runs - c.seeds).sum::<usize>();
     if missing > 0 {
-        eprintln!("note: {missing} run(s) have no summary.json yet and are left out");
+        match options.at_step {
+            None => eprintln!("note: {missing} run(s) have no summary.json yet and are left out"),
+            Some(step) => eprintln!(
+                "note: {missing} run(s) have no evaluation at step {step} and are left out"
+            ),
+        }
     }
     let text = match format {
         Format::Markdown => table.markdown(),

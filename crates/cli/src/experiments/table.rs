@@ -25,6 +25,9 @@ pub struct Options {
     pub iqm: bool,
     /// metrics.csv columns to tabulate by their last logged value.
     pub metrics: Vec<String>,
+    /// Each run's evaluation at this step instead of its final one; runs
+    /// that have not reached it count as missing seeds.
+    pub at_step: Option<u64>,
 }
 
 /// Bootstrap resamples of an IQM interval.
@@ -86,6 +89,9 @@ pub struct Table {
     /// The `--metric` columns.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub metrics: Vec<String>,
+    /// The step of the evaluations (`--at-step`); none: the final ones.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub at_step: Option<u64>,
 }
 
 /// A task's column header.
@@ -102,10 +108,14 @@ pub fn build(runs: &[RunRef], options: &Options) -> anyhow::Result<Table> {
     let (policy, with_iqm) = (options.policy, options.iqm);
     let tasks = curves::ordered(runs.iter().map(|r| r.task.as_str()));
     let algorithms = curves::ordered(runs.iter().map(|r| r.variant.as_str()));
-    let key = match policy {
-        Policy::Deterministic => "eval",
-        Policy::Stochastic => "stochastic_eval",
-    };
+    if options.at_step.is_some() {
+        if let Some(field) = options.metrics.iter().find(|m| is_summary_field(m)) {
+            anyhow::bail!(
+                "--metric {field} with --at-step: summary.json's numbers are a finished run's, not a step's"
+            );
+        }
+    }
+    let key = policy.summary_key();
     let mut cells = Vec::new();
     let mut columns = Vec::new();
     for task in &tasks {
@@ -125,41 +135,14 @@ pub fn build(runs: &[RunRef], options: &Options) -> anyhow::Result<Table> {
             let mut costs = Vec::new();
             let mut finals: Vec<Vec<f64>> = vec![Vec::new(); options.metrics.len()];
             for run in &group {
-                let Some(summary) = curves::read_summary(&run.dir) else {
+                let Some(reading) = read_run(&run.dir, options, discounted)? else {
                     continue;
                 };
-                if !options.metrics.is_empty() {
-                    let columns = if options.metrics.iter().any(|m| !is_summary_field(m)) {
-                        curves::read_metrics(&run.dir)?
-                    } else {
-                        Default::default()
-                    };
-                    for (name, values) in options.metrics.iter().zip(&mut finals) {
-                        let value = if is_summary_field(name) {
-                            summary[name.as_str()].as_f64()
-                        } else {
-                            columns.get(name).and_then(|c| c.last()).map(|(_, v)| *v)
-                        };
-                        values.extend(value);
-                    }
+                rewards.push(reading.reward);
+                costs.push(reading.cost);
+                for (values, value) in finals.iter_mut().zip(reading.metrics) {
+                    values.extend(value);
                 }
-                let eval = &summary[key];
-                let (Some(reward), Some(cost)) = (
-                    eval["return_mean"].as_f64(),
-                    eval[if discounted {
-                        "discounted_cost_mean"
-                    } else {
-                        "cost_mean"
-                    }]
-                    .as_f64(),
-                ) else {
-                    anyhow::bail!(
-                        "{}: summary.json has no `{key}` with return_mean and cost_mean",
-                        run.dir.display()
-                    );
-                };
-                rewards.push(reward);
-                costs.push(cost);
             }
             let (reward_mean, reward_std) = stats_or_nan(&rewards);
             let (cost_mean, cost_std) = stats_or_nan(&costs);
@@ -223,7 +206,111 @@ pub fn build(runs: &[RunRef], options: &Options) -> anyhow::Result<Table> {
         cells,
         policy: key,
         metrics: options.metrics.clone(),
+        at_step: options.at_step,
     })
+}
+
+/// One run's numbers for a cell.
+struct Reading {
+    reward: f64,
+    /// On the limit's measure.
+    cost: f64,
+    /// The `--metric` values, in their order; `None` where the run has none.
+    metrics: Vec<Option<f64>>,
+}
+
+/// The run in `dir`: its final evaluation from `summary.json` (`None`
+/// before it finished), or with `--at-step` its evaluation at that step
+/// from `metrics.csv` (`None` before it got there), and its `--metric`
+/// values: the last logged, at or before that step.
+fn read_run(
+    dir: &std::path::Path,
+    options: &Options,
+    discounted: bool,
+) -> anyhow::Result<Option<Reading>> {
+    let cost_name = if discounted {
+        "discounted_cost"
+    } else {
+        "cost"
+    };
+    let summary = curves::read_summary(dir);
+    let needs_columns =
+        options.at_step.is_some() || options.metrics.iter().any(|m| !is_summary_field(m));
+    let columns = if needs_columns {
+        curves::read_metrics(dir)?
+    } else {
+        Default::default()
+    };
+    let (reward, cost) = match options.at_step {
+        None => {
+            let Some(summary) = &summary else {
+                return Ok(None);
+            };
+            let key = options.policy.summary_key();
+            let eval = &summary[key];
+            match (
+                eval["return_mean"].as_f64(),
+                eval[format!("{cost_name}_mean")].as_f64(),
+            ) {
+                (Some(reward), Some(cost)) => (reward, cost),
+                _ => anyhow::bail!(
+                    "{}: summary.json has no `{key}` with return_mean and {cost_name}_mean",
+                    dir.display()
+                ),
+            }
+        }
+        Some(step) => {
+            let prefix = options.policy.column_prefix();
+            let at = |name: &str| {
+                columns
+                    .get(&format!("{prefix}{name}"))
+                    .and_then(|c| c.iter().find(|(s, _)| *s == step as f64))
+                    .map(|(_, v)| *v)
+            };
+            match (at("return"), at(cost_name)) {
+                (Some(reward), Some(cost)) => (reward, cost),
+                _ => return Ok(None),
+            }
+        }
+    };
+    let until = options.at_step.map_or(f64::INFINITY, |s| s as f64);
+    let metrics = options
+        .metrics
+        .iter()
+        .map(|name| {
+            if is_summary_field(name) {
+                summary.as_ref().and_then(|s| s[name.as_str()].as_f64())
+            } else {
+                columns
+                    .get(name)
+                    .and_then(|c| c.iter().rev().find(|(s, _)| *s <= until))
+                    .map(|(_, v)| *v)
+            }
+        })
+        .collect();
+    Ok(Some(Reading {
+        reward,
+        cost,
+        metrics,
+    }))
+}
+
+impl Policy {
+    /// Its evaluation in `summary.json`.
+    fn summary_key(self) -> &'static str {
+        match self {
+            Policy::Deterministic => "eval",
+            Policy::Stochastic => "stochastic_eval",
+        }
+    }
+
+    /// The prefix of its evaluation columns in `metrics.csv`.
+    fn column_prefix(self) -> &'static str {
+        match self {
+            Policy::Deterministic => "eval/",
+            Policy::Stochastic => "eval/stochastic_",
+        }
+    }
 }
 
 /// What `--metric` can name, from the run in `dir`.
@@ -320,8 +407,12 @@ impl Table {
             lines.push(format!("| {} |", row.join(" | ")));
         }
         let mut text = lines.join("\n");
+        let evaluation = match self.at_step {
+            None => "final evaluation".to_string(),
+            Some(step) => format!("evaluation at step {step}"),
+        };
         text.push_str(&format!(
-            "\n\nMean ± sample std over seeds of each run's final evaluation ({} policy); \
+            "\n\nMean ± sample std over seeds of each run's {evaluation} ({} policy); \
              * marks a mean cost above the limit.",
             if self.policy == "eval" {
                 "deterministic"
@@ -340,8 +431,10 @@ impl Table {
         };
         if !columns.is_empty() {
             text.push_str(&format!(
-                " {}: the last value each run logged, mean ± std over the same seeds.",
-                names(&columns)
+                " {}: the last value each run logged{}, mean ± std over the same seeds.",
+                names(&columns),
+                self.at_step
+                    .map_or(String::new(), |step| format!(" by step {step}"))
             ));
         }
         if !fields.is_empty() {
