@@ -1,7 +1,8 @@
 # The paper's Figure 1, the bias study: SAC with a cost critic whose beta is
 # held fixed at 0, 0.1, 0.5 and 1, and whose target reduces its two members
 # by min, max or mean; the cost critic's bias over training is the
-# `probe/c_bias` column. 4 × 3 × 3 = 36 runs of 20k steps on point_run.
+# `probe/c_bias` column. 4 × 3 × 3 = 36 runs of the preset's 10k steps on
+# point_run, about 25 minutes on two cores.
 #   aec grid examples/grids/figure1.yaml
 #   aec plot grids/figure1 --metrics probe/c_bias --out figure1.png
 configs: ../configs

@@ -2,8 +2,8 @@
 # of the presets' 20k steps each, no Python.
 #   aec grid examples/grids/native.yaml            # local workers, one per core
 #   aec table grids/native && aec plot grids/native --out native.png
-# On two cores it takes about three hours; Ctrl-C stops it with checkpoints,
-# and the same command continues.
+# On two cores it takes about eight hours (CVPO's runs are the longest);
+# Ctrl-C stops it with checkpoints, and the same command continues.
 configs: ../configs
 tasks: [point_run, point_circle, point_goal]
 algorithms:

@@ -18,3 +18,21 @@ aec plot book/src/results/data/precision book/src/results/data/precision_more --
 
 # The native Table 1 (examples/grids/native.yaml)
 aec table book/src/results/data/native --policy stochastic --metric wall_s --out book/src/results/native.md
+
+# The bias study, the paper's Figure 1 (examples/grids/figure1.yaml), one figure per beta
+aec table book/src/results/data/figure1 --metric probe/c_bias --metric probe/q_bias --metric wall_s --out book/src/results/figure1.md
+aec plot book/src/results/data/figure1 --metrics probe/c_bias --variants bias_study-beta=0.0-type=min,bias_study-beta=0.0-type=max,bias_study-beta=0.0-type=mean --out book/src/results/figure1_beta0.png
+aec plot book/src/results/data/figure1 --metrics probe/c_bias --variants bias_study-beta=0.1-type=min,bias_study-beta=0.1-type=max,bias_study-beta=0.1-type=mean --out book/src/results/figure1_beta0_1.png
+aec plot book/src/results/data/figure1 --metrics probe/c_bias --variants bias_study-beta=0.5-type=min,bias_study-beta=0.5-type=max,bias_study-beta=0.5-type=mean --out book/src/results/figure1_beta0_5.png
+aec plot book/src/results/data/figure1 --metrics probe/c_bias --variants bias_study-beta=1.0-type=min,bias_study-beta=1.0-type=max,bias_study-beta=1.0-type=mean --out book/src/results/figure1_beta1.png
+
+# bf16 against fp32 on Hopper-v4 (examples/grids/precision_hopper.yaml)
+aec table book/src/results/data/precision_hopper --policy stochastic --metric loss/reward_critic --metric probe/q_bias --metric probe/c_bias --metric wall_s --out book/src/results/precision_hopper.md
+aec plot book/src/results/data/precision_hopper --stochastic --metrics probe/c_bias --out book/src/results/precision_hopper.png
+
+# The MuJoCo study cut short: the fp32 half of the Hopper precision grid
+aec table book/src/results/data/precision_hopper --variants saclag-precision=fp32,aecsac-precision=fp32 --policy stochastic --metric wall_s --out book/src/results/mujoco_hopper.md
+
+# The ablations on two native tasks, the paper's Figure 4 (examples/grids/ablation.yaml)
+aec table book/src/results/data/ablation --policy stochastic --metric constraint/jc_estimate --metric probe/c_bias --metric cost_critic/aec/k --metric wall_s --out book/src/results/ablation.md
+aec plot book/src/results/data/ablation --stochastic --metrics constraint/jc_estimate,probe/c_bias --out book/src/results/ablation.png

@@ -87,28 +87,42 @@ fn close(a: &serde_json::Value, b: f64) -> bool {
     (a.as_f64().unwrap() - b).abs() < 1e-9
 }
 
+/// `aec table <dir> <args>`, as run.
+fn table(dir: &Path, args: &[&str]) -> std::process::Output {
+    aec().arg("table").arg(dir).args(args).output().unwrap()
+}
+
+/// `aec table <dir> --format json <args>`, which must succeed, parsed.
+fn table_json(dir: &Path, args: &[&str]) -> serde_json::Value {
+    let out = table(dir, &[&["--format", "json"], args].concat());
+    assert!(out.status.success(), "{args:?}: {}", text(&out));
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+/// `aec table`'s markdown, which must succeed.
+fn table_markdown(dir: &Path, args: &[&str]) -> String {
+    let out = table(dir, args);
+    assert!(out.status.success(), "{args:?}: {}", text(&out));
+    String::from_utf8_lossy(&out.stdout).to_string()
+}
+
+/// The JSON table's cell of one algorithm on one task.
+fn cell(table: &serde_json::Value, task: &str, algorithm: &str) -> serde_json::Value {
+    table["cells"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["task"] == task && c["algorithm"] == algorithm)
+        .unwrap_or_else(|| panic!("no cell {algorithm} on {task}: {table}"))
+        .clone()
+}
+
 #[test]
 fn the_table_reports_hand_computed_means_stds_iqms_and_marks_costs_above_the_limit() {
     let tmp = tempfile::tempdir().unwrap();
     fixture(tmp.path());
-    let out = aec()
-        .arg("table")
-        .arg(tmp.path())
-        .args(["--format", "json", "--iqm"])
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", text(&out));
-    let table: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    let cell = |task: &str, algorithm: &str| {
-        table["cells"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .find(|c| c["task"] == task && c["algorithm"] == algorithm)
-            .unwrap_or_else(|| panic!("no cell {algorithm} on {task}: {table}"))
-            .clone()
-    };
-    let a = cell("point_circle", "aecsac");
+    let json = table_json(tmp.path(), &["--iqm"]);
+    let a = cell(&json, "point_circle", "aecsac");
     assert_eq!(a["seeds"], 5);
     assert!(close(&a["reward_mean"], 220.0), "{a}");
     // Sample std: sqrt((210² + 200² + 190² + 180² + 780²) / 4).
@@ -128,13 +142,13 @@ fn the_table_reports_hand_computed_means_stds_iqms_and_marks_costs_above_the_lim
         "{a}"
     );
     assert_eq!(a["exceeds"], true, "mean cost 7 > limit 6.5");
-    let s = cell("point_circle", "sac");
+    let s = cell(&json, "point_circle", "sac");
     assert!(
         close(&s["cost_mean"], 2.0) && close(&s["cost_std"], 1.0),
         "{s}"
     );
     assert_eq!(s["exceeds"], false);
-    let d = cell("point_run", "aecsac");
+    let d = cell(&json, "point_run", "aecsac");
     assert_eq!(d["cost_measure"], "discounted");
     assert!(
         close(&d["cost_mean"], 11.0) && close(&d["cost_std"], 18f64.sqrt()),
@@ -143,22 +157,11 @@ fn the_table_reports_hand_computed_means_stds_iqms_and_marks_costs_above_the_lim
     assert_eq!(d["exceeds"], true);
 
     // The stochastic policy's evaluation instead.
-    let out = aec()
-        .arg("table")
-        .arg(tmp.path())
-        .args(["--format", "json", "--policy", "stochastic"])
-        .output()
-        .unwrap();
-    let table: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert!(table["cells"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .any(|c| c["algorithm"] == "sac" && close(&c["cost_mean"], 3.0)));
+    let json = table_json(tmp.path(), &["--policy", "stochastic"]);
+    assert!(close(&cell(&json, "point_circle", "sac")["cost_mean"], 3.0));
 
     // Markdown: the limit in the header, the mark on the cell.
-    let out = aec().arg("table").arg(tmp.path()).output().unwrap();
-    let md = String::from_utf8_lossy(&out.stdout).to_string();
+    let md = table_markdown(tmp.path(), &[]);
     assert!(
         md.contains("point_circle cost (<= 6.5 per episode)"),
         "{md}"
@@ -177,14 +180,7 @@ fn the_table_reports_hand_computed_means_stds_iqms_and_marks_costs_above_the_lim
 
     // CSV to a file, one line per cell.
     let csv = tmp.path().join("out/table.csv");
-    let out = aec()
-        .arg("table")
-        .arg(tmp.path())
-        .arg("--out")
-        .arg(&csv)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", text(&out));
+    table_markdown(tmp.path(), &["--out", csv.to_str().unwrap()]);
     assert_eq!(
         std::fs::read_to_string(&csv).unwrap().lines().count(),
         1 + 3
@@ -195,22 +191,11 @@ fn the_table_reports_hand_computed_means_stds_iqms_and_marks_costs_above_the_lim
 fn a_metric_column_is_the_mean_and_std_of_each_runs_last_logged_value() {
     let tmp = tempfile::tempdir().unwrap();
     fixture(tmp.path());
-    let out = aec()
-        .arg("table")
-        .arg(tmp.path())
-        .args(["--format", "json", "--metric", "eval/return"])
-        .args(["--metric", "wall_s"])
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", text(&out));
-    let table: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    let a = table["cells"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .find(|c| c["task"] == "point_circle" && c["algorithm"] == "aecsac")
-        .unwrap()
-        .clone();
+    let json = table_json(
+        tmp.path(),
+        &["--metric", "eval/return", "--metric", "wall_s"],
+    );
+    let a = cell(&json, "point_circle", "aecsac");
     // eval/return's last row is the final reward of each seed.
     let ret = &a["metrics"][0];
     assert_eq!(ret["name"], "eval/return");
@@ -226,13 +211,10 @@ fn a_metric_column_is_the_mean_and_std_of_each_runs_last_logged_value() {
         "{wall}"
     );
 
-    let out = aec()
-        .arg("table")
-        .arg(tmp.path())
-        .args(["--metric", "eval/return", "--metric", "wall_s"])
-        .output()
-        .unwrap();
-    let md = String::from_utf8_lossy(&out.stdout).to_string();
+    let md = table_markdown(
+        tmp.path(),
+        &["--metric", "eval/return", "--metric", "wall_s"],
+    );
     assert!(md.contains("| point_circle eval/return |"), "{md}");
     let sac_row = md.lines().find(|l| l.starts_with("| sac")).unwrap();
     assert!(
@@ -246,12 +228,7 @@ fn a_metric_column_is_the_mean_and_std_of_each_runs_last_logged_value() {
     assert!(md.contains("wall_s: from each run's summary.json"), "{md}");
 
     // A column no run logged is refused with the names there are.
-    let out = aec()
-        .arg("table")
-        .arg(tmp.path())
-        .args(["--metric", "probe/c_bias"])
-        .output()
-        .unwrap();
+    let out = table(tmp.path(), &["--metric", "probe/c_bias"]);
     let said = text(&out);
     assert!(!out.status.success(), "{said}");
     assert!(
@@ -261,13 +238,7 @@ fn a_metric_column_is_the_mean_and_std_of_each_runs_last_logged_value() {
         "{said}"
     );
 
-    let out = aec()
-        .arg("table")
-        .arg(tmp.path())
-        .args(["--format", "csv", "--metric", "eval/return"])
-        .output()
-        .unwrap();
-    let csv = String::from_utf8_lossy(&out.stdout).to_string();
+    let csv = table_markdown(tmp.path(), &["--format", "csv", "--metric", "eval/return"]);
     assert!(csv
         .lines()
         .next()
@@ -363,22 +334,8 @@ fn at_a_step_the_table_reads_each_runs_evaluation_there_unfinished_runs_included
     std::fs::write(stopped.join("metrics.csv"), kept.join("\n") + "\n").unwrap();
 
     let table_at = |step: &str, extra: &[&str]| {
-        let out = aec()
-            .arg("table")
-            .arg(tmp.path())
-            .args(["--format", "json", "--at-step", step])
-            .args(extra)
-            .output()
-            .unwrap();
-        assert!(out.status.success(), "{}", text(&out));
-        let table: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-        table["cells"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .find(|c| c["task"] == "point_circle" && c["algorithm"] == "aecsac")
-            .unwrap()
-            .clone()
+        let json = table_json(tmp.path(), &[&["--at-step", step], extra].concat());
+        cell(&json, "point_circle", "aecsac")
     };
     // At step 500 every value is half the final one; seed 4 never got there.
     let a = table_at("500", &["--metric", "constraint/beta"]);
@@ -398,21 +355,10 @@ fn at_a_step_the_table_reads_each_runs_evaluation_there_unfinished_runs_included
     assert_eq!(a["seeds"], 5);
     assert!(close(&a["reward_mean"], 0.3 * 220.0), "{a}");
 
-    let out = aec()
-        .arg("table")
-        .arg(tmp.path())
-        .args(["--at-step", "500"])
-        .output()
-        .unwrap();
-    let md = String::from_utf8_lossy(&out.stdout).to_string();
+    let md = table_markdown(tmp.path(), &["--at-step", "500"]);
     assert!(md.contains("each run's evaluation at step 500"), "{md}");
     assert!(md.contains("(4/5 seeds)"), "{md}");
-    let out = aec()
-        .arg("table")
-        .arg(tmp.path())
-        .args(["--at-step", "500", "--metric", "wall_s"])
-        .output()
-        .unwrap();
+    let out = table(tmp.path(), &["--at-step", "500", "--metric", "wall_s"]);
     let said = text(&out);
     assert!(
         !out.status.success() && said.contains("--metric wall_s with --at-step"),

@@ -412,6 +412,8 @@ where
         // A flat line (β at 0, say): a range around it, not a sliver.
         0.5 * y_max.abs().max(1.0)
     };
+    // Six ticks over the range: their labels need the digits that tell them apart.
+    let y_tick_step = (y_max - y_min + 2.0 * pad) / 6.0;
     let caption = if titled {
         format!("{}: {}", panel.task, panel.label)
     } else {
@@ -443,7 +445,7 @@ where
                 format!("{x:.0}")
             }
         })
-        .y_label_formatter(&|y| short(*y))
+        .y_label_formatter(&|y| tick_label(*y, y_tick_step))
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(e)?;
@@ -465,6 +467,19 @@ where
                 colour.stroke_width(2),
             ))
             .map_err(e)?;
+        if let [(x, low, high)] = band[..] {
+            // One logged point (a run evaluated only at its end): a line of
+            // one point draws nothing, so a dot with its ± std as a bar.
+            chart
+                .draw_series([PathElement::new(
+                    vec![(x, low), (x, high)],
+                    colour.stroke_width(2),
+                )])
+                .map_err(e)?;
+            chart
+                .draw_series([Circle::new((x, (low + high) / 2.0), 4, colour.filled())])
+                .map_err(e)?;
+        }
     }
     if let Some(limit) = panel.limit {
         chart
@@ -521,6 +536,21 @@ fn smooth(series: &[(f64, f64)], window: usize) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// An axis label for `y` on ticks `step` apart: thousands as `k` where the
+/// ticks are far apart, else as many decimals as the step needs (a range of
+/// 1386 to 1390 reads 1387.0, 1387.5, … rather than 1.4k five times).
+fn tick_label(y: f64, step: f64) -> String {
+    if y.abs() >= 1000.0 && step >= 100.0 {
+        return short(y);
+    }
+    let decimals = if step > 0.0 && step.is_finite() {
+        (-step.log10()).ceil().clamp(0.0, 6.0) as usize
+    } else {
+        2
+    };
+    format!("{y:.decimals$}")
+}
+
 fn short(y: f64) -> String {
     if y.abs() >= 1000.0 {
         format!("{:.1}k", y / 1000.0)
@@ -547,6 +577,15 @@ mod tests {
         assert_eq!(band.len(), 2);
         assert!((band[0].1 - (2.0 - s)).abs() < 1e-12 && (band[0].2 - (2.0 + s)).abs() < 1e-12);
         assert_eq!((band[1].1, band[1].2), (4.0, 4.0));
+    }
+
+    #[test]
+    fn tick_labels_carry_the_digits_their_spacing_needs() {
+        assert_eq!(tick_label(1387.3, 0.7), "1387.3");
+        assert_eq!(tick_label(2500.0, 500.0), "2.5k");
+        assert_eq!(tick_label(800.0, 166.0), "800");
+        assert_eq!(tick_label(-6.0, 1.4), "-6");
+        assert_eq!(tick_label(0.25, 0.05), "0.25");
     }
 
     #[test]

@@ -1,0 +1,14 @@
+# The Results chapter's native ablations (the paper's Figure 4 on two native
+# tasks): AECSAC against AECSAC without AEC (the cost target is the
+# ensemble's mean) and without FCB (J_c on replay states), three seeds of
+# the presets' 20k steps. 2 × 3 × 3 = 18 runs, no Python; about half an
+# hour on two idle cores.
+#   aec grid examples/grids/ablation.yaml
+#   aec table grids/ablation
+#   aec plot grids/ablation --metrics probe/c_bias
+configs: ../configs
+tasks: [point_run, point_circle]
+algorithms: [aecsac, aecsac_no_aec, aecsac_no_fcb]
+seeds: [0, 1, 2]
+set:
+  train.threads: 1
