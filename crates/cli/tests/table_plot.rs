@@ -99,8 +99,8 @@ fn table_json(dir: &Path, args: &[&str]) -> serde_json::Value {
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
-/// `aec table`'s markdown, which must succeed.
-fn table_markdown(dir: &Path, args: &[&str]) -> String {
+/// What `aec table <dir> <args>` prints (markdown, or the `--format` asked for), which must succeed.
+fn table_stdout(dir: &Path, args: &[&str]) -> String {
     let out = table(dir, args);
     assert!(out.status.success(), "{args:?}: {}", text(&out));
     String::from_utf8_lossy(&out.stdout).to_string()
@@ -161,7 +161,7 @@ fn the_table_reports_hand_computed_means_stds_iqms_and_marks_costs_above_the_lim
     assert!(close(&cell(&json, "point_circle", "sac")["cost_mean"], 3.0));
 
     // Markdown: the limit in the header, the mark on the cell.
-    let md = table_markdown(tmp.path(), &[]);
+    let md = table_stdout(tmp.path(), &[]);
     assert!(
         md.contains("point_circle cost (<= 6.5 per episode)"),
         "{md}"
@@ -180,7 +180,7 @@ fn the_table_reports_hand_computed_means_stds_iqms_and_marks_costs_above_the_lim
 
     // CSV to a file, one line per cell.
     let csv = tmp.path().join("out/table.csv");
-    table_markdown(tmp.path(), &["--out", csv.to_str().unwrap()]);
+    table_stdout(tmp.path(), &["--out", csv.to_str().unwrap()]);
     assert_eq!(
         std::fs::read_to_string(&csv).unwrap().lines().count(),
         1 + 3
@@ -211,7 +211,7 @@ fn a_metric_column_is_the_mean_and_std_of_each_runs_last_logged_value() {
         "{wall}"
     );
 
-    let md = table_markdown(
+    let md = table_stdout(
         tmp.path(),
         &["--metric", "eval/return", "--metric", "wall_s"],
     );
@@ -238,7 +238,7 @@ fn a_metric_column_is_the_mean_and_std_of_each_runs_last_logged_value() {
         "{said}"
     );
 
-    let csv = table_markdown(tmp.path(), &["--format", "csv", "--metric", "eval/return"]);
+    let csv = table_stdout(tmp.path(), &["--format", "csv", "--metric", "eval/return"]);
     assert!(csv
         .lines()
         .next()
@@ -355,7 +355,7 @@ fn at_a_step_the_table_reads_each_runs_evaluation_there_unfinished_runs_included
     assert_eq!(a["seeds"], 5);
     assert!(close(&a["reward_mean"], 0.3 * 220.0), "{a}");
 
-    let md = table_markdown(tmp.path(), &["--at-step", "500"]);
+    let md = table_stdout(tmp.path(), &["--at-step", "500"]);
     assert!(md.contains("each run's evaluation at step 500"), "{md}");
     assert!(md.contains("(4/5 seeds)"), "{md}");
     let out = table(tmp.path(), &["--at-step", "500", "--metric", "wall_s"]);
