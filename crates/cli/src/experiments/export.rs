@@ -44,6 +44,7 @@ pub fn export(grid_dir: &Path, to: &Path, rows: Rows) -> anyhow::Result<Exported
         anyhow::bail!("--to {}: that is the grid's own folder", to.display());
     }
     clear_earlier_export(to, &source.name)?;
+    let names = PortableNames::for_grid(&source);
     let mut entries = Vec::with_capacity(source.runs.len());
     let mut done = Exported::default();
     for entry in &source.runs {
@@ -55,7 +56,7 @@ pub fn export(grid_dir: &Path, to: &Path, rows: Rows) -> anyhow::Result<Exported
         let mut entry = entry.clone();
         entry.pid = None;
         entry.slurm_task = None;
-        entry.config = relative_to_here(&entry.config);
+        entry.config = names.portable(&entry.config);
         entry.state = seen.state;
         let metrics_path = from.join("metrics.csv");
         if !metrics_path.is_file() {
@@ -87,10 +88,14 @@ pub fn export(grid_dir: &Path, to: &Path, rows: Rows) -> anyhow::Result<Exported
         done.bytes += thinned.len() as u64;
         entries.push(entry);
     }
+    let from = std::path::absolute(grid_dir)?;
     let copy = Manifest {
-        grid_file: relative_to_here(&source.grid_file),
+        grid_file: names.portable(&source.grid_file),
         runs: entries,
-        exported_from: Some(relative_to_here(&std::path::absolute(grid_dir)?)),
+        exported_from: Some(match relative_to_here(&from) {
+            Some(below_here) => below_here,
+            None => from.file_name().map_or(from.clone(), PathBuf::from),
+        }),
         ..source
     };
     copy.write(to)?;
@@ -160,13 +165,48 @@ pub fn thin_to_eval_steps(metrics: &str) -> String {
     out
 }
 
-/// `path` relative to the working directory when it lies below it, so that
-/// a committed copy names no machine's folders.
-fn relative_to_here(path: &Path) -> PathBuf {
-    std::env::current_dir()
-        .ok()
-        .and_then(|here| path.strip_prefix(here).ok().map(Path::to_path_buf))
-        .unwrap_or_else(|| path.to_path_buf())
+/// How a committed copy names the grid file and the presets: by no
+/// machine's folders. A path below the working directory is named from it
+/// (an export made in the repository names `examples/…`); any other from
+/// the deepest folder that holds the grid file and every preset (a grid run
+/// from a copy of `examples/` names `grids/…` and `configs/…`).
+struct PortableNames {
+    here: Option<PathBuf>,
+    common: Option<PathBuf>,
+}
+
+impl PortableNames {
+    fn for_grid(manifest: &Manifest) -> Self {
+        let mut files = std::iter::once(&manifest.grid_file)
+            .chain(manifest.runs.iter().map(|r| &r.config))
+            .filter(|p| p.is_absolute());
+        let first = files.next().and_then(|p| p.parent()).map(Path::to_path_buf);
+        let common = files.fold(first, |common, path| {
+            let common = common?;
+            common
+                .ancestors()
+                .find(|folder| path.starts_with(folder))
+                .map(Path::to_path_buf)
+        });
+        PortableNames {
+            here: std::env::current_dir().ok(),
+            common: common.filter(|c| c.parent().is_some()),
+        }
+    }
+
+    fn portable(&self, path: &Path) -> PathBuf {
+        [&self.here, &self.common]
+            .into_iter()
+            .flatten()
+            .find_map(|base| path.strip_prefix(base).ok())
+            .map_or_else(|| path.to_path_buf(), Path::to_path_buf)
+    }
+}
+
+/// `path` relative to the working directory when it lies below it.
+fn relative_to_here(path: &Path) -> Option<PathBuf> {
+    let here = std::env::current_dir().ok()?;
+    path.strip_prefix(here).ok().map(Path::to_path_buf)
 }
 
 #[cfg(test)]
@@ -197,5 +237,52 @@ mod tests {
             "step,loss/actor\n"
         );
         assert_eq!(thin_to_eval_steps(""), "");
+    }
+
+    fn manifest(grid_file: &str, configs: &[&str]) -> Manifest {
+        let runs: Vec<String> = configs
+            .iter()
+            .enumerate()
+            .map(|(seed, config)| {
+                format!(
+                    r#"{{"id": "t/a/seed{seed}", "task": "t", "algorithm": "a", "variant": "a",
+                        "seed": {seed}, "config": "{config}", "overrides": [],
+                        "config_hash": "0", "steps": 1, "threads": 1, "state": "done"}}"#
+                )
+            })
+            .collect();
+        serde_json::from_str(&format!(
+            r#"{{"format": 1, "name": "g", "grid_file": "{grid_file}", "runs": [{}]}}"#,
+            runs.join(",")
+        ))
+        .unwrap()
+    }
+
+    #[test]
+    fn a_copy_names_presets_from_the_folder_that_holds_them_and_the_grid_file() {
+        let source = manifest(
+            "/elsewhere/copy/examples/grids/g.yaml",
+            &[
+                "/elsewhere/copy/examples/configs/point_run/sac.yaml",
+                "/elsewhere/copy/examples/configs/point_goal/sac.yaml",
+            ],
+        );
+        let names = PortableNames::for_grid(&source);
+        assert_eq!(names.portable(&source.grid_file), Path::new("grids/g.yaml"));
+        assert_eq!(
+            names.portable(&source.runs[1].config),
+            Path::new("configs/point_goal/sac.yaml")
+        );
+        // Files with no folder in common but the root keep their paths.
+        let scattered = manifest("/a/g.yaml", &["/b/sac.yaml"]);
+        let names = PortableNames::for_grid(&scattered);
+        assert_eq!(
+            names.portable(Path::new("/b/sac.yaml")),
+            Path::new("/b/sac.yaml")
+        );
+        // Paths below the working directory are named from it.
+        let here = std::env::current_dir().unwrap();
+        let below = here.join("examples/grids/g.yaml");
+        assert_eq!(names.portable(&below), Path::new("examples/grids/g.yaml"));
     }
 }
