@@ -4,6 +4,8 @@
 # 50k steps. 2 × 2 × 2 = 8 runs through the gymnasium bridge.
 #   aec grid examples/grids/circle_goal.yaml
 #   aec table grids/circle_goal && aec plot grids/circle_goal --out circle_goal.png
+# About 4 core-hours without AMX. The Results chapter's runs stopped at
+# 20k steps (`--set train.steps=20000`, half an hour on two cores).
 configs: ../configs
 tasks: [ant_circle, point_goal1]
 algorithms: [saclag, aecsac]

@@ -7,7 +7,7 @@
 #   aec grid examples/grids/mujoco_short.yaml
 #   aec table grids/mujoco_short --variants saclag,aecsac
 #   aec plot grids/mujoco_short --tasks swimmer_velocity --out ablation_swimmer.png
-# On two cores without AMX it takes about 75 minutes. Ctrl-C stops it with
+# On two cores without AMX it takes about 45 minutes. Ctrl-C stops it with
 # checkpoints; the same command continues.
 configs: ../configs
 tasks: [swimmer_velocity, halfcheetah_velocity]

@@ -17,7 +17,7 @@ aec table book/src/results/data/precision book/src/results/data/precision_more -
 aec plot book/src/results/data/precision book/src/results/data/precision_more --stochastic --metrics probe/c_bias --out book/src/results/precision.png
 
 # The native Table 1 (examples/grids/native.yaml)
-aec table book/src/results/data/native --policy stochastic --metric wall_s --out book/src/results/native.md
+aec table book/src/results/data/native --tasks point_run,point_circle,point_goal --variants sac,saclag,sacpid,td3lag,tqc,aecsac,aecsac_no_aec,aecsac_no_fcb,aectd3,aectqc,aectqc_no_aec,cvpo,aeccvpo --policy stochastic --metric wall_s --out book/src/results/native.md
 
 # The bias study, the paper's Figure 1 (examples/grids/figure1.yaml), one figure per beta
 aec table book/src/results/data/figure1 --metric probe/c_bias --metric probe/q_bias --metric wall_s --out book/src/results/figure1.md
@@ -36,3 +36,15 @@ aec table book/src/results/data/precision_hopper --variants saclag-precision=fp3
 # The ablations on two native tasks, the paper's Figure 4 (examples/grids/ablation.yaml)
 aec table book/src/results/data/ablation --policy stochastic --metric constraint/jc_estimate --metric probe/c_bias --metric cost_critic/aec/k --metric wall_s --out book/src/results/ablation.md
 aec plot book/src/results/data/ablation --stochastic --metrics constraint/jc_estimate,probe/c_bias --out book/src/results/ablation.png
+
+# The MuJoCo study at 20k steps: Swimmer and HalfCheetah (examples/grids/mujoco_short.yaml)
+aec table book/src/results/data/mujoco_short --variants aecsac,saclag --policy stochastic --metric constraint/beta --metric constraint/jc_estimate --metric probe/c_bias --metric wall_s --out book/src/results/mujoco_short.md
+aec plot book/src/results/data/mujoco_short --variants aecsac,saclag --stochastic --metrics constraint/beta,constraint/jc_estimate --out book/src/results/mujoco_short.png
+
+# The ablations on Swimmer (examples/grids/mujoco_short.yaml)
+aec table book/src/results/data/mujoco_short --tasks swimmer_velocity --variants aecsac,aecsac_no_aec,aecsac_no_fcb --policy stochastic --metric constraint/beta --metric constraint/jc_estimate --metric probe/c_bias --metric cost_critic/aec/k --metric wall_s --out book/src/results/ablation_swimmer.md
+aec plot book/src/results/data/mujoco_short --tasks swimmer_velocity --variants aecsac,aecsac_no_aec,aecsac_no_fcb --stochastic --metrics constraint/jc_estimate,probe/c_bias --out book/src/results/ablation_swimmer.png
+
+# Circle and goal (examples/grids/circle_goal.yaml at 20k steps)
+aec table book/src/results/data/circle_goal --policy stochastic --metric constraint/beta --metric constraint/jc_estimate --metric probe/c_bias --metric wall_s --out book/src/results/circle_goal.md
+aec plot book/src/results/data/circle_goal --stochastic --metrics constraint/jc_estimate,probe/c_bias --out book/src/results/circle_goal.png

@@ -548,7 +548,12 @@ fn tick_label(y: f64, step: f64) -> String {
     } else {
         2
     };
-    format!("{y:.decimals$}")
+    let text = format!("{y:.decimals$}");
+    // A tick a rounding error below zero reads 0, not -0.0.
+    match text.strip_prefix('-') {
+        Some(unsigned) if unsigned.parse::<f64>() == Ok(0.0) => unsigned.to_string(),
+        _ => text,
+    }
 }
 
 fn short(y: f64) -> String {
@@ -586,6 +591,9 @@ mod tests {
         assert_eq!(tick_label(800.0, 166.0), "800");
         assert_eq!(tick_label(-6.0, 1.4), "-6");
         assert_eq!(tick_label(0.25, 0.05), "0.25");
+        assert_eq!(tick_label(-1e-17, 0.2), "0.0");
+        assert_eq!(tick_label(-0.04, 0.2), "0.0");
+        assert_eq!(tick_label(-0.2, 0.2), "-0.2");
     }
 
     #[test]
