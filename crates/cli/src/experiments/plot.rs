@@ -6,6 +6,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -412,8 +413,8 @@ where
         // A flat line (β at 0, say): a range around it, not a sliver.
         0.5 * y_max.abs().max(1.0)
     };
-    // Six ticks over the range: their labels need the digits that tell them apart.
-    let y_tick_step = (y_max - y_min + 2.0 * pad) / 6.0;
+    // The labels need the digits that tell plotters' six ticks apart.
+    let y_tick_step = label_step((y_min - pad)..(y_max + pad), Y_LABELS);
     let caption = if titled {
         format!("{}: {}", panel.task, panel.label)
     } else {
@@ -433,7 +434,7 @@ where
         .label_style((FONT, 14))
         .axis_desc_style((FONT, 15))
         .x_labels(6)
-        .y_labels(6)
+        .y_labels(Y_LABELS)
         .x_label_formatter(&|x| {
             if x_max >= 10_000.0 {
                 if *x == 0.0 {
@@ -492,7 +493,7 @@ where
             .map_err(e)?;
         chart
             .draw_series(std::iter::once(Text::new(
-                format!("limit {}", short(limit)),
+                format!("limit {}", limit_text(limit)),
                 (x_max * 0.02, limit + (y_max - y_min + 2.0 * pad) * 0.1),
                 (FONT, 14).into_font(),
             )))
@@ -534,6 +535,25 @@ fn smooth(series: &[(f64, f64)], window: usize) -> Vec<(f64, f64)> {
             )
         })
         .collect()
+}
+
+/// How many labels the y axis holds at most.
+const Y_LABELS: usize = 6;
+
+/// The distance between the y axis's labels over `range`: plotters puts at
+/// most `labels` of them at multiples of 1, 2 or 5 × 10^k.
+fn label_step(range: std::ops::Range<f64>, labels: usize) -> f64 {
+    let width = range.end - range.start;
+    match RangedCoordf64::from(range).key_points(labels)[..] {
+        [first, second, ..] => second - first,
+        _ => width / labels as f64,
+    }
+}
+
+/// A limit as it was set: `3`, `24.516`, `50` (three decimals at most).
+fn limit_text(limit: f64) -> String {
+    let text = format!("{limit:.3}");
+    text.trim_end_matches('0').trim_end_matches('.').to_string()
 }
 
 /// An axis label for `y` on ticks `step` apart: thousands as `k` where the
@@ -594,6 +614,28 @@ mod tests {
         assert_eq!(tick_label(-1e-17, 0.2), "0.0");
         assert_eq!(tick_label(-0.04, 0.2), "0.0");
         assert_eq!(tick_label(-0.2, 0.2), "-0.2");
+    }
+
+    #[test]
+    fn labels_have_the_digits_of_the_ticks_plotters_draws() {
+        // -4.3..0.4: a scale of 1 gives five labels; halving it would give
+        // nine (-4.0, -3.5, …, 0.0), over six, so the labels are 1 apart.
+        let step = label_step(-4.3..0.4, 6);
+        assert!((step - 1.0).abs() < 1e-12, "step {step}");
+        assert_eq!(tick_label(-3.0, step), "-3");
+        // 0..0.9: a scale of 0.1 gives ten, so 0.2 apart (five labels).
+        let step = label_step(0.0..0.9, 6);
+        assert!((step - 0.2).abs() < 1e-12, "step {step}");
+        assert_eq!(tick_label(0.4, step), "0.4");
+    }
+
+    #[test]
+    fn a_limit_reads_as_it_was_set() {
+        assert_eq!(limit_text(3.0), "3");
+        assert_eq!(limit_text(50.0), "50");
+        assert_eq!(limit_text(24.516), "24.516");
+        assert_eq!(limit_text(82.7481), "82.748");
+        assert_eq!(limit_text(0.5), "0.5");
     }
 
     #[test]
