@@ -18,6 +18,7 @@ aec plot book/src/results/data/precision book/src/results/data/precision_more --
 
 # The native Table 1 (examples/grids/native.yaml)
 aec table book/src/results/data/native --tasks point_run,point_circle,point_goal --variants sac,saclag,sacpid,td3lag,tqc,aecsac,aecsac_no_aec,aecsac_no_fcb,aectd3,aectqc,aectqc_no_aec,cvpo,aeccvpo --policy stochastic --metric wall_s --out book/src/results/native.md
+aec plot book/src/results/data/native --tasks point_run,point_circle,point_goal --variants aecsac,saclag,sacpid,td3lag --stochastic --out book/src/results/native.png
 
 # The bias study, the paper's Figure 1 (examples/grids/figure1.yaml), one figure per beta
 aec table book/src/results/data/figure1 --metric probe/c_bias --metric probe/q_bias --metric wall_s --out book/src/results/figure1.md

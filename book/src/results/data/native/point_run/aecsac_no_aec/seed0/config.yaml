@@ -76,3 +76,4 @@ train:
   threads: 1
   checkpoint_every: 5000
   checkpoint_keep: 2
+  precision: fp32
