@@ -298,7 +298,16 @@ fn the_plot_is_an_image_of_the_requested_size_with_the_curves_drawn() {
     assert!(out.status.success(), "{}", text(&out));
     let body = std::fs::read_to_string(&svg).unwrap();
     assert!(
-        body.starts_with("<svg") && body.contains("limit 6.50") && body.contains("aecsac"),
+        body.starts_with("<svg") && body.contains("aecsac"),
+        "{body:.300}"
+    );
+    // The limit as it was set (6.5), not padded to two decimals.
+    let limit_label = body
+        .find("limit ")
+        .map(|at| &body[at..(at + 10).min(body.len())]);
+    assert_eq!(
+        limit_label.map(str::trim_end),
+        Some("limit 6.5"),
         "{body:.300}"
     );
 
