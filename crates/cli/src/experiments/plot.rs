@@ -413,8 +413,10 @@ where
         // A flat line (β at 0, say): a range around it, not a sliver.
         0.5 * y_max.abs().max(1.0)
     };
+    let y_range = (y_min - pad)..(y_max + pad);
+    let y_height = y_range.end - y_range.start;
     // The labels need the digits that tell plotters' six ticks apart.
-    let y_tick_step = label_step((y_min - pad)..(y_max + pad), Y_LABELS);
+    let y_tick_step = label_step(y_range.clone(), Y_LABELS);
     let caption = if titled {
         format!("{}: {}", panel.task, panel.label)
     } else {
@@ -426,7 +428,7 @@ where
         .margin_right(28)
         .x_label_area_size(36)
         .y_label_area_size(62)
-        .build_cartesian_2d(0.0..x_max, (y_min - pad)..(y_max + pad))
+        .build_cartesian_2d(0.0..x_max, y_range)
         .map_err(e)?;
     chart
         .configure_mesh()
@@ -494,7 +496,7 @@ where
         chart
             .draw_series(std::iter::once(Text::new(
                 format!("limit {}", limit_text(limit)),
-                (x_max * 0.02, limit + (y_max - y_min + 2.0 * pad) * 0.1),
+                (x_max * 0.02, limit + y_height * 0.1),
                 (FONT, 14).into_font(),
             )))
             .map_err(e)?;
@@ -561,7 +563,7 @@ fn limit_text(limit: f64) -> String {
 /// 1386 to 1390 reads 1387.0, 1387.5, … rather than 1.4k five times).
 fn tick_label(y: f64, step: f64) -> String {
     if y.abs() >= 1000.0 && step >= 100.0 {
-        return short(y);
+        return format!("{:.1}k", y / 1000.0);
     }
     let decimals = if step > 0.0 && step.is_finite() {
         (-step.log10()).ceil().clamp(0.0, 6.0) as usize
@@ -573,16 +575,6 @@ fn tick_label(y: f64, step: f64) -> String {
     match text.strip_prefix('-') {
         Some(unsigned) if unsigned.parse::<f64>() == Ok(0.0) => unsigned.to_string(),
         _ => text,
-    }
-}
-
-fn short(y: f64) -> String {
-    if y.abs() >= 1000.0 {
-        format!("{:.1}k", y / 1000.0)
-    } else if y.abs() >= 10.0 {
-        format!("{y:.0}")
-    } else {
-        format!("{y:.2}")
     }
 }
 
