@@ -20,7 +20,8 @@ aec plot book/src/results/data/precision book/src/results/data/precision_more --
 aec table book/src/results/data/native --tasks point_run,point_circle,point_goal --variants sac,saclag,sacpid,td3lag,tqc,aecsac,aecsac_no_aec,aecsac_no_fcb,aectd3,aectqc,aectqc_no_aec,cvpo,aeccvpo --policy stochastic --metric wall_s --out book/src/results/native.md
 aec plot book/src/results/data/native --tasks point_run,point_circle,point_goal --variants aecsac,saclag,sacpid,td3lag --stochastic --out book/src/results/native.png
 aec plot book/src/results/data/native --tasks point_run,point_circle,point_goal --variants aectqc,aectqc_no_aec,tqc,aecsac --stochastic --out book/src/results/native_tqc.png
-aec table book/src/results/data/native --tasks point_run --variants aectqc,aectqc_no_aec,aecsac,aecsac_no_aec --policy stochastic --at-step 10000 --metric constraint/jc_estimate --metric probe/c_bias --metric constraint/beta --out book/src/results/native_aec_10k.md
+aec table book/src/results/data/native --tasks point_run --variants aectqc,aectqc_no_aec,aecsac,aecsac_no_aec --policy stochastic --at-step 10000 --metric constraint/jc_estimate --metric probe/c_bias --metric constraint/beta --metric cost_critic/aec/k --out book/src/results/native_aec_10k.md
+aec table book/src/results/data/native --tasks point_run --variants aectqc,aectqc_no_aec,aecsac,aecsac_no_aec --policy stochastic --metric constraint/jc_estimate --metric probe/c_bias --metric constraint/beta --metric cost_critic/aec/k --out book/src/results/native_aec_final.md
 
 # The bias study, the paper's Figure 1 (examples/grids/figure1.yaml), one figure per beta
 aec table book/src/results/data/figure1 --metric probe/c_bias --metric probe/q_bias --metric wall_s --out book/src/results/figure1.md
