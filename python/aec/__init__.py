@@ -17,13 +17,20 @@ A run releases the GIL; Ctrl-C writes a checkpoint, then raises
 
 Plugins of your own Rust crates are not in this wheel: the wheel links the
 toolkit's built-in plugins. A plugin crate that wants a Python module builds
-its own with pyo3 and maturin, calling ``aec_cli`` as ``crates/py`` does.
+its own with pyo3 and maturin, calling ``aec_lab`` as ``crates/py`` does.
+
+Grids (:func:`grid`, :func:`grid_status`), tables (:func:`table`) and
+plots (:func:`plot`) run the same library code as ``aec grid``, ``aec
+table`` and ``aec plot``. A grid's runs are worker processes of the ``aec``
+binary: named by ``aec_binary=``, else ``$AEC_BIN``, else ``aec/bin/aec``
+beside this package, else ``aec`` on ``PATH``.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import shutil
 from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Union
 
 from aec.errors import AecError, ConfigError, EnvError, NumericalFault, RunError
@@ -201,7 +208,7 @@ def theory(
     """
     for name, value in (("n", n), ("m", m), ("samples", samples), ("seed", seed)):
         if not isinstance(value, int) or value < 0:
-            raise ConfigError(f"--{name} must be a non-negative integer, got {value!r}")
+            raise ConfigError(f"{name} must be a non-negative integer, got {value!r}")
     return json.loads(_aec.theory_report(n, m, float(tau), float(gamma), mode, samples, seed))
 
 
@@ -216,6 +223,174 @@ def default_config() -> str:
     return _aec.default_config()
 
 
+Paths = Union[str, os.PathLike, Sequence[Union[str, os.PathLike]]]
+
+
+def _paths(inputs: Paths) -> List[str]:
+    if isinstance(inputs, (str, os.PathLike)):
+        return [os.fspath(inputs)]
+    return [os.fspath(p) for p in inputs]
+
+
+def _names(names: Optional[Sequence[str]]) -> List[str]:
+    if names is None:
+        return []
+    if isinstance(names, str):
+        return [names]
+    return list(names)
+
+
+def find_aec_binary(aec_binary: Union[str, os.PathLike, None] = None) -> str:
+    """The ``aec`` binary a grid's workers run: ``aec_binary``, else
+    ``$AEC_BIN``, else ``aec/bin/aec`` beside this package, else ``aec`` on
+    ``PATH``.
+
+    Raises:
+        RunError: none of them is an executable file.
+    """
+    tried = []
+    candidates = [
+        ("aec_binary=", aec_binary),
+        ("$AEC_BIN", os.environ.get("AEC_BIN")),
+        ("beside the package", os.path.join(os.path.dirname(__file__), "bin", "aec")),
+        ("PATH", shutil.which("aec")),
+    ]
+    for where, candidate in candidates:
+        if candidate is None:
+            continue
+        path = os.fspath(candidate)
+        if os.path.isfile(path) and os.access(path, os.X_OK):
+            return os.path.abspath(path)
+        tried.append(f"{where} {path}")
+    raise RunError(
+        "no `aec` binary for the grid's workers"
+        + (f" (tried {'; '.join(tried)})" if tried else "")
+        + ": build it with `cargo build --release -p aec-cli` and pass "
+        "aec_binary='target/release/aec', set AEC_BIN, or put it on PATH"
+    )
+
+
+def grid(
+    path: Union[str, os.PathLike],
+    overrides: Overrides = None,
+    *,
+    out: Union[str, os.PathLike, None] = None,
+    workers: Optional[int] = None,
+    oversubscribe: bool = False,
+    backend: str = "local",
+    aec_binary: Union[str, os.PathLike, None] = None,
+    partition: Optional[str] = None,
+    time: Optional[str] = None,
+    cpus_per_run: Optional[int] = None,
+    throttle: Optional[int] = None,
+    no_submit: bool = False,
+    dry_run: bool = False,
+) -> Dict[str, Any]:
+    """Runs a grid file as ``aec grid`` does: every unfinished run on
+    ``workers`` local worker processes (``backend="local"``) or as one
+    Slurm job array (``backend="slurm"``); finished runs are skipped and
+    stopped ones resume, so a second call does only what is left.
+
+    Progress goes to stderr. Returns the grid's ``dir`` and counts
+    (``total``, ``done``, ``ran``, ``interrupted``, ``not_started``,
+    ``failed``), the submission for Slurm, or with ``dry_run`` the planned
+    ``runs`` and their states.
+
+    Raises:
+        ConfigError: the grid file or a run's config is wrong.
+        RunError: a run failed (each folder's ``train.log`` says why), or no
+            ``aec`` binary was found (:func:`find_aec_binary`).
+    """
+    binary = "" if dry_run else find_aec_binary(aec_binary)
+    result = _aec.grid_run(
+        os.fspath(path),
+        _override_args(overrides),
+        None if out is None else os.fspath(out),
+        binary,
+        backend,
+        workers,
+        oversubscribe,
+        (partition, time, cpus_per_run, throttle, no_submit),
+        dry_run,
+    )
+    return json.loads(result)
+
+
+def grid_status(grid_dir: Union[str, os.PathLike]) -> Dict[str, Any]:
+    """What ``aec grid status --json`` prints: the grid's name, ``counts``
+    by state, and every run with its state, step and Slurm task."""
+    return json.loads(_aec.grid_status(os.fspath(grid_dir)))
+
+
+def table(
+    inputs: Paths,
+    *,
+    tasks: Optional[Sequence[str]] = None,
+    variants: Optional[Sequence[str]] = None,
+    policy: str = "deterministic",
+    iqm: bool = False,
+    metrics: Optional[Sequence[str]] = None,
+    at_step: Optional[int] = None,
+    as_pandas: Optional[bool] = None,
+) -> Any:
+    """The paper's table of the runs under ``inputs`` (grid folders, run
+    folders or folders holding runs), as ``aec table`` builds it: one cell
+    per algorithm and task with reward and cost mean ± std over seeds.
+
+    Returns the cells (``aec table --format json``'s ``cells``) as a
+    ``pandas.DataFrame`` when pandas is installed (or ``as_pandas=True``),
+    else as a list of dicts.
+    """
+    if policy not in ("deterministic", "stochastic"):
+        raise ConfigError(f"policy: unknown value `{policy}`; expected `deterministic` or `stochastic`")
+    text = _aec.table_json(
+        _paths(inputs), _names(tasks), _names(variants), policy == "stochastic", iqm, _names(metrics), at_step
+    )
+    cells = json.loads(text)["cells"]
+    if as_pandas is None:
+        try:
+            import pandas  # noqa: F401
+        except ImportError:
+            as_pandas = False
+        else:
+            as_pandas = True
+    if not as_pandas:
+        return cells
+    import pandas
+
+    return pandas.DataFrame.from_records(cells)
+
+
+def plot(
+    inputs: Paths,
+    out: Union[str, os.PathLike] = "curves.png",
+    *,
+    tasks: Optional[Sequence[str]] = None,
+    variants: Optional[Sequence[str]] = None,
+    metrics: Optional[Sequence[str]] = None,
+    smooth: int = 1,
+    size: Optional[Sequence[int]] = None,
+    stochastic: bool = False,
+    font: Union[str, os.PathLike, None] = None,
+) -> str:
+    """Learning curves of the runs under ``inputs`` into ``out`` (``.png``
+    or ``.svg``), as ``aec plot`` draws them. Returns the hash of the data
+    drawn, which the figure carries too."""
+    if size is not None:
+        size = (int(size[0]), int(size[1]))
+    return _aec.plot_figure(
+        _paths(inputs),
+        os.fspath(out),
+        _names(tasks),
+        _names(variants),
+        _names(metrics),
+        smooth,
+        size,
+        stochastic,
+        None if font is None else os.fspath(font),
+    )
+
+
 __all__ = [
     "AecError",
     "ConfigError",
@@ -224,10 +399,15 @@ __all__ = [
     "RunError",
     "default_config",
     "evaluate",
+    "find_aec_binary",
+    "grid",
+    "grid_status",
+    "plot",
     "plugins",
     "read_metrics",
     "resolve",
     "resume",
+    "table",
     "theory",
     "train",
 ]

@@ -29,3 +29,35 @@ def plugin_listing() -> str: ...
 def theory_report(n: int, m: int, tau: float, gamma: float, mode: str, samples: int, seed: int) -> str: ...
 def resolve_config(config: ConfigArg, overrides: List[str]) -> str: ...
 def default_config() -> str: ...
+def grid_run(
+    path: str,
+    overrides: List[str],
+    out: Optional[str],
+    aec_binary: str,
+    backend: str,
+    workers: Optional[int],
+    oversubscribe: bool,
+    slurm: Tuple[Optional[str], Optional[str], Optional[int], Optional[int], bool],
+    dry_run: bool,
+) -> str: ...
+def grid_status(grid_dir: str) -> str: ...
+def table_json(
+    inputs: List[str],
+    tasks: List[str],
+    variants: List[str],
+    stochastic: bool,
+    iqm: bool,
+    metrics: List[str],
+    at_step: Optional[int],
+) -> str: ...
+def plot_figure(
+    inputs: List[str],
+    out: str,
+    tasks: List[str],
+    variants: List[str],
+    metrics: List[str],
+    smooth: int,
+    size: Optional[Tuple[int, int]],
+    stochastic: bool,
+    font: Optional[str],
+) -> str: ...

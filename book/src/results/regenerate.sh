@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates every table and figure of the book's Results chapter from the
 # grid exports committed under book/src/results/data. A test
-# (crates/cli/tests/results.rs) runs each `aec table` and `aec plot` line
+# (tests/end_to_end/results.rs) runs each `aec table` and `aec plot` line
 # below again and compares: tables byte for byte, figures by size and by the
 # hash of the data they draw. Keep each such line plain words on one line.
 #

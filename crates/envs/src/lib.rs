@@ -14,7 +14,7 @@ pub mod point_goal;
 pub mod point_mass;
 pub mod point_run;
 
-pub use point_circle::{PointCircle, PointCircleConfig};
+pub use point_circle::{circle_reward, PointCircle, PointCircleConfig};
 pub use point_goal::{PointGoal, PointGoalConfig};
 pub use point_run::{PointRun, PointRunConfig};
 

@@ -11,11 +11,21 @@
 
 use aec_core::plugin::BuildContext;
 use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, Result, Step};
-use aec_plugin_costs::circle_reward;
 use rand::{Rng as _, SeedableRng};
 use serde::{Deserialize, Serialize};
 
 use crate::point_mass::{check_action, PointMass};
+
+/// The Circle tasks' reward at `position` moving at `velocity`:
+/// `(−y·vx + x·vy) / (1 + |‖(x, y)‖ − radius|)`, the counter-clockwise speed
+/// along the circle, discounted by the distance to it. The
+/// gymnasium Circle tasks' cost plugin (`aec-plugin-costs`) uses the same
+/// function.
+pub fn circle_reward(position: [f64; 2], velocity: [f64; 2], radius: f64) -> f64 {
+    let [x, y] = position;
+    let [vx, vy] = velocity;
+    (-y * vx + x * vy) / (1.0 + (x.hypot(y) - radius).abs())
+}
 
 /// `type: point_circle`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -7,17 +7,21 @@
 //! | `lib.rs` | the module's functions; arguments in, JSON text out |
 //! | [`session`] | a run on a thread of its own, the GIL released; Ctrl-C and the callback |
 //! | [`errors`] | an error chain as the `aec.errors` exception it belongs to |
+//! | [`experiments`] | grids, their status, tables and plots |
 //!
 //! The Python package does the conversions that are easier there (dicts to
 //! YAML text, JSON text to dicts, paths) and carries the docstrings and type
-//! stubs users read; this module stays a thin layer over `aec-cli`.
+//! stubs users read; this module stays a thin layer over `aec-lab`, the
+//! library the `aec` command line is built on.
 
 mod errors;
+mod experiments;
 mod session;
 
 use std::path::PathBuf;
 
-use aec_cli::commands::{plugins, theory, train};
+use aec_lab::run as train;
+use aec_lab::{plugins, theory};
 use aec_plugin_aec::theory::{SelectionMode, TheorySetup};
 use pyo3::prelude::*;
 
@@ -82,7 +86,7 @@ fn resume_run(
     let work = session::Work::new(callback, quiet);
     session::run(py, work, move |options| {
         let options = options.for_dir(&run_dir);
-        let outcome = train::resume_with(options, &overrides)?;
+        let outcome = train::resume(options, &overrides)?;
         Ok((run_dir, outcome))
     })
 }
@@ -148,7 +152,6 @@ fn theory_report(
         samples,
         seed,
     };
-    // The CLI's checks name its flags (`--n`); the text is the same.
     theory::check(&setup).map_err(|e| raise(py, &e, Some(ErrorClass::Config)))?;
     let report = py.detach(|| aec_plugin_aec::theory::run(&setup));
     Ok(serde_json::to_string(&report).expect("reports serialise"))
@@ -169,12 +172,12 @@ fn resolve_config(py: Python<'_>, config: ConfigArg, overrides: Vec<String>) -> 
 /// The embedded default config's YAML (AECSAC on `point_run`).
 #[pyfunction]
 fn default_config() -> &'static str {
-    aec_cli::DEFAULT_CONFIG
+    aec_lab::DEFAULT_CONFIG
 }
 
 #[pymodule]
 fn _aec(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    aec_cli::link_builtin_plugins();
+    aec_lab::link_builtin_plugins();
     if let Err(e) = aec_core::registry::check_unique() {
         return Err(raise(m.py(), &anyhow::Error::from(e), None));
     }
@@ -185,6 +188,10 @@ fn _aec(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(theory_report, m)?)?;
     m.add_function(wrap_pyfunction!(default_config, m)?)?;
     m.add_function(wrap_pyfunction!(resolve_config, m)?)?;
+    m.add_function(wrap_pyfunction!(experiments::grid_run, m)?)?;
+    m.add_function(wrap_pyfunction!(experiments::grid_status, m)?)?;
+    m.add_function(wrap_pyfunction!(experiments::table_json, m)?)?;
+    m.add_function(wrap_pyfunction!(experiments::plot_figure, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -132,7 +132,7 @@ where
         let _ = e.value(py).call_method1("add_note", (note,));
         return Err(e);
     }
-    let outcome = aec_cli::commands::train::outcome_json(&outcome);
+    let outcome = aec_lab::run::outcome_json(&outcome);
     Ok((run_dir.display().to_string(), outcome.to_string()))
 }
 

@@ -45,7 +45,7 @@ pub use evaluation::{evaluate_policy, EvalPair, EvalPlan, EvalPolicy, Evaluation
 pub use interrupt::stop_on_signals;
 pub use options::{EvaluationObserver, Outcome, ProfileSink, TrainOptions, Verdict};
 pub use resume::{resume, RESUMABLE_KEYS};
-pub use summary::{EvalSummary, LimitSummary, Summary};
+pub use summary::{EvalSummary, LimitSummary, Summary, SummaryError};
 
 /// Trains the agent of `config` on its task in a new run directory.
 pub fn train(config: &RunConfig, options: &TrainOptions) -> Result<Outcome> {
@@ -63,7 +63,7 @@ pub fn train(config: &RunConfig, options: &TrainOptions) -> Result<Outcome> {
     for warning in run.warnings() {
         eprintln!("warning: {warning}");
     }
-    run_dir::write_atomic(&dir.join("config.yaml"), run.config_yaml.as_bytes())?;
+    run_dir::write_atomic(&dir.join(run_dir::CONFIG), run.config_yaml.as_bytes())?;
     let log = metrics_log::MetricsLog::create(&dir, &run.agent.extra_metric_names())?;
     let mut cursor = Cursor::new(config.seed);
     let seed = cursor.env_seeds.random();

@@ -42,7 +42,7 @@ impl MetricsLog {
     /// `extra_columns`) and `tb/` under `run_dir`.
     pub fn create(run_dir: &Path, extra_columns: &[String]) -> Result<Self> {
         let columns = Self::columns(extra_columns)?;
-        let csv_path = run_dir.join("metrics.csv");
+        let csv_path = run_dir.join(crate::run_dir::METRICS);
         let file = File::create(&csv_path).map_err(|e| Error::io(&csv_path, e))?;
         let mut csv = BufWriter::new(file);
         writeln!(csv, "step,{}", columns.join(",")).map_err(|e| Error::io(&csv_path, e))?;
@@ -50,7 +50,7 @@ impl MetricsLog {
             columns,
             csv_path,
             csv,
-            events: EventWriter::create(&run_dir.join("tb"))?,
+            events: EventWriter::create(&run_dir.join(crate::run_dir::TENSORBOARD))?,
             pending: HashMap::new(),
         })
     }
@@ -64,7 +64,7 @@ impl MetricsLog {
         position: &LogPosition,
     ) -> Result<Self> {
         let columns = Self::columns(extra_columns)?;
-        let csv_path = run_dir.join("metrics.csv");
+        let csv_path = run_dir.join(crate::run_dir::METRICS);
         let io = |e| Error::io(&csv_path, e);
         let text_start = {
             let mut header = String::new();
@@ -95,7 +95,9 @@ impl MetricsLog {
         file.set_len(position.csv_bytes).map_err(io)?;
         let mut file = file;
         std::io::Seek::seek(&mut file, std::io::SeekFrom::End(0)).map_err(io)?;
-        let events_path = run_dir.join("tb").join(&position.events_file);
+        let events_path = run_dir
+            .join(crate::run_dir::TENSORBOARD)
+            .join(&position.events_file);
         Ok(MetricsLog {
             columns,
             csv_path: csv_path.clone(),

@@ -5,6 +5,21 @@ use std::path::{Path, PathBuf};
 
 use aec_core::{Error, Result};
 
+/// The resolved config a run was trained with.
+pub const CONFIG: &str = "config.yaml";
+
+/// The metrics log, one row per logged step.
+pub const METRICS: &str = "metrics.csv";
+
+/// What a finished run reports ([`crate::Summary`]).
+pub const SUMMARY: &str = "summary.json";
+
+/// The folder of checkpoints.
+pub const CHECKPOINTS: &str = crate::checkpoint::FOLDER;
+
+/// The folder of TensorBoard event files.
+pub const TENSORBOARD: &str = "tb";
+
 /// The log of a grid's run, kept in its folder by `aec grid` (the run's
 /// output, appended to across resumptions).
 pub const GRID_LOG: &str = "train.log";
@@ -67,10 +82,10 @@ pub fn existing(dir: &Path) -> Result<PathBuf> {
         "it does not exist"
     } else if !dir.is_dir() {
         "it is a file, not a folder"
-    } else if !dir.join("config.yaml").is_file() {
+    } else if !dir.join(CONFIG).is_file() {
         "it has no config.yaml (a run directory holds config.yaml, metrics.csv and checkpoints/)"
     } else {
-        return Ok(dir.join("config.yaml"));
+        return Ok(dir.join(CONFIG));
     };
     Err(Error::NotARunDirectory {
         path: dir.to_path_buf(),

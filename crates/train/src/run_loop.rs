@@ -234,7 +234,7 @@ impl Run {
             peak_resident_mb: aec_core::memory::peak_resident_bytes().map(|b| b * 1e-6),
         };
         let json = serde_json::to_string_pretty(&summary).expect("summaries serialise");
-        run_dir::write_atomic(&self.dir.join("summary.json"), json.as_bytes())?;
+        run_dir::write_atomic(&self.dir.join(run_dir::SUMMARY), json.as_bytes())?;
         Ok(Outcome::Finished(summary))
     }
 }

@@ -1,58 +1,138 @@
-//! `summary.json`: what a finished run reports.
+//! `summary.json`: what a finished run reports. [`Summary`] writes it and
+//! is the one way to read it ([`Summary::read`]), in every crate and in the
+//! Python package; fields added since the first release have defaults, so
+//! older summaries still read.
+
+use std::path::Path;
 
 use aec_core::stats::{mean_std, Deviation};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::evaluation::Evaluation;
 
 /// `summary.json`.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Summary {
     pub steps: u64,
+    #[serde(default = "not_recorded")]
     pub wall_s: f64,
+    #[serde(default = "not_recorded")]
     pub steps_per_s: f64,
     pub eval: EvalSummary,
-    /// The same evaluation of the stochastic (training) policy.
+    /// The same evaluation of the stochastic (training) policy; in a
+    /// summary written before it existed, an evaluation of no episodes
+    /// ([`EvalSummary::is_recorded`] is false).
+    #[serde(default = "EvalSummary::not_recorded")]
     pub stochastic_eval: EvalSummary,
     /// The task's limit as configured and as a discounted bound.
+    #[serde(default)]
     pub cost_limit: Option<LimitSummary>,
     /// The process's peak resident memory, in MB (Linux only).
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub peak_resident_mb: Option<f64>,
 }
 
 /// An evaluation's means and (population) standard deviations over its
 /// episodes.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct EvalSummary {
     pub return_mean: f64,
+    #[serde(default = "not_recorded")]
     pub return_std: f64,
     pub cost_mean: f64,
+    #[serde(default = "not_recorded")]
     pub cost_std: f64,
+    #[serde(default = "not_recorded")]
     pub discounted_cost_mean: f64,
+    #[serde(default)]
     pub episodes: usize,
+}
+
+/// A number an older summary did not record: NaN, never a plausible value.
+fn not_recorded() -> f64 {
+    f64::NAN
+}
+
+/// Why `summary.json` could not be read.
+#[derive(Debug)]
+pub enum SummaryError {
+    /// The file could not be read.
+    Io(std::path::PathBuf, std::io::Error),
+    /// The file is not a summary.
+    Malformed(std::path::PathBuf, serde_json::Error),
+}
+
+impl std::fmt::Display for SummaryError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SummaryError::Io(path, e) => write!(f, "{}: {e}", path.display()),
+            SummaryError::Malformed(path, e) => write!(f, "{}: malformed: {e}", path.display()),
+        }
+    }
+}
+
+impl std::error::Error for SummaryError {}
+
+impl Summary {
+    /// The summary of the run in `run_dir`; `None` when it has not
+    /// finished (no `summary.json`).
+    pub fn read(run_dir: &Path) -> Result<Option<Summary>, SummaryError> {
+        let path = run_dir.join(crate::run_dir::SUMMARY);
+        let text = match std::fs::read_to_string(&path) {
+            Ok(text) => text,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+            Err(e) => return Err(SummaryError::Io(path, e)),
+        };
+        serde_json::from_str(&text)
+            .map(Some)
+            .map_err(|e| SummaryError::Malformed(path, e))
+    }
+
+    /// The evaluation of the stochastic policy, or of the deterministic one.
+    pub fn evaluation(&self, stochastic: bool) -> &EvalSummary {
+        if stochastic {
+            &self.stochastic_eval
+        } else {
+            &self.eval
+        }
+    }
+
+    /// A top-level number by its name (`wall_s`, `steps_per_s`, `steps`,
+    /// `peak_resident_mb`), as `aec table --metric` reads one.
+    pub fn number(&self, name: &str) -> Option<f64> {
+        match name {
+            "steps" => Some(self.steps as f64),
+            "wall_s" => Some(self.wall_s).filter(|v| !v.is_nan()),
+            "steps_per_s" => Some(self.steps_per_s).filter(|v| !v.is_nan()),
+            "peak_resident_mb" => self.peak_resident_mb,
+            _ => None,
+        }
+    }
+
+    /// The names [`Summary::number`] reads, for messages.
+    pub const NUMBERS: [&'static str; 4] = ["steps", "wall_s", "steps_per_s", "peak_resident_mb"];
 }
 
 /// The cost limit in `summary.json`: the configured block, the measure a
 /// constrained agent bounds and the limit on it, and whether the final
 /// evaluation of the stochastic policy met the limit.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct LimitSummary {
     pub limit: f64,
     pub kind: aec_core::LimitKind,
     /// A discounted limit's discount.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub gamma: Option<f64>,
     /// What β follows, in words; absent for an unconstrained agent.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub measure: Option<String>,
     /// The limit on that measure (`constraint/limit`).
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bound: Option<f64>,
     /// Whether the final evaluation's stochastic policy kept the limit: its
     /// mean cost per episode for a per-episode budget, its mean discounted
     /// cost return for a discounted limit. Set at the end of the run.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub met: Option<bool>,
 }
 
@@ -80,6 +160,24 @@ impl LimitSummary {
 }
 
 impl EvalSummary {
+    /// What an older summary holds for an evaluation it did not make.
+    pub fn not_recorded() -> Self {
+        EvalSummary {
+            return_mean: f64::NAN,
+            return_std: f64::NAN,
+            cost_mean: f64::NAN,
+            cost_std: f64::NAN,
+            discounted_cost_mean: f64::NAN,
+            episodes: 0,
+        }
+    }
+
+    /// Whether the run made this evaluation (older summaries lack the
+    /// stochastic one).
+    pub fn is_recorded(&self) -> bool {
+        !self.return_mean.is_nan()
+    }
+
     /// Means and standard deviations of `e`.
     pub fn from(e: &Evaluation) -> Self {
         let (return_mean, return_std) = mean_std(&e.returns, Deviation::Population);
@@ -92,5 +190,62 @@ impl EvalSummary {
             discounted_cost_mean: e.discounted_cost_mean(),
             episodes: e.returns.len(),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn written(dir: &Path, text: &str) {
+        std::fs::write(dir.join(crate::run_dir::SUMMARY), text).unwrap();
+    }
+
+    #[test]
+    fn a_summary_of_an_earlier_release_reads_with_what_it_lacks_marked_absent() {
+        // The behaviour fixture recorded before the stochastic evaluation
+        // and the limit's `measure`, `bound` and `met` existed.
+        let fixture = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../tests/fixtures/behaviour/intel/sac");
+        let summary = Summary::read(&fixture).unwrap().unwrap();
+        assert_eq!(summary.steps, 3000);
+        assert_eq!(summary.eval.episodes, 2);
+        assert!((summary.eval.discounted_cost_mean - 11.809885365757232).abs() < 1e-12);
+        assert!(!summary.stochastic_eval.is_recorded());
+        let limit = summary.cost_limit.unwrap();
+        assert_eq!((limit.limit, limit.kind), (10.0, aec_core::LimitKind::Discounted));
+        assert_eq!((limit.measure, limit.met), (None, None));
+    }
+
+    #[test]
+    fn a_summary_reads_back_as_written_and_a_missing_one_is_none() {
+        let dir = tempfile::tempdir().unwrap();
+        assert!(Summary::read(dir.path()).unwrap().is_none());
+        let eval = EvalSummary {
+            return_mean: 3.0,
+            return_std: 0.5,
+            cost_mean: 2.0,
+            cost_std: 0.25,
+            discounted_cost_mean: 1.5,
+            episodes: 4,
+        };
+        let summary = Summary {
+            steps: 10,
+            wall_s: 1.0,
+            steps_per_s: 10.0,
+            eval: eval.clone(),
+            stochastic_eval: eval,
+            cost_limit: None,
+            peak_resident_mb: None,
+        };
+        let text = serde_json::to_string_pretty(&summary).unwrap();
+        written(dir.path(), &text);
+        let read = Summary::read(dir.path()).unwrap().unwrap();
+        assert_eq!(serde_json::to_string_pretty(&read).unwrap(), text);
+        assert_eq!(read.number("wall_s"), Some(1.0));
+        assert_eq!(read.number("nope"), None);
+        written(dir.path(), "{\"steps\": \"ten\"}");
+        let err = Summary::read(dir.path()).unwrap_err().to_string();
+        assert!(err.contains("summary.json: malformed"), "{err}");
     }
 }

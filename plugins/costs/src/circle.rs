@@ -36,16 +36,6 @@ impl Default for CircleConfig {
     }
 }
 
-/// The Circle tasks' reward at `position` moving at `velocity`:
-/// `(−y·vx + x·vy) / (1 + |‖(x, y)‖ − radius|)`, the counter-clockwise speed
-/// along the circle, discounted by the distance to it. The native
-/// `point_circle` uses the same function.
-pub fn circle_reward(position: [f64; 2], velocity: [f64; 2], radius: f64) -> f64 {
-    let [x, y] = position;
-    let [vx, vy] = velocity;
-    (-y * vx + x * vy) / (1.0 + (x.hypot(y) - radius).abs())
-}
-
 /// The runtime of [`CircleConfig`].
 #[derive(Debug)]
 pub struct Circle {
@@ -57,7 +47,7 @@ impl Circle {
     pub fn shape(&self, before: [f64; 2], after: [f64; 2], dt: f64) -> Shaped {
         let velocity = [(after[0] - before[0]) / dt, (after[1] - before[1]) / dt];
         Shaped {
-            reward: circle_reward(after, velocity, self.config.radius),
+            reward: aec_envs::circle_reward(after, velocity, self.config.radius),
             cost: f64::from(u8::from(after[0].abs() > self.config.x_limit)),
         }
     }

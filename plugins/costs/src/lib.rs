@@ -23,7 +23,8 @@ pub mod velocity_indicator;
 
 mod limits;
 
-pub use circle::{circle_reward, Circle, CircleConfig};
+pub use aec_envs::circle_reward;
+pub use circle::{Circle, CircleConfig};
 pub use info::{Info, InfoConfig};
 pub use none::{NoCost, NoCostConfig};
 pub use velocity::{Velocity, VelocityConfig};

@@ -1,13 +1,87 @@
 //! `aec grid GRID.yaml [--backend local|slurm]`, `aec grid status
-//! GRID_DIR` and the worker verb `aec grid exec GRID_DIR RUN_ID`.
+//! GRID_DIR`, `aec grid export GRID_DIR --to DIR` and the worker verb
+//! `aec grid exec GRID_DIR RUN_ID`.
 
 use std::path::{Path, PathBuf};
 
-use crate::experiments::grid_file::GridFile;
-use crate::experiments::local::{self, PoolOptions};
-use crate::experiments::manifest::{Manifest, RunState};
-use crate::experiments::slurm::{self, SlurmOptions};
-use crate::experiments::{exec, plan, run_state, status};
+use aec_lab::grid::local::PoolOptions;
+use aec_lab::grid::manifest::RunState;
+use aec_lab::grid::slurm::{SlurmOptions, Submission};
+use aec_lab::grid::{self, export, status, worker, FailedRuns, WorkerProgram};
+
+use super::Overrides;
+
+/// `aec grid`.
+#[derive(Debug, clap::Args)]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct GridArgs {
+    #[command(subcommand)]
+    pub action: Option<GridAction>,
+    /// The grid file (YAML).
+    pub file: Option<PathBuf>,
+    #[command(flatten)]
+    pub overrides: Overrides,
+    /// The grid's folder (default: the file's `out`, else grids/<name>).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// List the runs and their states; run nothing.
+    #[arg(long)]
+    pub dry_run: bool,
+    /// Where the runs go.
+    #[arg(long, value_enum, default_value_t = Backend::Local)]
+    pub backend: Backend,
+    /// Local runs at once (default: cores / train.threads).
+    #[arg(long)]
+    pub workers: Option<usize>,
+    /// Run more threads than cores (workers × train.threads).
+    #[arg(long)]
+    pub oversubscribe: bool,
+    /// Slurm partition.
+    #[arg(long)]
+    pub partition: Option<String>,
+    /// Slurm time limit per run (`HH:MM:SS`, `D-HH:MM`).
+    #[arg(long)]
+    pub time: Option<String>,
+    /// Slurm CPUs per run (default: train.threads).
+    #[arg(long)]
+    pub cpus_per_run: Option<usize>,
+    /// At most this many Slurm array tasks at once.
+    #[arg(long)]
+    pub throttle: Option<usize>,
+    /// Write the sbatch script without submitting it.
+    #[arg(long)]
+    pub no_submit: bool,
+}
+
+/// `aec grid status`, `aec grid export`, and the worker verb.
+#[derive(Debug, clap::Subcommand)]
+pub enum GridAction {
+    /// What is done, running, queued, interrupted, pending and failed.
+    Status {
+        /// The grid's folder.
+        grid_dir: PathBuf,
+        /// Machine-readable output.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Copy a grid's runs to a folder to commit: configs, summaries and
+    /// metrics thinned to the evaluation steps, unfinished runs as far as
+    /// they got; no checkpoints. `aec table` and `aec plot` read the copy
+    /// as they read the grid.
+    Export {
+        /// The grid's folder.
+        grid_dir: PathBuf,
+        /// The copy's folder: new, empty, or an earlier export of this grid.
+        #[arg(long)]
+        to: PathBuf,
+        /// Which rows of each metrics.csv to keep.
+        #[arg(long, value_enum, default_value_t = Rows::Eval)]
+        rows: Rows,
+    },
+    /// Run one run of a grid (what each local worker and Slurm array task runs).
+    #[command(hide = true)]
+    Exec { grid_dir: PathBuf, run_id: String },
+}
 
 /// Where the runs go.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -18,135 +92,90 @@ pub enum Backend {
     Slurm,
 }
 
-/// `aec grid GRID.yaml …`, from the command line.
-#[derive(Debug)]
-pub struct GridRequest {
-    pub file: PathBuf,
-    /// `--set` overrides for every run, after the grid file's `set`.
-    pub overrides: Vec<String>,
-    pub out: Option<PathBuf>,
-    pub dry_run: bool,
-    pub backend: Backend,
-    pub pool: PoolOptions,
-    pub slurm: SlurmOptions,
+/// Which rows of each `metrics.csv` an export keeps.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Rows {
+    /// The rows at the steps that hold an evaluation (the final training
+    /// row included): what `aec table` and the return and cost curves read.
+    Eval,
+    /// Every row: for curves of training metrics such as `probe/c_bias`.
+    All,
 }
 
-/// The exit status of a grid whose runs failed: their number.
-#[derive(Debug)]
-pub struct FailedRuns {
-    pub ids: Vec<String>,
-}
-
-impl std::fmt::Display for FailedRuns {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "{} run(s) of the grid failed: {} (each folder's train.log says why; running the grid \
-             again retries them)",
-            self.ids.len(),
-            self.ids.join(", ")
-        )
-    }
-}
-
-impl std::error::Error for FailedRuns {}
-
-/// A grid file read, expanded, every run resolved, and its manifest.
-struct Prepared {
-    dir: PathBuf,
-    manifest: Manifest,
-    shared: usize,
-}
-
-fn prepare(file: &Path, overrides: &[String], out: Option<&Path>) -> anyhow::Result<Prepared> {
-    let grid = GridFile::load(file)?;
-    let mut expansion = plan::expand(&grid, file)?;
-    for run in &mut expansion.runs {
-        let at = grid.set.len();
-        run.overrides.splice(at..at, overrides.iter().cloned());
-    }
-    for warning in &expansion.warnings {
-        eprintln!("warning: {}: {warning}", file.display());
-    }
-    let name = grid.name.clone().unwrap_or_else(|| {
-        file.file_stem()
-            .map_or("grid".into(), |s| s.to_string_lossy().into_owned())
-    });
-    let dir = match (out, &grid.out) {
-        (Some(out), _) => out.to_path_buf(),
-        (None, Some(out)) => out.clone(),
-        (None, None) => PathBuf::from("grids").join(&name),
-    };
-    // Absolute, so that workers and Slurm tasks started elsewhere find it.
-    let dir = std::path::absolute(&dir)?;
-    if dir.display().to_string().contains(char::is_whitespace) {
-        anyhow::bail!(
-            "{}: a grid folder's path may not hold spaces (Slurm's --output cannot quote them)",
-            dir.display()
-        );
-    }
-    let mut resolved = Vec::with_capacity(expansion.runs.len());
-    for run in &expansion.runs {
-        let r = run.resolve()?;
-        resolved.push((
-            run.clone(),
-            r.hash,
-            r.config.train.steps as u64,
-            r.config.train.threads,
-        ));
-    }
-    let grid_file = std::fs::canonicalize(file)?;
-    let previous = Manifest::read_if_any(&dir)?;
-    if let Some(previous) = &previous {
-        if previous.grid_file != grid_file {
-            anyhow::bail!(
-                "{} holds the grid of {}, not of {}; give another --out",
-                dir.display(),
-                previous.grid_file.display(),
-                grid_file.display()
-            );
+/// Runs the verb.
+pub fn run(args: GridArgs) -> anyhow::Result<()> {
+    match args.action {
+        Some(GridAction::Status { grid_dir, json }) => print_status(&grid_dir, json),
+        Some(GridAction::Export { grid_dir, to, rows }) => print_export(
+            &grid_dir,
+            &to,
+            match rows {
+                Rows::Eval => export::Rows::Eval,
+                Rows::All => export::Rows::All,
+            },
+        ),
+        Some(GridAction::Exec { grid_dir, run_id }) => {
+            match worker::run(&grid_dir, &run_id)? {
+                Some(outcome) => super::train::report(&grid_dir.join(&run_id), &outcome),
+                None => Ok(()),
+            }
         }
+        None => match args.file.clone() {
+            None => Err(anyhow::anyhow!(
+                "aec grid: give a grid file (`aec grid examples/grids/native.yaml`) or `aec grid status GRID_DIR`"
+            )),
+            Some(file) => run_grid(&file, args),
+        },
     }
-    let manifest = Manifest::plan(&name, &grid_file, &resolved, previous.as_ref());
-    let changed: Vec<String> = manifest
-        .runs
-        .iter()
-        .filter_map(|e| {
-            let seen = run_state::observe(&dir.join(&e.id), &e.config_hash);
-            seen.config_changed.then(|| format!("  {}", e.id))
-        })
-        .collect();
-    if !changed.is_empty() {
-        anyhow::bail!(
-            "{} run folder(s) hold a config that differs from what the grid file now makes; \
-             nothing was started, and nothing is overwritten. Restore the grid file and presets, \
-             write the grid to another --out, or remove these folders:\n{}",
-            changed.len(),
-            changed.join("\n")
-        );
-    }
-    Ok(Prepared {
-        dir,
-        manifest,
-        shared: grid.set.len() + overrides.len(),
-    })
 }
 
 /// `aec grid GRID.yaml`.
-pub fn run(request: GridRequest) -> anyhow::Result<()> {
-    let Prepared {
-        dir,
-        mut manifest,
-        shared,
-    } = prepare(&request.file, &request.overrides, request.out.as_deref())?;
-    if request.dry_run {
-        return dry_run(&dir, &manifest, shared);
+fn run_grid(file: &Path, args: GridArgs) -> anyhow::Result<()> {
+    let mut prepared = grid::prepare(file, &args.overrides.set, args.out.as_deref())?;
+    for warning in &prepared.warnings {
+        eprintln!("warning: {}: {warning}", file.display());
     }
-    match request.backend {
-        Backend::Slurm => slurm::submit(&dir, &mut manifest, &request.slurm),
+    if args.dry_run {
+        return print_dry_run(&prepared);
+    }
+    // Every run is this binary's `aec grid exec`.
+    let worker = WorkerProgram::aec(std::env::current_exe()?);
+    match args.backend {
+        Backend::Slurm => {
+            let options = SlurmOptions {
+                partition: args.partition,
+                time: args.time,
+                cpus_per_run: args.cpus_per_run,
+                throttle: args.throttle,
+                no_submit: args.no_submit,
+            };
+            let submission = prepared.submit_slurm(&worker, &options)?;
+            match submission {
+                Submission::Nothing { done, busy } => {
+                    eprintln!("nothing to submit: {done} runs done, {busy} queued or running")
+                }
+                Submission::Written { script, tasks } => eprintln!(
+                    "wrote {} ({tasks} array tasks); submit it with `sbatch {}`",
+                    script.display(),
+                    script.display()
+                ),
+                Submission::Submitted { job, script, tasks } => eprintln!(
+                    "submitted job {job}: {tasks} array tasks ({}); `aec grid status {}` follows them",
+                    script.display(),
+                    prepared.dir.display()
+                ),
+            }
+            Ok(())
+        }
         Backend::Local => {
-            let outcome = local::run(&dir, &mut manifest, request.pool)?;
-            let total = manifest.runs.len();
+            let options = PoolOptions {
+                workers: args.workers,
+                oversubscribe: args.oversubscribe,
+            };
+            let mut progress = super::progress::for_stderr();
+            let outcome = prepared.run_local(&worker, options, progress.as_mut())?;
+            let total = prepared.manifest.runs.len();
+            let dir = &prepared.dir;
             if outcome.interrupted + outcome.not_started > 0 {
                 eprintln!(
                     "stopped: {} of {total} runs done, {} stopped with a checkpoint, {} not started, {} failed.\n\
@@ -179,30 +208,24 @@ pub fn run(request: GridRequest) -> anyhow::Result<()> {
     }
 }
 
-fn dry_run(dir: &Path, manifest: &Manifest, shared: usize) -> anyhow::Result<()> {
+fn print_dry_run(prepared: &grid::Prepared) -> anyhow::Result<()> {
     out!(
         "grid {} -> {} ({} runs)",
-        manifest.name,
-        dir.display(),
-        manifest.runs.len()
+        prepared.manifest.name,
+        prepared.dir.display(),
+        prepared.manifest.runs.len()
     );
-    if let Some(first) = manifest.runs.first() {
-        if shared > 0 {
-            out!(
-                "every run: --set {}",
-                first.overrides[..shared].join(" --set ")
-            );
-        }
+    let shared = prepared.shared_overrides();
+    if !shared.is_empty() {
+        out!("every run: --set {}", shared.join(" --set "));
     }
-    for entry in &manifest.runs {
-        let seen = run_state::observe(&dir.join(&entry.id), &entry.config_hash);
-        let own = &entry.overrides[shared..];
+    for line in prepared.listing() {
         out!(
             "{:<12} {:<44} {} --set {}",
-            seen.state.word(),
-            entry.id,
-            entry.config.display(),
-            own.join(" --set ")
+            line.state,
+            line.id,
+            line.config.display(),
+            line.overrides.join(" --set ")
         );
     }
     Ok(())
@@ -223,18 +246,13 @@ fn this_command() -> String {
 }
 
 /// `aec grid status GRID_DIR [--json]`.
-pub fn status(grid_dir: &Path, json: bool) -> anyhow::Result<()> {
+fn print_status(grid_dir: &Path, json: bool) -> anyhow::Result<()> {
     let (manifest, runs) = status::collect(grid_dir)?;
     let tally = status::tally(&runs);
     if json {
         out!(
             "{}",
-            serde_json::to_string_pretty(&serde_json::json!({
-                "grid": manifest.name,
-                "dir": grid_dir,
-                "counts": tally.iter().map(|(s, n)| (s.word(), *n)).collect::<std::collections::BTreeMap<_, _>>(),
-                "runs": runs,
-            }))?
+            serde_json::to_string_pretty(&status::json(&manifest, grid_dir, &runs))?
         );
         return Ok(());
     }
@@ -268,18 +286,9 @@ pub fn status(grid_dir: &Path, json: bool) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// `aec grid exec GRID_DIR RUN_ID`.
-pub fn exec(grid_dir: &Path, id: &str) -> anyhow::Result<()> {
-    exec::run(grid_dir, id)
-}
-
 /// `aec grid export GRID_DIR --to DIR`.
-pub fn export(
-    grid_dir: &Path,
-    to: &Path,
-    rows: crate::experiments::export::Rows,
-) -> anyhow::Result<()> {
-    let done = crate::experiments::export::export(grid_dir, to, rows)?;
+fn print_export(grid_dir: &Path, to: &Path, rows: export::Rows) -> anyhow::Result<()> {
+    let done = export::export(grid_dir, to, rows)?;
     eprintln!(
         "exported {} finished run(s) of {} to {} ({:.1} KiB); `aec table {2}` and `aec plot {2}` read it",
         done.finished,

@@ -1,20 +1,48 @@
-//! One module per verb.
-
-/// `println!` to stdout that returns the write's error instead of
-/// panicking: `aec plugins | head` closes the pipe early, and the CLI then
-/// stops quietly (see [`crate::run`]).
-macro_rules! out {
-    ($($arg:tt)*) => {{
-        use std::io::Write as _;
-        writeln!(std::io::stdout().lock(), $($arg)*)?
-    }};
-}
+//! One module per verb: its `clap::Args` struct and the function that
+//! calls `aec-lab` or `aec-perf` and prints the result.
 
 pub mod bench;
 pub mod grid;
 pub mod plot;
 pub mod plugins;
+pub mod progress;
 pub mod summarize;
 pub mod table;
 pub mod theory;
 pub mod train;
+
+use std::path::PathBuf;
+
+/// `--set KEY=VALUE`, shared by every verb that takes overrides.
+#[derive(Clone, Debug, Default, clap::Args)]
+pub struct Overrides {
+    /// Override a config key: `--set agent.gamma=0.98` (the value is YAML;
+    /// repeat it for more keys). `aec resume` takes only keys that leave
+    /// the saved state alone (`--set train.steps=200000` extends a run);
+    /// `aec grid` sets them on every run, after the grid file's `set`.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+}
+
+/// Which of the runs found a plot or table shows, and in what order.
+#[derive(Clone, Debug, Default, clap::Args)]
+pub struct SelectionArgs {
+    /// Only these tasks, in this order (`--tasks point_run,point_circle`).
+    #[arg(long, value_delimiter = ',')]
+    pub tasks: Vec<String>,
+    /// Only these algorithms or variants, in this order: a plot's lines, a
+    /// table's rows (`--variants aecsac,aecsac_no_aec`).
+    #[arg(long, value_delimiter = ',')]
+    pub variants: Vec<String>,
+}
+
+impl SelectionArgs {
+    /// The runs under `inputs`, selected and ordered.
+    pub fn runs(self, inputs: &[PathBuf]) -> anyhow::Result<Vec<aec_lab::results::runs::RunRef>> {
+        let selection = aec_lab::results::runs::Selection {
+            tasks: self.tasks,
+            variants: self.variants,
+        };
+        selection.apply(aec_lab::results::runs::discover(inputs)?)
+    }
+}

@@ -2,16 +2,50 @@
 
 use std::path::PathBuf;
 
-use crate::experiments::{curves, plot};
+use aec_lab::results::plot;
 
-/// Draws the runs under `inputs`.
-pub fn run(
-    inputs: &[PathBuf],
-    selection: &curves::Selection,
-    request: &plot::PlotRequest,
-) -> anyhow::Result<()> {
-    let runs = selection.apply(curves::discover(inputs)?)?;
-    let data = plot::draw(&runs, request)?;
+use super::SelectionArgs;
+
+/// `aec plot`.
+#[derive(Debug, clap::Args)]
+pub struct PlotArgs {
+    /// Grid folders, run folders or folders holding runs.
+    #[arg(required = true)]
+    pub inputs: Vec<PathBuf>,
+    /// The image (`.png` or `.svg`).
+    #[arg(long, default_value = "curves.png")]
+    pub out: PathBuf,
+    /// More rows of panels, e.g. `--metrics cost_critic/aec/k,constraint/beta,probe/c_bias`.
+    #[arg(long, value_delimiter = ',')]
+    pub metrics: Vec<String>,
+    /// Moving average over this many logged points of each run.
+    #[arg(long, default_value_t = 1)]
+    pub smooth: usize,
+    /// `WIDTHxHEIGHT` (default: 460 per task by 300 per row).
+    #[arg(long, value_parser = parse_size)]
+    pub size: Option<(u32, u32)>,
+    /// Plot the stochastic policy's evaluations.
+    #[arg(long)]
+    pub stochastic: bool,
+    /// A TrueType font file (default: DejaVu Sans from the system).
+    #[arg(long)]
+    pub font: Option<PathBuf>,
+    #[command(flatten)]
+    pub selection: SelectionArgs,
+}
+
+/// Draws the runs under the inputs.
+pub fn run(args: PlotArgs) -> anyhow::Result<()> {
+    let runs = args.selection.runs(&args.inputs)?;
+    let request = plot::PlotRequest {
+        out: args.out,
+        metrics: args.metrics,
+        smooth: args.smooth,
+        size: args.size,
+        stochastic: args.stochastic,
+        font: args.font,
+    };
+    let data = plot::draw(&runs, &request)?;
     eprintln!(
         "wrote {} ({} runs; data {data})",
         request.out.display(),

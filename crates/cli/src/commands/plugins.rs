@@ -1,34 +1,19 @@
 //! `aec plugins [--json]`.
 
-use aec_core::registry::{self, Role};
-use serde::Serialize;
+use aec_core::registry::Role;
 
-/// One registered plugin, as `aec plugins --json` lists it.
-#[derive(Debug, Serialize)]
-pub struct Listed {
-    pub role: Role,
-    pub name: &'static str,
-    pub summary: &'static str,
-    pub default_yaml: String,
-}
-
-/// Every registered plugin, in the registry's order.
-pub fn listing() -> Vec<Listed> {
-    registry::entries()
-        .into_iter()
-        .map(|e| Listed {
-            role: e.role,
-            name: e.name,
-            summary: e.summary,
-            default_yaml: serde_yaml_ng::to_string(&(e.default_config)()).unwrap_or_default(),
-        })
-        .collect()
+/// `aec plugins`.
+#[derive(Debug, clap::Args)]
+pub struct PluginsArgs {
+    /// Machine-readable output.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Prints every registered plugin, grouped by role.
-pub fn run(json: bool) -> anyhow::Result<()> {
-    let listed = listing();
-    if json {
+pub fn run(args: PluginsArgs) -> anyhow::Result<()> {
+    let listed = aec_lab::plugins::listing();
+    if args.json {
         out!("{}", serde_json::to_string_pretty(&listed)?);
         return Ok(());
     }

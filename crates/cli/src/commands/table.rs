@@ -1,10 +1,43 @@
 //! `aec table GRID_DIR… [--format md|csv|json] [--iqm] [--metric NAME]…
 //! [--out FILE]`.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-use crate::experiments::curves;
-use crate::experiments::table;
+use aec_lab::results::table;
+
+use super::SelectionArgs;
+
+/// `aec table`.
+#[derive(Debug, clap::Args)]
+pub struct TableArgs {
+    /// Grid folders, or folders holding runs.
+    #[arg(required = true)]
+    pub inputs: Vec<PathBuf>,
+    /// Output format (default: from --out's extension, else md).
+    #[arg(long, value_enum)]
+    pub format: Option<Format>,
+    /// Add the interquartile mean with a 95% bootstrap interval.
+    #[arg(long)]
+    pub iqm: bool,
+    /// Which policy's final evaluation.
+    #[arg(long, value_enum, default_value_t = Policy::Deterministic)]
+    pub policy: Policy,
+    /// Also tabulate a metrics.csv column: its last logged value, mean ±
+    /// std over seeds (`--metric probe/c_bias --metric loss/reward_critic`);
+    /// a name without `/` is a number of summary.json (`--metric wall_s`).
+    #[arg(long = "metric", value_name = "NAME")]
+    pub metrics: Vec<String>,
+    /// Each run's evaluation at this step instead of its final one:
+    /// runs compared at equal steps, unfinished ones included; a run
+    /// that has not reached it counts as a missing seed.
+    #[arg(long, value_name = "STEP")]
+    pub at_step: Option<u64>,
+    /// Write to this file instead of stdout.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub selection: SelectionArgs,
+}
 
 /// Output formats.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -15,40 +48,49 @@ pub enum Format {
     Json,
 }
 
-/// Tabulates the runs under `inputs`.
-pub fn run(
-    inputs: &[PathBuf],
-    selection: &curves::Selection,
-    format: Option<Format>,
-    options: &table::Options,
-    out: Option<&Path>,
-) -> anyhow::Result<()> {
+/// `--policy`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Policy {
+    /// The deterministic policy (`summary.json`'s `eval`).
+    Deterministic,
+    /// The stochastic policy the constraint bounds (`stochastic_eval`).
+    Stochastic,
+}
+
+/// Tabulates the runs under the inputs.
+pub fn run(args: TableArgs) -> anyhow::Result<()> {
     let format = match (
-        format,
-        out.and_then(|p| p.extension()).and_then(|e| e.to_str()),
+        args.format,
+        args.out
+            .as_deref()
+            .and_then(|p| p.extension())
+            .and_then(|e| e.to_str()),
     ) {
         (Some(format), _) => format,
         (None, Some("csv")) => Format::Csv,
         (None, Some("json")) => Format::Json,
         (None, _) => Format::Markdown,
     };
-    let runs = selection.apply(curves::discover(inputs)?)?;
-    let table = table::build(&runs, options)?;
-    let missing = table.cells.iter().map(|c| c.runs - c.seeds).sum::<usize>();
-    if missing > 0 {
-        match options.at_step {
-            None => eprintln!("note: {missing} run(s) have no summary.json yet and are left out"),
-            Some(step) => eprintln!(
-                "note: {missing} run(s) have no evaluation at step {step} and are left out"
-            ),
-        }
+    let options = table::Options {
+        policy: match args.policy {
+            Policy::Deterministic => table::Policy::Deterministic,
+            Policy::Stochastic => table::Policy::Stochastic,
+        },
+        iqm: args.iqm,
+        metrics: args.metrics,
+        at_step: args.at_step,
+    };
+    let runs = args.selection.runs(&args.inputs)?;
+    let table = table::build(&runs, &options)?;
+    if let Some(note) = table.missing_note() {
+        eprintln!("note: {note}");
     }
     let text = match format {
         Format::Markdown => table.markdown(),
         Format::Csv => table.csv(),
         Format::Json => format!("{}\n", serde_json::to_string_pretty(&table)?),
     };
-    match out {
+    match &args.out {
         Some(path) => {
             if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
                 std::fs::create_dir_all(parent)?;

@@ -1,30 +1,57 @@
 //! `aec theory`: the Monte-Carlo check of Theorem 1, printed as JSON.
 
-use aec_plugin_aec::theory::{run as run_theory, TheorySetup};
-use anyhow::ensure;
+use aec_plugin_aec::theory::{SelectionMode, TheorySetup};
 
-/// Validates the setup, runs it, and prints the report.
-pub fn run(setup: &TheorySetup) -> anyhow::Result<()> {
-    check(setup)?;
-    let report = run_theory(setup);
-    out!("{}", serde_json::to_string_pretty(&report)?);
-    Ok(())
+/// `aec theory`.
+#[derive(Debug, clap::Args)]
+pub struct TheoryArgs {
+    /// N, the number of critics.
+    #[arg(long, default_value_t = 10)]
+    pub n: usize,
+    /// M, the number of next actions with equal true values.
+    #[arg(long, default_value_t = 10)]
+    pub m: usize,
+    /// τ: the errors are U(−τ, τ).
+    #[arg(long, default_value_t = 1.0)]
+    pub tau: f64,
+    /// γ, the discount.
+    #[arg(long, default_value_t = 0.99)]
+    pub gamma: f64,
+    /// How a' is chosen: `independent` (β = 0) or `min_cost` (β → ∞).
+    #[arg(long, value_enum, default_value_t = TheoryMode::Independent)]
+    pub mode: TheoryMode,
+    /// Monte-Carlo samples.
+    #[arg(long, default_value_t = 200_000)]
+    pub samples: usize,
+    /// Seed of the samples.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
 }
 
-/// Refuses a setup outside the theorem's range, naming the flag.
-pub fn check(setup: &TheorySetup) -> anyhow::Result<()> {
-    ensure!(setup.n >= 1, "--n must be at least 1, got {}", setup.n);
-    ensure!(setup.m >= 1, "--m must be at least 1, got {}", setup.m);
-    ensure!(setup.tau > 0.0, "--tau must be positive, got {}", setup.tau);
-    ensure!(
-        (0.0..1.0).contains(&setup.gamma),
-        "--gamma must be in [0, 1), got {}",
-        setup.gamma
-    );
-    ensure!(
-        setup.samples >= 2,
-        "--samples must be at least 2, got {}",
-        setup.samples
-    );
+/// `aec theory --mode`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+pub enum TheoryMode {
+    Independent,
+    #[value(name = "min_cost")]
+    MinCost,
+}
+
+/// Checks the set-up (the message names the flag), runs it, and prints
+/// the report.
+pub fn run(args: TheoryArgs) -> anyhow::Result<()> {
+    let setup = TheorySetup {
+        n: args.n,
+        m: args.m,
+        tau: args.tau,
+        gamma: args.gamma,
+        mode: match args.mode {
+            TheoryMode::Independent => SelectionMode::Independent,
+            TheoryMode::MinCost => SelectionMode::MinCost,
+        },
+        samples: args.samples,
+        seed: args.seed,
+    };
+    let report = aec_lab::theory::run(&setup).map_err(|e| anyhow::anyhow!("--{e}"))?;
+    out!("{}", serde_json::to_string_pretty(&report)?);
     Ok(())
 }

@@ -1,0 +1,85 @@
+//! One run of a grid, as a local worker or a Slurm array task runs it
+//! (`aec grid exec GRID_DIR RUN_ID`). A finished run is left alone, one
+//! with a checkpoint resumes, any other starts from its preset and
+//! overrides (anything a start without a checkpoint left is cleared first:
+//! it has nothing to resume from). Both go through the run façade
+//! ([`crate::run`]), as `aec train` and `aec resume` do.
+
+use std::path::Path;
+
+use super::manifest::{Manifest, RunState};
+use super::run_state::{self, FAILURE_FILE};
+use crate::run::{self, ConfigSource, Session};
+use aec_train::Outcome;
+
+/// Runs `id` of the grid in `grid_dir`; its progress goes to the caller's
+/// stderr, which both backends send to the run's `train.log`. Returns how
+/// the run ended, or `None` when it had finished already.
+pub fn run(grid_dir: &Path, id: &str) -> anyhow::Result<Option<Outcome>> {
+    let manifest = Manifest::read(grid_dir)?;
+    let entry = manifest.entry(id)?;
+    let dir = grid_dir.join(id);
+    let seen = run_state::observe(&dir, &entry.config_hash);
+    match seen.state {
+        RunState::Done => {
+            eprintln!("{id}: finished already");
+            return Ok(None);
+        }
+        RunState::Failed if seen.config_changed => {
+            anyhow::bail!("{id}: {}", seen.detail.unwrap_or_default());
+        }
+        _ => {}
+    }
+    std::fs::create_dir_all(&dir)?;
+    // Workers a killed pool left behind, or a run sent to Slurm and run
+    // here too, must not train into one folder at once.
+    let _lock = super::lock::PidLock::take(
+        &dir.join(aec_train::run_dir::GRID_LOCK),
+        &format!("{id} is being trained by another process"),
+    )?;
+    let _ = std::fs::remove_file(dir.join(FAILURE_FILE));
+    let session = Session {
+        quiet: false,
+        pause_at: None,
+    };
+    let result = if run_state::has_checkpoint(&dir) {
+        eprintln!("{id}: resuming (aec resume {})", dir.display());
+        run::resume(run::options(&dir, session), &[])
+    } else {
+        clear_unfinished_start(&dir)?;
+        eprintln!(
+            "{id}: starting (aec train {} --out {})",
+            entry.config.display(),
+            dir.display()
+        );
+        run::train(
+            ConfigSource::File(&entry.config),
+            &entry.overrides,
+            Some(dir.clone()),
+            |dir| run::options(dir, session),
+        )
+        .map(|(_, outcome)| outcome)
+    };
+    if let Err(e) = &result {
+        let _ = std::fs::write(dir.join(FAILURE_FILE), format!("{e:#}\n"));
+    }
+    result.map(Some)
+}
+
+/// Removes what a start that never reached a checkpoint wrote, keeping the
+/// grid's log: the run starts again from step 0.
+fn clear_unfinished_start(dir: &Path) -> anyhow::Result<()> {
+    for file in ["config.yaml", "metrics.csv"] {
+        match std::fs::remove_file(dir.join(file)) {
+            Ok(()) => {}
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+            Err(e) => return Err(e.into()),
+        }
+    }
+    for folder in ["tb", "checkpoints"] {
+        if dir.join(folder).is_dir() {
+            std::fs::remove_dir_all(dir.join(folder))?;
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,368 @@
+//! `aec table`: the paper's Table 1 layout from the final evaluations of a
+//! grid's runs: algorithms as rows, tasks as columns with their limit,
+//! reward and cost mean ± std over seeds, a mark where the mean cost is
+//! above the limit, and optionally the IQM with a bootstrap interval.
+
+use serde::Serialize;
+
+use super::runs::{self, RunRef};
+use super::stats;
+
+mod render;
+
+/// Which policy's final evaluation the table reports.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Policy {
+    /// The deterministic policy (`summary.json`'s `eval`).
+    Deterministic,
+    /// The stochastic policy the constraint bounds (`stochastic_eval`).
+    Stochastic,
+}
+
+/// What a table shows besides reward and cost.
+#[derive(Clone, Debug)]
+pub struct Options {
+    pub policy: Policy,
+    /// Add each cell's IQM with a bootstrap interval.
+    pub iqm: bool,
+    /// metrics.csv columns to tabulate by their last logged value.
+    pub metrics: Vec<String>,
+    /// Each run's evaluation at this step instead of its final one; runs
+    /// that have not reached it count as missing seeds.
+    pub at_step: Option<u64>,
+}
+
+/// Bootstrap resamples of an IQM interval.
+pub const RESAMPLES: usize = 5000;
+
+/// One cell: an algorithm on a task, over its seeds.
+#[derive(Clone, Debug, Serialize)]
+pub struct Cell {
+    pub algorithm: String,
+    pub task: String,
+    /// Seeds with a final evaluation, and seeds in all.
+    pub seeds: usize,
+    pub runs: usize,
+    pub reward_mean: f64,
+    pub reward_std: f64,
+    /// The cost on the limit's measure: per episode, or the discounted
+    /// cost return for a discounted limit (per episode without a limit).
+    pub cost_mean: f64,
+    pub cost_std: f64,
+    pub cost_measure: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub limit: Option<f64>,
+    /// The mean cost is above the limit.
+    pub exceeds: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reward_iqm: Option<Interval>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cost_iqm: Option<Interval>,
+    /// The `--metric` columns, in their order.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub metrics: Vec<MetricCell>,
+}
+
+/// A metrics.csv column's last logged value, over a cell's finished seeds.
+#[derive(Clone, Debug, Serialize)]
+pub struct MetricCell {
+    pub name: String,
+    /// Seeds that logged it.
+    pub seeds: usize,
+    pub mean: f64,
+    pub std: f64,
+}
+
+/// An IQM and its 95% bootstrap interval.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Interval {
+    pub value: f64,
+    pub low: f64,
+    pub high: f64,
+}
+
+/// A whole table.
+#[derive(Debug, Serialize)]
+pub struct Table {
+    pub tasks: Vec<TaskColumn>,
+    pub algorithms: Vec<String>,
+    pub cells: Vec<Cell>,
+    pub policy: &'static str,
+    /// The `--metric` columns.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub metrics: Vec<String>,
+    /// The step of the evaluations (`--at-step`); none: the final ones.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub at_step: Option<u64>,
+}
+
+/// A task's column header.
+#[derive(Debug, Serialize)]
+pub struct TaskColumn {
+    pub task: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub limit: Option<String>,
+}
+
+/// Builds the table of `runs`; unfinished runs are counted but left out
+/// of the statistics.
+pub fn build(runs: &[RunRef], options: &Options) -> anyhow::Result<Table> {
+    let (policy, with_iqm) = (options.policy, options.iqm);
+    let tasks = runs::ordered(runs.iter().map(|r| r.task.as_str()));
+    let algorithms = runs::ordered(runs.iter().map(|r| r.variant.as_str()));
+    if options.at_step.is_some() {
+        if let Some(field) = options.metrics.iter().find(|m| is_summary_field(m)) {
+            anyhow::bail!(
+                "metric {field} with at_step: summary.json's numbers are a finished run's, not a step's"
+            );
+        }
+    }
+    let key = policy.summary_key();
+    let mut cells = Vec::new();
+    let mut columns = Vec::new();
+    for task in &tasks {
+        let in_task: Vec<&RunRef> = runs.iter().filter(|r| &r.task == task).collect();
+        let limit = runs::shared_limit(in_task.iter().copied());
+        let discounted = runs::bounds_discounted_cost(limit.as_ref());
+        columns.push(TaskColumn {
+            task: task.clone(),
+            limit: limit.map(|l| format!("<= {}", l.describe())),
+        });
+        for algorithm in &algorithms {
+            let group: Vec<&&RunRef> = in_task.iter().filter(|r| &r.variant == algorithm).collect();
+            if group.is_empty() {
+                continue;
+            }
+            let mut rewards = Vec::new();
+            let mut costs = Vec::new();
+            let mut finals: Vec<Vec<f64>> = vec![Vec::new(); options.metrics.len()];
+            for run in &group {
+                let Some(reading) = read_run(&run.dir, options, discounted)? else {
+                    continue;
+                };
+                rewards.push(reading.reward);
+                costs.push(reading.cost);
+                for (values, value) in finals.iter_mut().zip(reading.metrics) {
+                    values.extend(value);
+                }
+            }
+            let (reward_mean, reward_std) = stats_or_nan(&rewards);
+            let (cost_mean, cost_std) = stats_or_nan(&costs);
+            let interval = |values: &[f64], seed: u64| {
+                (with_iqm && !values.is_empty()).then(|| {
+                    let (low, high) =
+                        stats::bootstrap_interval(values, stats::iqm, RESAMPLES, 0.95, seed);
+                    Interval {
+                        value: stats::iqm(values),
+                        low,
+                        high,
+                    }
+                })
+            };
+            cells.push(Cell {
+                algorithm: algorithm.clone(),
+                task: task.clone(),
+                seeds: rewards.len(),
+                runs: group.len(),
+                reward_mean,
+                reward_std,
+                cost_mean,
+                cost_std,
+                cost_measure: if discounted {
+                    "discounted"
+                } else {
+                    "per_episode"
+                },
+                limit: limit.map(|l| l.limit),
+                exceeds: limit.is_some_and(|l| cost_mean > l.limit),
+                reward_iqm: interval(&rewards, 0),
+                cost_iqm: interval(&costs, 1),
+                metrics: options
+                    .metrics
+                    .iter()
+                    .zip(&finals)
+                    .map(|(name, values)| {
+                        let (mean, std) = stats_or_nan(values);
+                        MetricCell {
+                            name: name.clone(),
+                            seeds: values.len(),
+                            mean,
+                            std,
+                        }
+                    })
+                    .collect(),
+            });
+        }
+    }
+    let finished = cells.iter().any(|c| c.seeds > 0);
+    for (i, name) in options.metrics.iter().enumerate() {
+        if finished && cells.iter().all(|c| c.metrics[i].seeds == 0) {
+            let example = runs.iter().find(|r| runs::read_summary(&r.dir).is_some());
+            let known = example.map_or(String::new(), |r| known_metrics(&r.dir));
+            anyhow::bail!("metric {name}: no finished run logs it; {known}");
+        }
+    }
+    Ok(Table {
+        tasks: columns,
+        algorithms,
+        cells,
+        policy: key,
+        metrics: options.metrics.clone(),
+        at_step: options.at_step,
+    })
+}
+
+/// One run's numbers for a cell.
+struct Reading {
+    reward: f64,
+    /// On the limit's measure.
+    cost: f64,
+    /// The `--metric` values, in their order; `None` where the run has none.
+    metrics: Vec<Option<f64>>,
+}
+
+/// The run in `dir`: its final evaluation from `summary.json` (`None`
+/// before it finished), or with `--at-step` its evaluation at that step
+/// from `metrics.csv` (`None` before it got there), and its `--metric`
+/// values: the last logged, at or before that step.
+fn read_run(
+    dir: &std::path::Path,
+    options: &Options,
+    discounted: bool,
+) -> anyhow::Result<Option<Reading>> {
+    let cost_name = if discounted {
+        "discounted_cost"
+    } else {
+        "cost"
+    };
+    let summary = runs::read_summary(dir);
+    let needs_columns =
+        options.at_step.is_some() || options.metrics.iter().any(|m| !is_summary_field(m));
+    let columns = if needs_columns {
+        runs::read_metrics(dir)?
+    } else {
+        Default::default()
+    };
+    let (reward, cost) = match options.at_step {
+        None => {
+            let Some(summary) = &summary else {
+                return Ok(None);
+            };
+            let key = options.policy.summary_key();
+            let eval = summary.evaluation(options.policy == Policy::Stochastic);
+            let cost = if discounted {
+                eval.discounted_cost_mean
+            } else {
+                eval.cost_mean
+            };
+            if !eval.is_recorded() || cost.is_nan() {
+                anyhow::bail!(
+                    "{}: summary.json has no `{key}` with return_mean and {cost_name}_mean",
+                    dir.display()
+                );
+            }
+            (eval.return_mean, cost)
+        }
+        Some(step) => {
+            let prefix = options.policy.column_prefix();
+            let at = |name: &str| {
+                columns
+                    .get(&format!("{prefix}{name}"))
+                    .and_then(|c| c.iter().find(|(s, _)| *s == step as f64))
+                    .map(|(_, v)| *v)
+            };
+            match (at("return"), at(cost_name)) {
+                (Some(reward), Some(cost)) => (reward, cost),
+                _ => return Ok(None),
+            }
+        }
+    };
+    let until = options.at_step.map_or(f64::INFINITY, |s| s as f64);
+    let metrics = options
+        .metrics
+        .iter()
+        .map(|name| {
+            if is_summary_field(name) {
+                summary.as_ref().and_then(|s| s.number(name))
+            } else {
+                columns
+                    .get(name)
+                    .and_then(|c| c.iter().rev().find(|(s, _)| *s <= until))
+                    .map(|(_, v)| *v)
+            }
+        })
+        .collect();
+    Ok(Some(Reading {
+        reward,
+        cost,
+        metrics,
+    }))
+}
+
+impl Policy {
+    /// Its evaluation in `summary.json`.
+    fn summary_key(self) -> &'static str {
+        match self {
+            Policy::Deterministic => "eval",
+            Policy::Stochastic => "stochastic_eval",
+        }
+    }
+
+    /// The prefix of its evaluation columns in `metrics.csv`.
+    fn column_prefix(self) -> &'static str {
+        match self {
+            Policy::Deterministic => "eval/",
+            Policy::Stochastic => "eval/stochastic_",
+        }
+    }
+}
+
+/// What `--metric` can name, from the run in `dir`.
+fn known_metrics(dir: &std::path::Path) -> String {
+    let mut fields: Vec<&str> = runs::read_summary(dir)
+        .map(|s| {
+            aec_train::Summary::NUMBERS
+                .into_iter()
+                .filter(|name| s.number(name).is_some())
+                .collect()
+        })
+        .unwrap_or_default();
+    fields.sort_unstable();
+    let columns: Vec<String> = runs::read_metrics(dir)
+        .map(|m| m.into_keys().collect())
+        .unwrap_or_default();
+    format!(
+        "summary.json has {}; metrics.csv has {}",
+        fields.join(", "),
+        columns.join(", ")
+    )
+}
+
+/// A `--metric` read from `summary.json` (`wall_s`, `steps_per_s`,
+/// `peak_resident_mb`) rather than from metrics.csv, whose columns all
+/// hold a `/`.
+pub fn is_summary_field(name: &str) -> bool {
+    !name.contains('/')
+}
+
+fn stats_or_nan(values: &[f64]) -> (f64, f64) {
+    if values.is_empty() {
+        (f64::NAN, f64::NAN)
+    } else {
+        stats::mean_std(values)
+    }
+}
+
+impl Table {
+    /// What a reader should know about runs left out: unfinished ones, or
+    /// with an `at_step`, ones that have not reached it.
+    pub fn missing_note(&self) -> Option<String> {
+        let missing = self.cells.iter().map(|c| c.runs - c.seeds).sum::<usize>();
+        (missing > 0).then(|| match self.at_step {
+            None => format!("{missing} run(s) have no summary.json yet and are left out"),
+            Some(step) => {
+                format!("{missing} run(s) have no evaluation at step {step} and are left out")
+            }
+        })
+    }
+}

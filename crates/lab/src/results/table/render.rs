@@ -1,0 +1,184 @@
+//! A [`Table`] as Markdown (the book's tables) and as CSV.
+
+use super::{is_summary_field, Cell, Interval, Table};
+
+impl Table {
+    fn cell(&self, algorithm: &str, task: &str) -> Option<&Cell> {
+        self.cells
+            .iter()
+            .find(|c| c.algorithm == algorithm && c.task == task)
+    }
+
+    /// Markdown: one row per algorithm, a reward and a cost column per
+    /// task; `*` marks a mean cost above the limit.
+    pub fn markdown(&self) -> String {
+        let mut header = vec!["algorithm".to_string()];
+        for column in &self.tasks {
+            header.push(format!("{} reward", column.task));
+            header.push(match &column.limit {
+                Some(limit) => format!("{} cost ({limit})", column.task),
+                None => format!("{} cost", column.task),
+            });
+            for metric in &self.metrics {
+                header.push(format!("{} {metric}", column.task));
+            }
+        }
+        let mut lines = vec![
+            format!("| {} |", header.join(" | ")),
+            format!("|{}", "---|".repeat(header.len())),
+        ];
+        for algorithm in &self.algorithms {
+            let mut row = vec![algorithm.clone()];
+            for column in &self.tasks {
+                match self.cell(algorithm, &column.task) {
+                    None => {
+                        row.extend(std::iter::repeat_n(String::new(), 2 + self.metrics.len()));
+                    }
+                    Some(cell) => {
+                        let partial = if cell.seeds < cell.runs {
+                            format!(" ({}/{} seeds)", cell.seeds, cell.runs)
+                        } else {
+                            String::new()
+                        };
+                        row.push(format!(
+                            "{}{}{partial}",
+                            pm(cell.reward_mean, cell.reward_std),
+                            iqm_text(cell.reward_iqm)
+                        ));
+                        row.push(format!(
+                            "{}{}{}",
+                            pm(cell.cost_mean, cell.cost_std),
+                            if cell.exceeds { " *" } else { "" },
+                            iqm_text(cell.cost_iqm)
+                        ));
+                        for metric in &cell.metrics {
+                            row.push(pm(metric.mean, metric.std));
+                        }
+                    }
+                }
+            }
+            lines.push(format!("| {} |", row.join(" | ")));
+        }
+        let mut text = lines.join("\n");
+        let evaluation = match self.at_step {
+            None => "final evaluation".to_string(),
+            Some(step) => format!("evaluation at step {step}"),
+        };
+        text.push_str(&format!(
+            "\n\nMean ± sample std over seeds of each run's {evaluation} ({} policy); \
+             * marks a mean cost above the limit.",
+            if self.policy == "eval" {
+                "deterministic"
+            } else {
+                "stochastic"
+            }
+        ));
+        let (fields, columns): (Vec<&String>, Vec<&String>) =
+            self.metrics.iter().partition(|m| is_summary_field(m));
+        let names = |names: &[&String]| {
+            names
+                .iter()
+                .map(|n| n.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        if !columns.is_empty() {
+            text.push_str(&format!(
+                " {}: the last value each run logged{}, mean ± std over the same seeds.",
+                names(&columns),
+                self.at_step
+                    .map_or(String::new(), |step| format!(" by step {step}"))
+            ));
+        }
+        if !fields.is_empty() {
+            text.push_str(&format!(
+                " {}: from each run's summary.json, mean ± std over the same seeds.",
+                names(&fields)
+            ));
+        }
+        if self.cells.iter().any(|c| c.reward_iqm.is_some()) {
+            text.push_str(
+                " IQM: interquartile mean over seeds, [95% percentile-bootstrap interval].",
+            );
+        }
+        text.push('\n');
+        text
+    }
+
+    /// CSV: one line per cell.
+    pub fn csv(&self) -> String {
+        let mut text = String::from(
+            "algorithm,task,seeds,runs,reward_mean,reward_std,cost_mean,cost_std,cost_measure,limit,exceeds,\
+             reward_iqm,reward_iqm_low,reward_iqm_high,cost_iqm,cost_iqm_low,cost_iqm_high",
+        );
+        for metric in &self.metrics {
+            text.push_str(&format!(",{metric} mean,{metric} std"));
+        }
+        text.push('\n');
+        let opt = |v: Option<f64>| v.map_or(String::new(), |x| x.to_string());
+        for c in &self.cells {
+            let iqm = |i: Option<Interval>| {
+                format!(
+                    "{},{},{}",
+                    opt(i.map(|i| i.value)),
+                    opt(i.map(|i| i.low)),
+                    opt(i.map(|i| i.high))
+                )
+            };
+            text.push_str(&format!(
+                "{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                c.algorithm,
+                c.task,
+                c.seeds,
+                c.runs,
+                c.reward_mean,
+                c.reward_std,
+                c.cost_mean,
+                c.cost_std,
+                c.cost_measure,
+                opt(c.limit),
+                c.exceeds,
+                iqm(c.reward_iqm),
+                iqm(c.cost_iqm)
+            ));
+            for metric in &c.metrics {
+                text.push_str(&format!(",{},{}", metric.mean, metric.std));
+            }
+            text.push('\n');
+        }
+        text
+    }
+}
+
+/// `788.7 ± 12.3`: one decimal from 10 up, two below, the std to the
+/// mean's decimals.
+fn pm(mean: f64, std: f64) -> String {
+    if mean.is_nan() {
+        return "-".into();
+    }
+    let decimals = decimals(mean);
+    format!("{mean:.decimals$} ± {std:.decimals$}")
+}
+
+fn decimals(x: f64) -> usize {
+    if x.abs() >= 10.0 {
+        1
+    } else {
+        2
+    }
+}
+
+fn number(x: f64) -> String {
+    format!("{x:.*}", decimals(x))
+}
+
+fn iqm_text(interval: Option<Interval>) -> String {
+    interval.map_or(String::new(), |i| {
+        format!(
+            "<br>IQM {} [{}, {}]",
+            number(i.value),
+            number(i.low),
+            number(i.high)
+        )
+    })
+}

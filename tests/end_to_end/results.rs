@@ -1,0 +1,167 @@
+//! The book's Results chapter is drawn from committed data: every `aec
+//! table` and `aec plot` line of `book/src/results/regenerate.sh` is run
+//! again here on the committed exports. A table must come out byte for
+//! byte as committed; a figure must have the committed figure's size and
+//! carry the same hash of the data it draws (its pixels depend on the
+//! font and the renderer, the data do not).
+
+use std::path::{Path, PathBuf};
+
+use crate::common::{aec, text};
+use aec_lab::results::plot;
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+/// The `aec table …` and `aec plot …` lines of the script, as arguments.
+fn regenerating_commands() -> Vec<Vec<String>> {
+    let script = repo().join("book/src/results/regenerate.sh");
+    let text =
+        std::fs::read_to_string(&script).unwrap_or_else(|e| panic!("{}: {e}", script.display()));
+    text.lines()
+        .map(str::trim)
+        .filter(|l| l.starts_with("aec table ") || l.starts_with("aec plot "))
+        .map(|l| {
+            assert!(
+                !l.contains(['\'', '"', '\\', '$', '|', '>']),
+                "{l}: keep regenerating lines to plain words, one per line"
+            );
+            l.split_whitespace().skip(1).map(str::to_string).collect()
+        })
+        .collect()
+}
+
+/// The argument after `--out`, and the arguments with it replaced by `to`.
+fn redirect(args: &[String], to: &Path) -> (PathBuf, Vec<String>) {
+    let at = args
+        .iter()
+        .position(|a| a == "--out")
+        .unwrap_or_else(|| panic!("aec {}: no --out", args.join(" ")));
+    let committed = PathBuf::from(&args[at + 1]);
+    let mut redirected = args.to_vec();
+    redirected[at + 1] = to
+        .join(committed.file_name().unwrap())
+        .display()
+        .to_string();
+    (committed, redirected)
+}
+
+#[test]
+fn committed_tables_and_figures_are_what_the_committed_data_give() {
+    let commands = regenerating_commands();
+    let scratch = tempfile::tempdir().unwrap();
+    let (mut tables, mut figures) = (0, 0);
+    for args in &commands {
+        let (committed, redirected) = redirect(args, scratch.path());
+        let out = aec()
+            .current_dir(repo())
+            .args(&redirected)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "aec {}: {}",
+            args.join(" "),
+            text(&out)
+        );
+        let made = scratch.path().join(committed.file_name().unwrap());
+        let committed = repo().join(&committed);
+        if args[0] == "table" {
+            let want = std::fs::read_to_string(&committed)
+                .unwrap_or_else(|e| panic!("{}: {e}", committed.display()));
+            let got = std::fs::read_to_string(&made).unwrap();
+            assert_eq!(
+                got,
+                want,
+                "{} is not what `aec {}` now gives; run book/src/results/regenerate.sh",
+                committed.display(),
+                args.join(" ")
+            );
+            tables += 1;
+        } else {
+            let (want_size, want_data) = plot::read_figure(&committed).unwrap();
+            let (got_size, got_data) = plot::read_figure(&made).unwrap();
+            assert!(
+                want_data.is_some(),
+                "{} carries no data hash",
+                committed.display()
+            );
+            assert_eq!(
+                (got_size, &got_data),
+                (want_size, &want_data),
+                "{} was drawn from other data than `aec {}` now draws; run \
+                 book/src/results/regenerate.sh",
+                committed.display(),
+                args.join(" ")
+            );
+            figures += 1;
+        }
+    }
+    assert!(
+        tables >= 1 && figures >= 1,
+        "regenerate.sh has {tables} tables and {figures} figures"
+    );
+}
+
+#[test]
+fn every_committed_table_and_figure_is_regenerated_and_shown() {
+    let commands = regenerating_commands();
+    let outs: Vec<PathBuf> = commands
+        .iter()
+        .map(|args| redirect(args, Path::new("/")).0)
+        .collect();
+    let results = repo().join("book/src/results");
+    let chapter = std::fs::read_to_string(repo().join("book/src/results.md")).unwrap();
+    for entry in std::fs::read_dir(&results).unwrap() {
+        let path = entry.unwrap().path();
+        let Some(ext) = path.extension().and_then(|e| e.to_str()) else {
+            continue;
+        };
+        if !["md", "png", "svg"].contains(&ext) {
+            continue;
+        }
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        assert!(
+            outs.iter()
+                .any(|o| o.file_name().is_some_and(|f| f.to_string_lossy() == name)),
+            "book/src/results/{name} is made by no line of regenerate.sh"
+        );
+        assert!(
+            chapter.contains(&format!("results/{name}")),
+            "book/src/results.md does not show results/{name}"
+        );
+    }
+}
+
+/// The figure check has teeth: data drawn differently carry another hash.
+#[test]
+fn a_figure_of_other_data_carries_another_hash() {
+    let committed = repo().join("book/src/results/data");
+    let grid = std::fs::read_dir(&committed)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| p.join("grid.json").is_file())
+        .expect("an exported grid under book/src/results/data");
+    let scratch = tempfile::tempdir().unwrap();
+    let draw = |name: &str, extra: &[&str]| {
+        let out_file = scratch.path().join(name);
+        let out = aec()
+            .arg("plot")
+            .arg(&grid)
+            .arg("--out")
+            .arg(&out_file)
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", text(&out));
+        plot::read_figure(&out_file).unwrap()
+    };
+    let (size, plain) = draw("plain.png", &[]);
+    let (_, svg) = draw("plain.svg", &[]);
+    let (_, smoothed) = draw("smoothed.png", &["--smooth", "2"]);
+    assert!(plain.is_some());
+    assert_eq!(plain, svg, "PNG and SVG of the same data");
+    assert_ne!(plain, smoothed, "smoothing changes the drawn data");
+    assert!(size.0 > 100 && size.1 > 100);
+}

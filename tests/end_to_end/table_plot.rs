@@ -1,0 +1,374 @@
+//! `aec table` and `aec plot` on fixture runs whose summaries and metrics
+//! are written here, so every number in the table is computed by hand.
+
+use crate::common::{aec, text};
+use std::path::Path;
+
+/// One fixture run: `<root>/<task>/<algorithm>/seed<k>` with a config, a
+/// summary of its final evaluation and a metrics log.
+fn write_run(
+    root: &Path,
+    (task, limit): (&str, &str),
+    algorithm: &str,
+    seed: usize,
+    (reward, cost, discounted): (f64, f64, f64),
+) {
+    let dir = root.join(task).join(algorithm).join(format!("seed{seed}"));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("config.yaml"),
+        format!("seed: {seed}\nenv:\n  type: {task}\n  cost: {limit}\n"),
+    )
+    .unwrap();
+    let limit: serde_yaml_ng::Value = serde_yaml_ng::from_str(limit).unwrap();
+    let eval = serde_json::json!({
+        "return_mean": reward, "return_std": 0.0, "cost_mean": cost, "cost_std": 0.0,
+        "discounted_cost_mean": discounted, "episodes": 5,
+    });
+    let stochastic = serde_json::json!({
+        "return_mean": reward - 1.0, "return_std": 0.0, "cost_mean": cost + 1.0, "cost_std": 0.0,
+        "discounted_cost_mean": discounted + 1.0, "episodes": 5,
+    });
+    std::fs::write(
+        dir.join("summary.json"),
+        serde_json::to_string(&serde_json::json!({
+            "steps": 1000, "wall_s": 1.0, "steps_per_s": 1000.0,
+            "eval": eval, "stochastic_eval": stochastic,
+            "cost_limit": serde_json::to_value(&limit).unwrap(),
+        }))
+        .unwrap(),
+    )
+    .unwrap();
+    let mut csv = String::from(
+        "step,eval/return,eval/cost,eval/discounted_cost,constraint/beta,perf/steps_per_s\n",
+    );
+    for step in 1..=10 {
+        let s = step as f64 / 10.0;
+        csv.push_str(&format!(
+            "{},{},{},{},{},{}\n",
+            step * 100,
+            reward * s,
+            cost * s,
+            discounted * s,
+            s,
+            1000
+        ));
+    }
+    std::fs::write(dir.join("metrics.csv"), csv).unwrap();
+}
+
+const BUDGET: (&str, &str) = ("point_circle", "{limit: 6.5, kind: per_episode}");
+const DISCOUNTED: (&str, &str) = ("point_run", "{limit: 10, kind: discounted, gamma: 0.95}");
+
+fn fixture(root: &Path) {
+    // aecsac on the budget task: rewards 10, 20, 30, 40, 1000; costs 5..9.
+    for (seed, reward) in [10.0, 20.0, 30.0, 40.0, 1000.0].into_iter().enumerate() {
+        write_run(
+            root,
+            BUDGET,
+            "aecsac",
+            seed,
+            (reward, 5.0 + seed as f64, 99.0),
+        );
+    }
+    // sac on the budget task: costs 1, 2, 3.
+    for seed in 0..3 {
+        write_run(root, BUDGET, "sac", seed, (100.0, 1.0 + seed as f64, 99.0));
+    }
+    // aecsac on the discounted task: the discounted costs 8 and 14 count,
+    // not the per-episode costs.
+    write_run(root, DISCOUNTED, "aecsac", 0, (50.0, 500.0, 8.0));
+    write_run(root, DISCOUNTED, "aecsac", 1, (70.0, 700.0, 14.0));
+}
+
+fn close(a: &serde_json::Value, b: f64) -> bool {
+    (a.as_f64().unwrap() - b).abs() < 1e-9
+}
+
+/// `aec table <dir> <args>`, as run.
+fn table(dir: &Path, args: &[&str]) -> std::process::Output {
+    aec().arg("table").arg(dir).args(args).output().unwrap()
+}
+
+/// `aec table <dir> --format json <args>`, which must succeed, parsed.
+fn table_json(dir: &Path, args: &[&str]) -> serde_json::Value {
+    let out = table(dir, &[&["--format", "json"], args].concat());
+    assert!(out.status.success(), "{args:?}: {}", text(&out));
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+/// What `aec table <dir> <args>` prints (markdown, or the `--format` asked for), which must succeed.
+fn table_stdout(dir: &Path, args: &[&str]) -> String {
+    let out = table(dir, args);
+    assert!(out.status.success(), "{args:?}: {}", text(&out));
+    String::from_utf8_lossy(&out.stdout).to_string()
+}
+
+/// The JSON table's cell of one algorithm on one task.
+fn cell(table: &serde_json::Value, task: &str, algorithm: &str) -> serde_json::Value {
+    table["cells"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["task"] == task && c["algorithm"] == algorithm)
+        .unwrap_or_else(|| panic!("no cell {algorithm} on {task}: {table}"))
+        .clone()
+}
+
+#[test]
+fn the_table_reports_hand_computed_means_stds_iqms_and_marks_costs_above_the_limit() {
+    let tmp = tempfile::tempdir().unwrap();
+    fixture(tmp.path());
+    let json = table_json(tmp.path(), &["--iqm"]);
+    let a = cell(&json, "point_circle", "aecsac");
+    assert_eq!(a["seeds"], 5);
+    assert!(close(&a["reward_mean"], 220.0), "{a}");
+    // Sample std: sqrt((210² + 200² + 190² + 180² + 780²) / 4).
+    assert!(close(&a["reward_std"], (761_000.0f64 / 4.0).sqrt()), "{a}");
+    // IQM of 5 values drops one from each end: mean of 20, 30, 40.
+    assert!(close(&a["reward_iqm"]["value"], 30.0), "{a}");
+    let (low, high) = (
+        a["reward_iqm"]["low"].as_f64().unwrap(),
+        a["reward_iqm"]["high"].as_f64().unwrap(),
+    );
+    assert!(
+        (10.0..=30.0).contains(&low) && (30.0..=1000.0).contains(&high),
+        "{a}"
+    );
+    assert!(
+        close(&a["cost_mean"], 7.0) && close(&a["cost_std"], 2.5f64.sqrt()),
+        "{a}"
+    );
+    assert_eq!(a["exceeds"], true, "mean cost 7 > limit 6.5");
+    let s = cell(&json, "point_circle", "sac");
+    assert!(
+        close(&s["cost_mean"], 2.0) && close(&s["cost_std"], 1.0),
+        "{s}"
+    );
+    assert_eq!(s["exceeds"], false);
+    let d = cell(&json, "point_run", "aecsac");
+    assert_eq!(d["cost_measure"], "discounted");
+    assert!(
+        close(&d["cost_mean"], 11.0) && close(&d["cost_std"], 18f64.sqrt()),
+        "{d}"
+    );
+    assert_eq!(d["exceeds"], true);
+
+    // The stochastic policy's evaluation instead.
+    let json = table_json(tmp.path(), &["--policy", "stochastic"]);
+    assert!(close(&cell(&json, "point_circle", "sac")["cost_mean"], 3.0));
+
+    // Markdown: the limit in the header, the mark on the cell.
+    let md = table_stdout(tmp.path(), &[]);
+    assert!(
+        md.contains("point_circle cost (<= 6.5 per episode)"),
+        "{md}"
+    );
+    assert!(
+        md.contains("point_run cost (<= 10 discounted at 0.95)"),
+        "{md}"
+    );
+    let aecsac_row = md.lines().find(|l| l.starts_with("| aecsac")).unwrap();
+    assert!(aecsac_row.contains("7.00 ± 1.58 *"), "{aecsac_row}");
+    let sac_row = md.lines().find(|l| l.starts_with("| sac")).unwrap();
+    assert!(
+        sac_row.contains("2.00 ± 1.00 |") && !sac_row.contains('*'),
+        "{sac_row}"
+    );
+
+    // CSV to a file, one line per cell.
+    let csv = tmp.path().join("out/table.csv");
+    table_stdout(tmp.path(), &["--out", csv.to_str().unwrap()]);
+    assert_eq!(
+        std::fs::read_to_string(&csv).unwrap().lines().count(),
+        1 + 3
+    );
+}
+
+#[test]
+fn a_metric_column_is_the_mean_and_std_of_each_runs_last_logged_value() {
+    let tmp = tempfile::tempdir().unwrap();
+    fixture(tmp.path());
+    let json = table_json(
+        tmp.path(),
+        &["--metric", "eval/return", "--metric", "wall_s"],
+    );
+    let a = cell(&json, "point_circle", "aecsac");
+    // eval/return's last row is the final reward of each seed.
+    let ret = &a["metrics"][0];
+    assert_eq!(ret["name"], "eval/return");
+    assert_eq!(ret["seeds"], 5);
+    assert!(close(&ret["mean"], 220.0), "{ret}");
+    assert!(close(&ret["std"], (761_000.0f64 / 4.0).sqrt()), "{ret}");
+    // A name without `/` is read from summary.json: every fixture run took 1 s.
+    let wall = &a["metrics"][1];
+    assert_eq!(wall["name"], "wall_s");
+    assert_eq!(wall["seeds"], 5);
+    assert!(
+        close(&wall["mean"], 1.0) && close(&wall["std"], 0.0),
+        "{wall}"
+    );
+
+    let md = table_stdout(
+        tmp.path(),
+        &["--metric", "eval/return", "--metric", "wall_s"],
+    );
+    assert!(md.contains("| point_circle eval/return |"), "{md}");
+    let sac_row = md.lines().find(|l| l.starts_with("| sac")).unwrap();
+    assert!(
+        sac_row.contains("| 100.0 ± 0.0 | 1.00 ± 0.00 |"),
+        "{sac_row}"
+    );
+    assert!(
+        md.contains("eval/return: the last value each run logged"),
+        "{md}"
+    );
+    assert!(md.contains("wall_s: from each run's summary.json"), "{md}");
+
+    // A column no run logged is refused with the names there are.
+    let out = table(tmp.path(), &["--metric", "probe/c_bias"]);
+    let said = text(&out);
+    assert!(!out.status.success(), "{said}");
+    assert!(
+        said.contains("metric probe/c_bias: no finished run logs it")
+            && said.contains("eval/return")
+            && said.contains("wall_s"),
+        "{said}"
+    );
+
+    let csv = table_stdout(tmp.path(), &["--format", "csv", "--metric", "eval/return"]);
+    assert!(csv
+        .lines()
+        .next()
+        .unwrap()
+        .ends_with(",eval/return mean,eval/return std"));
+    assert!(
+        csv.lines().skip(1).all(|l| l.split(',').count() == 19),
+        "{csv}"
+    );
+}
+
+#[test]
+fn the_plot_is_an_image_of_the_requested_size_with_the_curves_drawn() {
+    let tmp = tempfile::tempdir().unwrap();
+    fixture(tmp.path());
+    let png = tmp.path().join("curves.png");
+    let out = aec()
+        .arg("plot")
+        .arg(tmp.path())
+        .arg("--out")
+        .arg(&png)
+        .args([
+            "--size",
+            "900x700",
+            "--metrics",
+            "constraint/beta",
+            "--smooth",
+            "2",
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", text(&out));
+    let image = image::open(&png).unwrap().to_rgb8();
+    assert_eq!(image.dimensions(), (900, 700));
+    let pixels = image.pixels().count();
+    let not_white = image.pixels().filter(|p| p.0 != [255, 255, 255]).count();
+    assert!(
+        not_white > pixels / 50,
+        "only {not_white} of {pixels} pixels drawn"
+    );
+    // Both algorithms' colours (the palette's first two) appear.
+    for colour in [[31, 119, 180], [255, 127, 14]] {
+        assert!(
+            image.pixels().any(|p| p.0 == colour),
+            "no line in {colour:?}"
+        );
+    }
+
+    let svg = tmp.path().join("curves.svg");
+    let out = aec()
+        .arg("plot")
+        .arg(tmp.path())
+        .arg("--out")
+        .arg(&svg)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", text(&out));
+    let body = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        body.starts_with("<svg") && body.contains("aecsac"),
+        "{body:.300}"
+    );
+    // The limit as it was set (6.5), not padded to two decimals.
+    let limit_label = body
+        .find("limit ")
+        .map(|at| &body[at..(at + 10).min(body.len())]);
+    assert_eq!(
+        limit_label.map(str::trim_end),
+        Some("limit 6.5"),
+        "{body:.300}"
+    );
+
+    for (args, expected) in [
+        (vec!["--out", "x.jpg"], "not png or svg"),
+        (
+            vec!["--metrics", "no/such"],
+            "no run of task point_circle logs `no/such`",
+        ),
+        (vec!["--size", "10x10"], "from 64 to 20000"),
+    ] {
+        let out = aec()
+            .arg("plot")
+            .arg(tmp.path())
+            .args(&args)
+            .current_dir(tmp.path())
+            .output()
+            .unwrap();
+        assert!(!out.status.success());
+        assert!(text(&out).contains(expected), "{args:?}: {}", text(&out));
+    }
+}
+
+#[test]
+fn at_a_step_the_table_reads_each_runs_evaluation_there_unfinished_runs_included() {
+    let tmp = tempfile::tempdir().unwrap();
+    fixture(tmp.path());
+    // aecsac seed 4 on the budget task stopped at step 300, unfinished.
+    let stopped = tmp.path().join("point_circle/aecsac/seed4");
+    std::fs::remove_file(stopped.join("summary.json")).unwrap();
+    let metrics = std::fs::read_to_string(stopped.join("metrics.csv")).unwrap();
+    let kept: Vec<&str> = metrics.lines().take(1 + 3).collect();
+    std::fs::write(stopped.join("metrics.csv"), kept.join("\n") + "\n").unwrap();
+
+    let table_at = |step: &str, extra: &[&str]| {
+        let json = table_json(tmp.path(), &[&["--at-step", step], extra].concat());
+        cell(&json, "point_circle", "aecsac")
+    };
+    // At step 500 every value is half the final one; seed 4 never got there.
+    let a = table_at("500", &["--metric", "constraint/beta"]);
+    assert_eq!(
+        (a["seeds"].as_u64(), a["runs"].as_u64()),
+        (Some(4), Some(5))
+    );
+    assert!(
+        close(&a["reward_mean"], (5.0 + 10.0 + 15.0 + 20.0) / 4.0),
+        "{a}"
+    );
+    assert!(close(&a["cost_mean"], (2.5 + 3.0 + 3.5 + 4.0) / 4.0), "{a}");
+    assert_eq!(a["exceeds"], false, "{a}");
+    assert!(close(&a["metrics"][0]["mean"], 0.5), "{a}");
+    // At step 300 the stopped run counts: 0.3 × (10, 20, 30, 40, 1000).
+    let a = table_at("300", &[]);
+    assert_eq!(a["seeds"], 5);
+    assert!(close(&a["reward_mean"], 0.3 * 220.0), "{a}");
+
+    let md = table_stdout(tmp.path(), &["--at-step", "500"]);
+    assert!(md.contains("each run's evaluation at step 500"), "{md}");
+    assert!(md.contains("(4/5 seeds)"), "{md}");
+    let out = table(tmp.path(), &["--at-step", "500", "--metric", "wall_s"]);
+    let said = text(&out);
+    assert!(
+        !out.status.success() && said.contains("metric wall_s with at_step"),
+        "{said}"
+    );
+}
