@@ -40,7 +40,7 @@ def test_every_python_block_of_the_chapter_is_an_example_that_runs_here():
         match = re.fullmatch(r"\{\{#include \.\./\.\./python/examples/([a-z_]+\.py)(:[a-z_]+)?\}\}\n", block)
         assert match, f"a Python block that no test runs:\n{block}"
         included.append(match.group(1))
-    assert set(included) == {"train_and_read.py", "tune_search.py"}
+    assert set(included) == {"train_and_read.py", "tune_search.py", "grid_table_plot.py"}
 
 
 def test_train_and_read_stops_resumes_and_prints_the_evaluations(tmp_path):
@@ -48,6 +48,20 @@ def test_train_and_read_stops_resumes_and_prints_the_evaluations(tmp_path):
     assert "stopped at step 400" in out
     assert "final return" in out
     assert re.search(r"^\s*800\s", out, flags=re.M), out
+
+
+def test_grid_table_plot_runs_the_grid_once_and_tabulates_it(tmp_path, aec_bin):
+    out = run_example(
+        "grid_table_plot.py",
+        tmp_path,
+        AEC_EXAMPLE_STEPS="400",
+        AEC_BIN=str(aec_bin),
+        AEC_EXAMPLE_GRID=str(tmp_path / "grid"),
+    )
+    assert "18 of 18 runs done" in out and "(18 ran now)" in out, out
+    assert re.search(r"^\s*aecsac\s+point_circle\s+3\s", out, flags=re.M), out
+    assert "curves.png drawn (data crc32c:" in out
+    assert (tmp_path / "grid" / "curves.png").is_file()
 
 
 def test_tune_search_prints_the_best_configuration(tmp_path, ray_cluster):

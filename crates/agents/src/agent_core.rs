@@ -172,3 +172,40 @@ impl AgentCore {
         Ok(())
     }
 }
+
+/// The seven `Agent` methods that an agent built on an [`AgentCore`] in a
+/// field named `core` answers from it: the episode and probe observations,
+/// the constraint, the critics' values and the core's metric names. Used
+/// inside `impl Agent for …` (SAC and TQC, TD3).
+macro_rules! forward_to_agent_core {
+    () => {
+        fn observe_episode_end(&mut self, episode: &aec_core::EpisodeCost) {
+            self.core.observe_episode_end(episode);
+        }
+
+        fn constraint(&self) -> Option<aec_core::ConstraintInfo> {
+            self.core.constraint()
+        }
+
+        fn observe_episode_start(&mut self, obs: &[f32]) {
+            self.core.observe_episode_start(obs);
+        }
+
+        fn critic_values(&self, obs: &tch::Tensor, action: &tch::Tensor) -> aec_core::CriticValues {
+            self.core.critic_values(obs, action)
+        }
+
+        fn probe_settings(&self) -> Option<aec_core::ProbeSettings> {
+            self.core.probe_settings()
+        }
+
+        fn observe_probe(&mut self, report: &aec_core::ProbeReport) {
+            self.core.observe_probe(report);
+        }
+
+        fn extra_metric_names(&self) -> Vec<String> {
+            self.core.metric_names()
+        }
+    };
+}
+pub(crate) use forward_to_agent_core;

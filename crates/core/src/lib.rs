@@ -27,7 +27,6 @@ pub mod profile;
 pub mod registry;
 pub mod replay;
 pub mod rng;
-pub mod role;
 pub mod roles;
 pub mod space;
 pub mod state;

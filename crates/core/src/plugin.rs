@@ -14,7 +14,7 @@
 use std::fmt::Debug;
 
 use crate::error::{Error, Result};
-use crate::role::Role;
+use crate::registry::Role;
 
 /// The supertrait of every plugin config trait: what all of them share.
 pub trait PluginConfig: Debug + Send + Sync {
@@ -202,7 +202,7 @@ impl PluginConfig for Unlinked {
 macro_rules! role_config {
     ($config:ident, $role:ident, ($($arg:ty),*) -> $runtime:ty) => {
         impl $crate::plugin::RoleConfig for dyn $config {
-            const ROLE: $crate::role::Role = $crate::role::Role::$role;
+            const ROLE: $crate::registry::Role = $crate::registry::Role::$role;
             fn unlinked(slot: &str) -> Box<Self> {
                 Box::new($crate::plugin::Unlinked { slot: slot.into() })
             }

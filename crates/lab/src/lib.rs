@@ -17,6 +17,7 @@
 //! what went wrong, naming config fields rather than flags, and long work
 //! reports progress through traits ([`grid::local::PoolProgress`]) or
 //! stderr lines that a front-end may show.
+#![warn(missing_docs)]
 
 pub mod grid;
 pub mod plugins;

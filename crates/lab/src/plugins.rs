@@ -6,9 +6,13 @@ use serde::Serialize;
 /// One registered plugin, as `aec plugins --json` lists it.
 #[derive(Debug, Serialize)]
 pub struct Listed {
+    /// The role it fills.
     pub role: Role,
+    /// The `type` name in YAML.
     pub name: &'static str,
+    /// One line on what it does.
     pub summary: &'static str,
+    /// Its default config, as YAML.
     pub default_yaml: String,
 }
 

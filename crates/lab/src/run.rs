@@ -28,8 +28,11 @@ pub enum ConfigSource<'a> {
     /// YAML text, from the Python binding's dicts: `name` is used in
     /// messages, `preset` starts default run names.
     Text {
+        /// What messages call it.
         name: &'a str,
+        /// The YAML.
         text: &'a str,
+        /// What default run names start with.
         preset: &'a str,
     },
 }

@@ -5,7 +5,7 @@
 
 use tch::{Kind, Tensor};
 
-use crate::actor::{LOG_STD_MAX, LOG_STD_MIN};
+use crate::squashed_gaussian_actor::{LOG_STD_MAX, LOG_STD_MIN};
 use crate::Mlp;
 
 /// The variance floor of [`decoupled_gaussian_kl`], which keeps the KL

@@ -14,7 +14,6 @@
 //! - [`GaussianActor`]: CVPO's Gaussian policy, and MPO's decoupled KL
 //!   ([`decoupled_gaussian_kl`]).
 
-pub mod actor;
 pub mod adam;
 pub mod critic;
 pub mod deterministic_actor;
@@ -24,9 +23,9 @@ pub mod hidden_math;
 pub mod mlp;
 pub mod polyak;
 pub mod quantile;
+pub mod squashed_gaussian_actor;
 pub mod store_state;
 
-pub use actor::{ActorSample, SquashedGaussianActor};
 pub use adam::{Adam, AdamConfig};
 pub use critic::{EnsembleCritic, EnsembleCriticShape};
 pub use deterministic_actor::DeterministicActor;
@@ -36,4 +35,5 @@ pub use hidden_math::HiddenMath;
 pub use mlp::Mlp;
 pub use polyak::polyak_update;
 pub use quantile::{quantile_huber_loss, quantile_huber_loss_pairwise, quantile_midpoints};
+pub use squashed_gaussian_actor::{ActorSample, SquashedGaussianActor};
 pub use store_state::{load_store, save_store, sorted_variables, with_frozen_copy};

@@ -25,20 +25,28 @@
 /// A critic ensemble's shape.
 #[derive(Clone, Debug, PartialEq)]
 pub struct EnsembleShape {
+    /// Critics in the ensemble.
     pub members: usize,
+    /// Hidden widths of each critic.
     pub hidden: Vec<usize>,
+    /// Outputs of each critic (1, or a quantile critic's atoms).
     pub atoms: usize,
 }
 
 /// What one update works on.
 #[derive(Clone, Debug, PartialEq)]
 pub struct UpdateShape {
+    /// Observation width.
     pub obs: usize,
+    /// Action width.
     pub act: usize,
+    /// Transitions per update.
     pub batch: usize,
+    /// Hidden widths of the actor.
     pub actor_hidden: Vec<usize>,
     /// Outputs of the actor: 2 · act for a Gaussian (mean and log-std).
     pub actor_outputs: usize,
+    /// The critic ensembles an update trains (reward, cost).
     pub ensembles: Vec<EnsembleShape>,
 }
 

@@ -8,6 +8,7 @@
 //! Timings are for comparing builds on one machine in one run, not absolute
 //! truths. [`run`] measures and returns a [`Report`]; the front-end prints
 //! it ([`Report::text`] is the table `aec bench` shows).
+#![warn(missing_docs)]
 
 use std::time::Instant;
 
@@ -634,7 +635,12 @@ mod tests {
 
     #[test]
     fn the_json_report_has_the_shape_aec_bench_json_documents() {
-        let mut update = figure("SAC update (1.00 GFLOP)".into(), "ms", 1, vec![3.0, 1.0, 2.0]);
+        let mut update = figure(
+            "SAC update (1.00 GFLOP)".into(),
+            "ms",
+            1,
+            vec![3.0, 1.0, 2.0],
+        );
         update.precision = Some("fp32");
         update.gflop_per_s = Some(0.5);
         let report = Report {
@@ -654,13 +660,24 @@ mod tests {
         assert_eq!(keys(&json["cpu"]), ["bf16", "bf16_math", "fast_bf16"]);
         let first = &json["figures"][0];
         // The median of 1, 2, 3; unset optional fields are left out.
-        assert_eq!((first["median"].as_f64(), first["min"].as_f64()), (Some(2.0), Some(1.0)));
+        assert_eq!(
+            (first["median"].as_f64(), first["min"].as_f64()),
+            (Some(2.0), Some(1.0))
+        );
         assert_eq!(first["repetitions"], 3);
         assert_eq!(first["precision"], "fp32");
         assert!(first.get("peak_fraction").is_none());
         assert_eq!(
             keys(&json["figures"][1]),
-            ["max", "median", "min", "name", "repetitions", "threads", "unit"]
+            [
+                "max",
+                "median",
+                "min",
+                "name",
+                "repetitions",
+                "threads",
+                "unit"
+            ]
         );
         assert!(report.text().contains("replay: bytes"));
     }

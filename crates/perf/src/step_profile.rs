@@ -23,7 +23,9 @@ const PRESETS: [(&str, &str); 2] = [
 /// One phase of a profiled step.
 #[derive(Debug, Serialize)]
 pub struct Phase {
+    /// The phase's name.
     pub phase: &'static str,
+    /// Its time per step.
     pub ms_per_step: f64,
     /// Of the whole step.
     pub share: f64,
@@ -32,14 +34,19 @@ pub struct Phase {
 /// The profile of one preset's steps after its warm-up.
 #[derive(Debug, Serialize)]
 pub struct PresetProfile {
+    /// The preset profiled.
     pub preset: &'static str,
+    /// Steps after the warm-up.
     pub steps: u64,
+    /// Time per step.
     pub ms_per_step: f64,
+    /// Steps per second.
     pub steps_per_s: f64,
     /// The share of a step spent outside the agent's update (acting, the
     /// environment, the replay push, logging, the probe, evaluations,
     /// checkpoints).
     pub outside_update_share: f64,
+    /// Every phase the loop timed, in the order the profile recorded them.
     pub phases: Vec<Phase>,
 }
 

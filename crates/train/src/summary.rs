@@ -205,15 +205,18 @@ mod tests {
     fn a_summary_of_an_earlier_release_reads_with_what_it_lacks_marked_absent() {
         // The behaviour fixture recorded before the stochastic evaluation
         // and the limit's `measure`, `bound` and `met` existed.
-        let fixture = Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("../../tests/fixtures/behaviour/intel/sac");
+        let fixture =
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/fixtures/behaviour/intel/sac");
         let summary = Summary::read(&fixture).unwrap().unwrap();
         assert_eq!(summary.steps, 3000);
         assert_eq!(summary.eval.episodes, 2);
         assert!((summary.eval.discounted_cost_mean - 11.809885365757232).abs() < 1e-12);
         assert!(!summary.stochastic_eval.is_recorded());
         let limit = summary.cost_limit.unwrap();
-        assert_eq!((limit.limit, limit.kind), (10.0, aec_core::LimitKind::Discounted));
+        assert_eq!(
+            (limit.limit, limit.kind),
+            (10.0, aec_core::LimitKind::Discounted)
+        );
         assert_eq!((limit.measure, limit.met), (None, None));
     }
 

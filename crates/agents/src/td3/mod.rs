@@ -11,9 +11,8 @@ pub mod update;
 
 use aec_core::rng::Rng;
 use aec_core::{
-    ActMode, Agent, AgentSpec, BuildContext, ConstraintInfo, CriticValues, EpisodeCost,
-    EstimatedPolicy, Metrics, PluginState, ProbeReport, ProbeSettings, ReplayBuffer, Result,
-    Stateful,
+    ActMode, Agent, AgentSpec, BuildContext, EstimatedPolicy, Metrics, PluginState, ReplayBuffer,
+    Result, Stateful,
 };
 use aec_nn::{
     load_store, save_store, sorted_variables, with_frozen_copy, Adam, AdamConfig,
@@ -150,18 +149,6 @@ impl Agent for Td3 {
         EstimatedPolicy::Deterministic
     }
 
-    fn observe_episode_end(&mut self, episode: &EpisodeCost) {
-        self.core.observe_episode_end(episode);
-    }
-
-    fn constraint(&self) -> Option<ConstraintInfo> {
-        self.core.constraint()
-    }
-
-    fn observe_episode_start(&mut self, obs: &[f32]) {
-        self.core.observe_episode_start(obs);
-    }
-
     fn update(&mut self, replay: &mut ReplayBuffer, metrics: &mut Metrics) -> Result<()> {
         let batch = replay.sample(self.config.batch_size, &mut self.core.sampling_rng);
         update::update(self, &batch, replay, metrics)
@@ -171,21 +158,7 @@ impl Agent for Td3 {
         self.config.gamma
     }
 
-    fn critic_values(&self, obs: &Tensor, action: &Tensor) -> CriticValues {
-        self.core.critic_values(obs, action)
-    }
-
-    fn probe_settings(&self) -> Option<ProbeSettings> {
-        self.core.probe_settings()
-    }
-
-    fn observe_probe(&mut self, report: &ProbeReport) {
-        self.core.observe_probe(report);
-    }
-
-    fn extra_metric_names(&self) -> Vec<String> {
-        self.core.metric_names()
-    }
+    crate::agent_core::forward_to_agent_core!();
 }
 
 impl Stateful for Td3 {

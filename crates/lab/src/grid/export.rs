@@ -30,6 +30,7 @@ pub struct Exported {
     pub unfinished: Vec<(String, Option<u64>)>,
     /// Runs that had not logged a step: in the manifest only.
     pub not_started: usize,
+    /// Bytes written.
     pub bytes: u64,
 }
 

@@ -74,7 +74,9 @@ pub struct PresetEntry {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct IncludeEntry {
+    /// The task's folder under `configs`.
     pub task: String,
+    /// The preset's name in that folder (`<algorithm>.yaml`).
     pub algorithm: String,
     /// Its name in the folder, plots and tables instead of
     /// `<algorithm>-<tag>`, e.g. `aecsac_no_aec` for an ablation.
@@ -92,8 +94,11 @@ pub struct IncludeEntry {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ExcludeEntry {
+    /// Only runs of this task.
     pub task: Option<String>,
+    /// Only runs of this algorithm.
     pub algorithm: Option<String>,
+    /// Only runs of this seed.
     pub seed: Option<u64>,
     /// Axis values (`path: value`) the run must have to be left out.
     #[serde(default)]

@@ -40,10 +40,15 @@ pub trait PoolProgress {
 /// The pool's runs by state, as it polls its workers.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct PoolCounts {
+    /// Runs in the grid.
     pub total: usize,
+    /// Runs finished.
     pub done: usize,
+    /// Runs a worker is training.
     pub running: usize,
+    /// Runs queued for a worker.
     pub waiting: usize,
+    /// Runs that failed.
     pub failed: usize,
 }
 
@@ -114,6 +119,7 @@ impl PoolProgress for LogProgress {
 /// How many workers.
 #[derive(Clone, Copy, Debug)]
 pub struct PoolOptions {
+    /// Runs at once (default: cores / `train.threads`).
     pub workers: Option<usize>,
     /// Run even when workers × threads exceed the cores.
     pub oversubscribe: bool,
@@ -122,10 +128,13 @@ pub struct PoolOptions {
 /// How a pool ended.
 #[derive(Debug, Default)]
 pub struct PoolOutcome {
+    /// Runs finished, before or during this call.
     pub done: usize,
+    /// The ids of the runs that failed.
     pub failed: Vec<String>,
     /// Stopped by a signal with a checkpoint, or never started because of it.
     pub interrupted: usize,
+    /// Runs left in the queue when a signal stopped the pool.
     pub not_started: usize,
     /// Runs this call started or resumed.
     pub ran: usize,

@@ -18,10 +18,13 @@ pub const FORMAT: u32 = 1;
 /// `grid.json`.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Manifest {
+    /// The manifest's format ([`FORMAT`]).
     pub format: u32,
+    /// The grid's name (its file's `name`, else the file's stem).
     pub name: String,
     /// The grid file it was planned from.
     pub grid_file: PathBuf,
+    /// Every run, in the order of the plan.
     pub runs: Vec<RunEntry>,
     /// Set on a copy made by `aec grid export`: the grid folder it was
     /// copied from. Only such a folder may be exported into again.
@@ -34,18 +37,25 @@ pub struct Manifest {
 pub struct RunEntry {
     /// `<task>/<variant>/seed<k>`, its folder under the grid's.
     pub id: String,
+    /// The task (a folder under the grid file's `configs`).
     pub task: String,
+    /// The preset's algorithm.
     pub algorithm: String,
+    /// `<algorithm>` or `<algorithm>-<tag>`: a plot's line, a table's row.
     pub variant: String,
+    /// The run's `seed`.
     pub seed: u64,
     /// The preset and the overrides: `aec train <config> --set <o>…`.
     pub config: PathBuf,
+    /// Every `--set` of the run, in order.
     pub overrides: Vec<String>,
     /// CRC-32C of the resolved config's YAML (the run's `config.yaml`).
     pub config_hash: String,
     /// `train.steps` and `train.threads` of the resolved config.
     pub steps: u64,
+    /// `train.threads` of the resolved config.
     pub threads: usize,
+    /// The state as last seen.
     pub state: RunState,
     /// The Slurm array task (`<job>_<index>`) it was last submitted as.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -63,14 +73,18 @@ pub enum RunState {
     Pending,
     /// Queued on Slurm, not yet running.
     Queued,
+    /// A worker or a Slurm array task is training it.
     Running,
     /// Stopped with a checkpoint; the next grid command resumes it.
     Interrupted,
+    /// Finished: its `summary.json` is written.
     Done,
+    /// Its last try failed (its `failed.txt` and `train.log` say why).
     Failed,
 }
 
 impl RunState {
+    /// The state as `aec grid status` prints it (`done`, `pending`, …).
     pub fn word(self) -> &'static str {
         match self {
             RunState::Pending => "pending",
@@ -168,6 +182,7 @@ impl Manifest {
         Ok(())
     }
 
+    /// The entry of run `id`; an error naming the grid's runs when there is none.
     pub fn entry(&self, id: &str) -> anyhow::Result<&RunEntry> {
         self.runs
             .iter()

@@ -35,7 +35,9 @@ use manifest::Manifest;
 /// itself; the Python package names the `aec` binary beside it.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct WorkerProgram {
+    /// The program, an `aec` binary.
     pub program: PathBuf,
+    /// Its arguments before the grid's folder and the run's id.
     pub args: Vec<OsString>,
 }
 
@@ -61,6 +63,7 @@ impl WorkerProgram {
 /// number.
 #[derive(Debug)]
 pub struct FailedRuns {
+    /// The ids of the failed runs.
     pub ids: Vec<String>,
 }
 
@@ -84,6 +87,7 @@ impl std::error::Error for FailedRuns {}
 pub struct Prepared {
     /// The grid's folder, absolute.
     pub dir: PathBuf,
+    /// The manifest as planned (`grid.json`).
     pub manifest: Manifest,
     /// How many of each run's overrides every run shares (the grid file's
     /// `set`, then the caller's).
@@ -98,7 +102,9 @@ pub struct Prepared {
 pub struct PlannedLine<'a> {
     /// `done`, `pending`, `interrupted`, `failed`, …
     pub state: &'static str,
+    /// The run's id, `<task>/<variant>/seed<k>`.
     pub id: &'a str,
+    /// Its preset.
     pub config: &'a Path,
     /// The run's own overrides, after the shared ones.
     pub overrides: &'a [String],

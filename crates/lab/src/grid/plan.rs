@@ -16,11 +16,14 @@ use super::yaml::{key_text, yaml_inline};
 pub struct PlannedRun {
     /// `<task>/<variant>/seed<k>`: its folder under the grid's.
     pub id: String,
+    /// The task (a folder under `configs`).
     pub task: String,
+    /// The preset's algorithm.
     pub algorithm: String,
     /// `<algorithm>` or `<algorithm>-<tag>`: one line of a plot, one row of
     /// a table.
     pub variant: String,
+    /// The run's `seed`.
     pub seed: u64,
     /// The preset it starts from.
     pub config: PathBuf,
@@ -34,7 +37,9 @@ pub struct PlannedRun {
 /// The expanded grid, with what a reader should know about it.
 #[derive(Debug)]
 pub struct Expansion {
+    /// The runs, in the order of the file.
     pub runs: Vec<PlannedRun>,
+    /// What a reader of the grid file should know (an `exclude` that matches nothing).
     pub warnings: Vec<String>,
 }
 
@@ -327,7 +332,9 @@ fn disambiguate(runs: &mut [PlannedRun]) {
 /// A run resolved: its typed config and the hash of its YAML.
 #[derive(Debug)]
 pub struct Resolved {
+    /// The run's config, every default filled in.
     pub config: RunConfig,
+    /// The hash of its YAML ([`config_hash`]).
     pub hash: String,
 }
 

@@ -11,13 +11,19 @@ use super::{run_state, slurm};
 /// One run's state as `aec grid status` reports it.
 #[derive(Debug, Serialize)]
 pub struct RunStatus {
+    /// The run's id, `<task>/<variant>/seed<k>`.
     pub id: String,
+    /// Its state now.
     pub state: RunState,
+    /// The last step its `metrics.csv` logged.
     pub step: Option<u64>,
+    /// `train.steps`.
     pub steps: u64,
     #[serde(skip_serializing_if = "Option::is_none")]
+    /// The Slurm array task it was last submitted as.
     pub slurm_task: Option<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    /// Why it failed, or where to look.
     pub detail: Option<String>,
 }
 

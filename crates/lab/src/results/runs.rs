@@ -14,9 +14,11 @@ use crate::grid::manifest::{self, Manifest};
 /// A run and where it belongs in a plot or table.
 #[derive(Clone, Debug)]
 pub struct RunRef {
+    /// The task: a plot's column, a table's column.
     pub task: String,
     /// The line of a plot, the row of a table.
     pub variant: String,
+    /// The run's folder.
     pub dir: PathBuf,
 }
 

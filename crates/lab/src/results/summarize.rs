@@ -12,14 +12,20 @@ use super::stats::mean_std;
 /// One run of the report.
 #[derive(Debug, Serialize)]
 pub struct Row {
+    /// The run's folder.
     pub run: String,
+    /// Steps trained.
     pub steps: u64,
+    /// The deterministic policy's mean return.
     pub eval_return: f64,
+    /// Its mean cost per episode.
     pub eval_cost: f64,
+    /// Its mean discounted cost return.
     pub eval_discounted_cost: f64,
-    /// The stochastic policy's cost per episode and discounted cost: what
-    /// the constraint bounds.
+    /// The stochastic policy's cost per episode: what a per-episode budget
+    /// bounds (absent in summaries older than the stochastic evaluation).
     pub stochastic_cost: Option<f64>,
+    /// Its discounted cost return: what a discounted limit bounds.
     pub stochastic_discounted_cost: Option<f64>,
     /// `50 per episode`, `10 discounted at 0.95`.
     pub limit: Option<String>,
@@ -28,7 +34,9 @@ pub struct Row {
 /// Mean and sample standard deviation over the runs.
 #[derive(Clone, Copy, Debug, Serialize)]
 pub struct Stat {
+    /// The mean.
     pub mean: f64,
+    /// The sample standard deviation (0 for one run).
     pub std: f64,
 }
 
@@ -36,9 +44,13 @@ pub struct Stat {
 /// JSON that `aec summarize --json` has always printed).
 #[derive(Debug, Serialize)]
 pub struct Report {
+    /// The deterministic policy's cost per episode.
     pub eval_cost: Stat,
+    /// Its discounted cost return.
     pub eval_discounted_cost: Stat,
+    /// Its return.
     pub eval_return: Stat,
+    /// Every run, in the order given.
     pub runs: Vec<Row>,
     /// Absent when a run's summary predates the stochastic evaluation.
     pub stochastic_cost: Option<Stat>,

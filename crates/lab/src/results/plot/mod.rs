@@ -25,6 +25,7 @@ use crate::results::runs::RunRef;
 /// What `aec plot` draws.
 #[derive(Clone, Debug)]
 pub struct PlotRequest {
+    /// The image: `.png` or `.svg`.
     pub out: PathBuf,
     /// Columns beyond the return and cost panels (`constraint/beta`, …).
     pub metrics: Vec<String>,

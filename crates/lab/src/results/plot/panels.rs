@@ -16,9 +16,13 @@ pub type Band = Vec<(f64, f64, f64)>;
 /// its seeds' (step, value) series.
 #[derive(Debug)]
 pub struct Panel {
+    /// The task of its column.
     pub task: String,
+    /// What it plots (`eval return`, a metric's name).
     pub label: String,
+    /// Per variant, its seeds' series.
     pub lines: Vec<(String, Vec<Series>)>,
+    /// The limit drawn dashed, on the cost panel.
     pub limit: Option<f64>,
 }
 

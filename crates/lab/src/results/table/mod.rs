@@ -22,6 +22,7 @@ pub enum Policy {
 /// What a table shows besides reward and cost.
 #[derive(Clone, Debug)]
 pub struct Options {
+    /// Which policy's evaluation.
     pub policy: Policy,
     /// Add each cell's IQM with a bootstrap interval.
     pub iqm: bool,
@@ -38,25 +39,35 @@ pub const RESAMPLES: usize = 5000;
 /// One cell: an algorithm on a task, over its seeds.
 #[derive(Clone, Debug, Serialize)]
 pub struct Cell {
+    /// The row: an algorithm or variant.
     pub algorithm: String,
+    /// The column: a task.
     pub task: String,
-    /// Seeds with a final evaluation, and seeds in all.
+    /// Seeds with a final evaluation (or one at `at_step`).
     pub seeds: usize,
+    /// Seeds in all, finished or not.
     pub runs: usize,
+    /// The mean return over the finished seeds.
     pub reward_mean: f64,
+    /// Its sample standard deviation.
     pub reward_std: f64,
     /// The cost on the limit's measure: per episode, or the discounted
     /// cost return for a discounted limit (per episode without a limit).
     pub cost_mean: f64,
+    /// Its sample standard deviation.
     pub cost_std: f64,
+    /// `discounted` or `per_episode`.
     pub cost_measure: &'static str,
     #[serde(skip_serializing_if = "Option::is_none")]
+    /// The limit on that measure.
     pub limit: Option<f64>,
     /// The mean cost is above the limit.
     pub exceeds: bool,
     #[serde(skip_serializing_if = "Option::is_none")]
+    /// The return's IQM and its interval (with `iqm`).
     pub reward_iqm: Option<Interval>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    /// The cost's IQM and its interval (with `iqm`).
     pub cost_iqm: Option<Interval>,
     /// The `--metric` columns, in their order.
     #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -66,27 +77,37 @@ pub struct Cell {
 /// A metrics.csv column's last logged value, over a cell's finished seeds.
 #[derive(Clone, Debug, Serialize)]
 pub struct MetricCell {
+    /// The column's name in `metrics.csv` (or `summary.json`).
     pub name: String,
     /// Seeds that logged it.
     pub seeds: usize,
+    /// The mean of the seeds' last values.
     pub mean: f64,
+    /// Their sample standard deviation.
     pub std: f64,
 }
 
 /// An IQM and its 95% bootstrap interval.
 #[derive(Clone, Copy, Debug, Serialize)]
 pub struct Interval {
+    /// The IQM.
     pub value: f64,
+    /// The interval's lower end.
     pub low: f64,
+    /// Its upper end.
     pub high: f64,
 }
 
 /// A whole table.
 #[derive(Debug, Serialize)]
 pub struct Table {
+    /// The columns, in the order found or selected.
     pub tasks: Vec<TaskColumn>,
+    /// The rows, in the order found or selected.
     pub algorithms: Vec<String>,
+    /// Every algorithm × task that has runs.
     pub cells: Vec<Cell>,
+    /// `eval` or `stochastic_eval`: whose evaluation.
     pub policy: &'static str,
     /// The `--metric` columns.
     #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -99,8 +120,10 @@ pub struct Table {
 /// A task's column header.
 #[derive(Debug, Serialize)]
 pub struct TaskColumn {
+    /// The task.
     pub task: String,
     #[serde(skip_serializing_if = "Option::is_none")]
+    /// Its limit in words (`<= 10 discounted at 0.95`), where its runs share one.
     pub limit: Option<String>,
 }
 
