@@ -239,7 +239,7 @@ fn oversubscribed_threads_and_changed_configs_are_refused_before_anything_runs()
     assert_eq!(out.status.code(), Some(1), "{said}");
     assert!(
         said.contains(&format!(
-            "--workers {workers} × train.threads 1 = {workers} threads"
+            "workers {workers} × train.threads 1 = {workers} threads"
         )) && said.contains(&format!("{cores} cores"))
             && said.contains("oversubscribe"),
         "{said}"

@@ -8,6 +8,7 @@
 //! at a time on two cores) after `cargo build -p aec-cli`, or with the
 //! rest of the workspace (`scripts/test`).
 
+mod architecture;
 mod behaviour;
 mod book_commands;
 mod common;
