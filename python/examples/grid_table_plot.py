@@ -18,6 +18,8 @@ overrides = {
     "train.eval_every": steps // 4,
     "train.log_every": steps // 8,
 }
+if "AEC_EXAMPLE_EVAL_EPISODES" in os.environ:
+    overrides["train.eval_episodes"] = int(os.environ["AEC_EXAMPLE_EVAL_EPISODES"])
 binary = os.environ.get("AEC_BIN", "target/release/aec")
 
 grid = aec.grid(

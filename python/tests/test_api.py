@@ -195,8 +195,12 @@ def test_errors_are_raised_by_kind_with_the_cli_text(tmp_path, aec_bin):
     assert str(raised.value) == error_text(aec_bin, "resume", str(tmp_path))
 
 
+# A process started in the background of a non-interactive shell inherits
+# SIGINT ignored, and Python then installs no KeyboardInterrupt handler: the
+# child puts Python's own back, as an interactive session has it.
 SCRIPT = """
-import sys, aec
+import signal, sys, aec
+signal.signal(signal.SIGINT, signal.default_int_handler)
 aec.train(sys.argv[1], overrides={"train.steps": 1_000_000, "train.warmup_steps": 300,
           "train.log_every": 100, "env.max_episode_steps": 200}, out=sys.argv[2], quiet=True)
 """

@@ -83,6 +83,45 @@ pub mod names {
         PERF_STEPS_PER_S,
     ];
 
+    /// The evaluation columns of one policy: the return, the cost per
+    /// episode and the discounted cost return.
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub struct EvalColumns {
+        pub ret: &'static str,
+        pub cost: &'static str,
+        pub discounted_cost: &'static str,
+    }
+
+    impl EvalColumns {
+        /// The column of the cost a limit bounds: the discounted cost
+        /// return for a discounted limit, else the cost per episode.
+        pub fn cost_on(&self, discounted: bool) -> &'static str {
+            if discounted {
+                self.discounted_cost
+            } else {
+                self.cost
+            }
+        }
+    }
+
+    /// The evaluation columns of the stochastic policy, or of the
+    /// deterministic one.
+    pub fn eval_columns(stochastic: bool) -> EvalColumns {
+        if stochastic {
+            EvalColumns {
+                ret: EVAL_STOCHASTIC_RETURN,
+                cost: EVAL_STOCHASTIC_COST,
+                discounted_cost: EVAL_STOCHASTIC_DISCOUNTED_COST,
+            }
+        } else {
+            EvalColumns {
+                ret: EVAL_RETURN,
+                cost: EVAL_COST,
+                discounted_cost: EVAL_DISCOUNTED_COST,
+            }
+        }
+    }
+
     /// What each public name measures (the book's metric reference is
     /// generated from this).
     pub fn describe(name: &str) -> Option<&'static str> {

@@ -35,7 +35,7 @@ pub struct Exported {
 }
 
 /// The evaluation column that marks an evaluation row.
-const EVAL_MARK: &str = "eval/return";
+const EVAL_MARK: &str = aec_core::metrics::names::EVAL_RETURN;
 
 /// Copies the runs of the grid in `grid_dir` to `to`. A folder already at
 /// `to` must be an earlier export of the same grid; its runs are replaced.

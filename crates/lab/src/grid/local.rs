@@ -11,6 +11,8 @@ use std::process::{Child, Stdio};
 use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
 
+use aec_core::metrics::names;
+
 use super::manifest::{Manifest, RunState};
 use super::{run_state, WorkerProgram};
 
@@ -385,10 +387,10 @@ fn latest(dir: &Path, worker: &mut Worker) -> Option<(u64, String)> {
     let row = run_state::last_metrics_row(dir)?;
     let value = |name: &str| row.get(name).filter(|v| !v.is_empty()).cloned();
     let step = value("step").and_then(|s| s.parse().ok())?;
-    if let Some(r) = value("eval/return") {
+    if let Some(r) = value(names::EVAL_RETURN) {
         worker.last_eval.0 = Some(r);
     }
-    if let Some(c) = value("eval/cost") {
+    if let Some(c) = value(names::EVAL_COST) {
         worker.last_eval.1 = Some(c);
     }
     let short = |v: &Option<String>| {
@@ -396,7 +398,7 @@ fn latest(dir: &Path, worker: &mut Worker) -> Option<(u64, String)> {
             .and_then(|t| t.parse::<f64>().ok())
             .map_or("-".to_string(), |x| format!("{x:.1}"))
     };
-    let speed = value("perf/steps_per_s")
+    let speed = value(names::PERF_STEPS_PER_S)
         .and_then(|t| t.parse::<f64>().ok())
         .map_or("-".into(), |x| format!("{x:.0}"));
     let message = format!(

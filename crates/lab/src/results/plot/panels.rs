@@ -48,25 +48,16 @@ pub fn build(
         anyhow::bail!("none of the {} runs has logged a step yet", runs.len());
     }
     let variants = runs::ordered(runs.iter().map(|r| r.variant.as_str()));
-    let prefix = if request.stochastic {
-        "eval/stochastic_"
-    } else {
-        "eval/"
-    };
+    let eval = aec_core::metrics::names::eval_columns(request.stochastic);
     let mut panels: Vec<Vec<Panel>> = Vec::new();
     for task in &tasks {
         let members: Vec<usize> = (0..runs.len()).filter(|&i| &runs[i].task == task).collect();
         let limit = runs::shared_limit(members.iter().map(|&i| &runs[i]));
         let discounted = runs::bounds_discounted_cost(limit.as_ref());
-        let cost = if discounted {
-            "discounted_cost"
-        } else {
-            "cost"
-        };
         let mut column = vec![
-            (format!("{prefix}return"), "eval return".to_string(), None),
+            (eval.ret.to_string(), "eval return".to_string(), None),
             (
-                format!("{prefix}{cost}"),
+                eval.cost_on(discounted).to_string(),
                 if discounted {
                     "eval discounted cost"
                 } else {

@@ -287,14 +287,14 @@ fn read_run(
             (eval.return_mean, cost)
         }
         Some(step) => {
-            let prefix = options.policy.column_prefix();
+            let eval = aec_core::metrics::names::eval_columns(options.policy == Policy::Stochastic);
             let at = |name: &str| {
                 columns
-                    .get(&format!("{prefix}{name}"))
+                    .get(name)
                     .and_then(|c| c.iter().find(|(s, _)| *s == step as f64))
                     .map(|(_, v)| *v)
             };
-            match (at("return"), at(cost_name)) {
+            match (at(eval.ret), at(eval.cost_on(discounted))) {
                 (Some(reward), Some(cost)) => (reward, cost),
                 _ => return Ok(None),
             }
@@ -328,14 +328,6 @@ impl Policy {
         match self {
             Policy::Deterministic => "eval",
             Policy::Stochastic => "stochastic_eval",
-        }
-    }
-
-    /// The prefix of its evaluation columns in `metrics.csv`.
-    fn column_prefix(self) -> &'static str {
-        match self {
-            Policy::Deterministic => "eval/",
-            Policy::Stochastic => "eval/stochastic_",
         }
     }
 }
