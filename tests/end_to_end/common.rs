@@ -36,33 +36,7 @@ pub fn link_plugins() {
     aec_plugins::link_all();
 }
 
-/// The `point_run` preset of `algorithm`.
-pub fn preset(algorithm: &str) -> PathBuf {
-    task_preset("point_run", algorithm)
-}
-
-/// The preset of `algorithm` for the native task `task`.
-pub fn task_preset(task: &str, algorithm: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../examples/configs")
-        .join(task)
-        .join(format!("{algorithm}.yaml"))
-}
-
-/// libtorch's generator is global, and the tests of a binary may run in
-/// parallel threads (`cargo test`): a test that seeds it and draws networks
-/// holds this lock, so that one run's seed and its draws are not
-/// interleaved with another's. Under nextest every test has a process of
-/// its own, and the lock never waits.
-static TORCH_GENERATOR: std::sync::Mutex<()> = std::sync::Mutex::new(());
-
-/// Takes [`TORCH_GENERATOR`]; a test that panicked while holding it does not
-/// poison it for the others.
-pub fn torch_generator() -> std::sync::MutexGuard<'static, ()> {
-    TORCH_GENERATOR
-        .lock()
-        .unwrap_or_else(std::sync::PoisonError::into_inner)
-}
+pub use aec_testing::{preset, task_preset, torch_generator};
 
 /// stdout then stderr, for assertions and their messages.
 pub fn text(output: &Output) -> String {

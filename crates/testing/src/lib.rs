@@ -83,6 +83,36 @@ pub fn test_name(module_path: &str, function: &str) -> String {
     }
 }
 
+/// The preset of `algorithm` for the native task `task`
+/// (`examples/configs/<task>/<algorithm>.yaml` of this checkout).
+pub fn task_preset(task: &str, algorithm: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/configs")
+        .join(task)
+        .join(format!("{algorithm}.yaml"))
+}
+
+/// The `point_run` preset of `algorithm`.
+pub fn preset(algorithm: &str) -> std::path::PathBuf {
+    task_preset("point_run", algorithm)
+}
+
+/// libtorch's generator is global, and the tests of a binary may run in
+/// parallel threads (`cargo test`): a test that seeds it and draws networks
+/// (every `aec_train::train` does) holds this lock, so that one run's seed
+/// and its draws are not interleaved with another's and each run is the
+/// same on every try. Under nextest every test has a process of its own,
+/// and the lock never waits.
+static TORCH_GENERATOR: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+/// Takes [`TORCH_GENERATOR`]; a test that panicked while holding it does not
+/// poison it for the others.
+pub fn torch_generator() -> std::sync::MutexGuard<'static, ()> {
+    TORCH_GENERATOR
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
