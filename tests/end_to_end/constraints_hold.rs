@@ -156,7 +156,7 @@ fn saclag_sacpid_and_the_ablations_run_to_completion() {
         "train.eval_every=0",
         "train.eval_episodes=1",
         "agent.cost_critic.probe_every=500",
-        "agent.cost_critic.multiplier_every=50",
+        "agent.cost_critic.jc_every=50",
     ];
     for algorithm in [
         "saclag",

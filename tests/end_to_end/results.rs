@@ -112,7 +112,14 @@ fn every_committed_table_and_figure_is_regenerated_and_shown() {
         .map(|args| redirect(args, Path::new("/")).0)
         .collect();
     let results = repo().join("book/src/results");
-    let chapter = std::fs::read_to_string(repo().join("book/src/results.md")).unwrap();
+    // The Results chapter shows most of them; other chapters include the
+    // ones they discuss.
+    let chapters: String = std::fs::read_dir(repo().join("book/src"))
+        .unwrap()
+        .map(|entry| entry.unwrap().path())
+        .filter(|path| path.extension().is_some_and(|e| e == "md"))
+        .map(|path| std::fs::read_to_string(path).unwrap())
+        .collect();
     for entry in std::fs::read_dir(&results).unwrap() {
         let path = entry.unwrap().path();
         let Some(ext) = path.extension().and_then(|e| e.to_str()) else {
@@ -128,8 +135,8 @@ fn every_committed_table_and_figure_is_regenerated_and_shown() {
             "book/src/results/{name} is made by no line of regenerate.sh"
         );
         assert!(
-            chapter.contains(&format!("results/{name}")),
-            "book/src/results.md does not show results/{name}"
+            chapters.contains(&format!("results/{name}")),
+            "no chapter of book/src shows results/{name}"
         );
     }
 }

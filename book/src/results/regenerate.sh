@@ -52,3 +52,8 @@ aec plot book/src/results/data/mujoco_short --tasks swimmer_velocity --variants 
 # Circle and goal (examples/grids/circle_goal.yaml at 20k steps)
 aec table book/src/results/data/circle_goal --policy stochastic --metric constraint/beta --metric constraint/jc_estimate --metric probe/c_bias --metric wall_s --out book/src/results/circle_goal.md
 aec plot book/src/results/data/circle_goal --stochastic --metrics constraint/jc_estimate,probe/c_bias --out book/src/results/circle_goal.png
+
+# The measured tables of the constraint-head and TQC chapters (the native grid above)
+aec table book/src/results/data/native --tasks point_run,point_circle,point_goal --variants aecsac,saclag --policy stochastic --out book/src/results/native_aecsac_saclag.md
+aec plot book/src/results/data/native --tasks point_run,point_circle,point_goal --variants aecsac,aecsac_no_aec --stochastic --metrics probe/c_bias,cost_critic/aec/k --out book/src/results/native_aec_bias.png
+aec table book/src/results/data/native --tasks point_run,point_circle,point_goal --variants tqc,aecsac,aectqc --policy stochastic --out book/src/results/native_tqc.md

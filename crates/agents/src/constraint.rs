@@ -15,7 +15,7 @@
 //! 2. [`ConstraintHead::cost_term`]: the cost term of the actor loss
 //!    (eq. 10) `β C(s, π(s))`, C the mean over members and atoms, which the
 //!    agent adds to its own objective, then [`ConstraintHead::weigh`];
-//! 3. [`ConstraintHead::after_update`]: every `multiplier_every` updates,
+//! 3. [`ConstraintHead::after_update`]: every `jc_every` updates,
 //!    the estimate Ĵc and `β ← multiplier(Ĵc, b)`;
 //! 4. [`ConstraintHead::update_targets`]: Polyak averaging.
 //!
@@ -30,22 +30,20 @@
 use aec_core::config::clone_via_yaml;
 use aec_core::defaults::{self, slots};
 use aec_core::metrics::{in_slot, names};
-use aec_core::rng::{self, Rng, Stream};
 use std::collections::VecDeque;
 
 use aec_core::{
-    check, AgentSpec, Batch, BiasFeedback, BuildContext, CostLimit, CriticEnsembleConfig,
-    CriticSpec, EpisodeCost, Error, LimitKind, Metrics, MultiplierController,
-    MultiplierControllerConfig, PluginState, ReplayBuffer, Result, StartStateBuffer,
-    StartStateBufferConfig, Stateful, TargetReducerConfig,
+    check, AgentSpec, Batch, BuildContext, CriticEnsembleConfig, EpisodeCost, LimitKind, Metrics,
+    MultiplierController, MultiplierControllerConfig, PluginState, ProbeReport, ProbeSettings,
+    ReplayBuffer, Result, StartStateBufferConfig, Stateful, TargetReducerConfig,
 };
 use serde::{Deserialize, Serialize};
-use tch::{Kind, Tensor};
+use tch::Tensor;
 
-use crate::critic::{Critic, CriticConfig, CriticSlots};
+use crate::cost_side::{CostSide, CostSideSettings};
+use crate::critic::{CriticConfig, CriticSlots};
 
-/// The slot the head's plugins fill: their metrics are logged under it.
-pub const SLOT: &str = "cost_critic";
+pub use crate::cost_side::SLOT;
 
 /// How the cost term enters the actor loss.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -105,10 +103,13 @@ pub struct ConstraintConfig {
     /// Where Ĵc is estimated. Default: the `cost_critic.start_states`
     /// slot's (`{type: first_c_buffer}`).
     pub start_states: Box<dyn StartStateBufferConfig>,
-    /// Updates between multiplier updates.
-    pub multiplier_every: usize,
-    /// Start states per estimate of Ĵc.
-    pub multiplier_batch: usize,
+    /// Updates between estimates of Ĵc, each followed by an update of β
+    /// (`multiplier_every` before; the old name is still read).
+    #[serde(alias = "multiplier_every")]
+    pub jc_every: usize,
+    /// Start states per estimate of Ĵc (`multiplier_batch` before).
+    #[serde(alias = "multiplier_batch")]
+    pub jc_batch: usize,
     /// How the cost term enters the actor loss.
     pub actor_weighting: ActorWeighting,
     /// Environment steps between Monte-Carlo bias probes (0: never).
@@ -129,8 +130,8 @@ impl Default for ConstraintConfig {
             reducer: defaults::plugin(CriticSlots::COST.reducer),
             multiplier: defaults::plugin(slots::COST_MULTIPLIER),
             start_states: defaults::plugin(slots::COST_START_STATES),
-            multiplier_every: 100,
-            multiplier_batch: 256,
+            jc_every: 100,
+            jc_batch: 256,
             actor_weighting: ActorWeighting::Plain,
             probe_every: 5_000,
             probe_horizon: 1_000,
@@ -158,10 +159,29 @@ impl ConstraintConfig {
             check::half_open(path, "gamma", gamma, f64::MIN_POSITIVE, 1.0)?;
         }
         check::at_least(path, "recent_episodes", self.recent_episodes, 1)?;
-        check::at_least(path, "multiplier_every", self.multiplier_every, 1)?;
-        check::at_least(path, "multiplier_batch", self.multiplier_batch, 1)?;
+        check::at_least(path, "jc_every", self.jc_every, 1)?;
+        check::at_least(path, "jc_batch", self.jc_batch, 1)?;
         check::at_least(path, "probe_horizon", self.probe_horizon, 1)?;
         check::closed(path, "probe_tail_weight", self.probe_tail_weight, 0.0, 1.0)
+    }
+
+    /// The keys the head shares with CVPO's cost side.
+    pub(crate) fn cost_side(&self) -> CostSideSettings {
+        CostSideSettings {
+            gamma: self.gamma,
+            critic: CriticConfig {
+                ensemble: clone_via_yaml(&self.ensemble),
+                reducer: clone_via_yaml(&self.reducer),
+            },
+            start_states: clone_via_yaml(&self.start_states),
+            jc_every: self.jc_every,
+            jc_batch: self.jc_batch,
+            probe: ProbeSettings {
+                every: self.probe_every,
+                horizon: self.probe_horizon,
+                tail_weight: self.probe_tail_weight,
+            },
+        }
     }
 }
 
@@ -208,76 +228,13 @@ impl Measure {
 /// The runtime head.
 #[derive(Debug)]
 pub struct ConstraintHead {
-    critic: Critic,
+    /// The cost critic, its start states, Ĵc's schedule and the probe.
+    cost: CostSide,
     multiplier: Box<dyn MultiplierController>,
-    start_states: Box<dyn StartStateBuffer>,
     config: ConstraintConfig,
     measure: Measure,
-    /// For the relative bias: the limit on the critic's (discounted)
-    /// measure, or `1/(1 − γ_c)` when that is 0.
-    bias_scale: f64,
     warnings: Vec<String>,
     recent: VecDeque<EpisodeCost>,
-    jc_estimate: Option<f64>,
-    updates: u64,
-    rng: Rng,
-}
-
-/// γ_c from the block's own `gamma` (`own`), and the refusal of one that
-/// differs from a discounted limit's; `ctx` is the block's key path.
-pub(crate) fn cost_gamma(
-    own: Option<f64>,
-    ctx: &BuildContext,
-    limit: &CostLimit,
-    agent_gamma: f64,
-) -> Result<f64> {
-    match (own, limit.discount()) {
-        (Some(own), Some(limit_gamma)) if (own - limit_gamma).abs() > 1e-12 => {
-            Err(Error::InvalidValue {
-                key: ctx.key("gamma"),
-                message: format!(
-                    "is {own}, but the limit {} bounds the cost return discounted at {limit_gamma} \
-                     (`env.cost.gamma`); Ĵc at {own} would be compared with a limit at \
-                     {limit_gamma}. Set both to one value, or remove `{}` to use the limit's",
-                    limit.limit,
-                    ctx.key("gamma")
-                ),
-            })
-        }
-        (Some(own), _) => Ok(own),
-        (None, Some(limit_gamma)) => Ok(limit_gamma),
-        (None, None) => Ok(agent_gamma),
-    }
-}
-
-/// Ĵc = mean C(s0, π(s0)) over `batch` states drawn from `start_states`,
-/// the mean over members and atoms, actions from `policy` (`[B, O] → [B,
-/// A]`); `None` while the buffer holds no state.
-pub(crate) fn estimate_at_start_states(
-    critic: &Critic,
-    start_states: &mut dyn StartStateBuffer,
-    batch: usize,
-    replay: &mut ReplayBuffer,
-    rng: &mut Rng,
-    policy: impl FnOnce(&Tensor) -> Tensor,
-) -> Option<f64> {
-    let states = start_states.sample(batch, replay, rng)?;
-    Some(tch::no_grad(|| {
-        critic
-            .values(&states, &policy(&states))
-            .mean(Kind::Float)
-            .double_value(&[])
-    }))
-}
-
-/// The task's cost limit, or the error that a cost critic needs one.
-pub(crate) fn required_limit(spec: &AgentSpec, ctx: &BuildContext) -> Result<CostLimit> {
-    spec.cost_limit.ok_or_else(|| {
-        Error::Env(format!(
-            "{} needs a task with a cost limit, and this one has none",
-            ctx.path()
-        ))
-    })
 }
 
 impl ConstraintHead {
@@ -290,23 +247,9 @@ impl ConstraintHead {
         spec: &AgentSpec,
         gamma: f64,
     ) -> Result<Self> {
-        let cost_limit = required_limit(spec, ctx)?;
-        let (obs_dim, act_dim) = (spec.observation_space.dim(), spec.action_space.dim());
-        let critic_config = CriticConfig {
-            ensemble: clone_via_yaml(&config.ensemble),
-            reducer: clone_via_yaml(&config.reducer),
-        };
-        let critic = Critic::build(
-            &critic_config,
-            ctx,
-            &CriticSpec {
-                obs_dim,
-                act_dim,
-                precision: spec.precision,
-            },
-            SLOT,
-        )?;
-        let cost_gamma = cost_gamma(config.gamma, ctx, &cost_limit, gamma)?;
+        let cost = CostSide::new(&config.cost_side(), ctx, spec, gamma)?;
+        let cost_limit = *cost.limit();
+        let cost_gamma = cost.gamma();
         let per_episode_budget = cost_limit.kind == LimitKind::PerEpisode;
         let source = match config.jc_source {
             JcSource::Auto if per_episode_budget => JcSource::RecentEpisodes,
@@ -314,22 +257,17 @@ impl ConstraintHead {
             chosen => chosen,
         };
         let episode_steps = spec.max_episode_steps.unwrap_or(1000);
-        // The limit on the critic's (discounted) measure.
-        let discounted_bound = cost_limit.spread_over(cost_gamma, episode_steps);
         let mut warnings = Vec::new();
         let bound = match source {
             JcSource::StartStates => {
                 warnings.extend(cost_limit.horizon_warning(cost_gamma, episode_steps));
-                discounted_bound
+                cost.discounted_bound()
             }
             _ => cost_limit.limit,
         };
         Ok(ConstraintHead {
-            critic,
             multiplier: config.multiplier.build(&ctx.child("multiplier"))?,
-            start_states: config
-                .start_states
-                .build(&ctx.child("start_states"), obs_dim)?,
+            cost,
             config: config.clone(),
             measure: Measure {
                 gamma: cost_gamma,
@@ -343,16 +281,8 @@ impl ConstraintHead {
                     1.0
                 },
             },
-            bias_scale: if discounted_bound > 0.0 {
-                discounted_bound
-            } else {
-                1.0 / (1.0 - cost_gamma)
-            },
             warnings,
             recent: VecDeque::new(),
-            jc_estimate: None,
-            updates: 0,
-            rng: rng::stream(spec.seed, Stream::StartStates),
         })
     }
 
@@ -401,14 +331,7 @@ impl ConstraintHead {
                     .collect();
                 (!costs.is_empty()).then(|| costs.iter().sum::<f64>() / costs.len() as f64)
             }
-            _ => estimate_at_start_states(
-                &self.critic,
-                self.start_states.as_mut(),
-                self.config.multiplier_batch,
-                replay,
-                &mut self.rng,
-                policy,
-            ),
+            _ => self.cost.estimate_at_start_states(replay, policy),
         }
     }
 
@@ -428,39 +351,30 @@ impl ConstraintHead {
     }
 
     /// The probe schedule, or `None` when probing is off.
-    pub fn probe_settings(&self) -> Option<aec_core::ProbeSettings> {
-        (self.config.probe_every > 0).then_some(aec_core::ProbeSettings {
-            every: self.config.probe_every,
-            horizon: self.config.probe_horizon,
-            tail_weight: self.config.probe_tail_weight,
-        })
+    pub fn probe_settings(&self) -> Option<ProbeSettings> {
+        self.cost.probe_settings()
     }
 
     /// Records an episode's first observation.
     pub fn observe_episode_start(&mut self, obs: &[f32]) {
-        self.start_states.observe_episode_start(obs);
+        self.cost.observe_episode_start(obs);
     }
 
     /// Feeds a probe's bias to the reducer.
-    pub fn observe_probe(&mut self, report: &aec_core::ProbeReport) {
-        self.critic.observe_bias(&BiasFeedback {
-            bias: report.c_bias,
-            mc_mean: report.mc_cost_mean,
-            scale: self.bias_scale,
-        });
+    pub fn observe_probe(&mut self, report: &ProbeReport) {
+        self.cost.observe_probe(report);
     }
 
     /// Mean over atoms of the online cost critics: `[members, batch]`.
     pub fn values(&self, obs: &Tensor, action: &Tensor) -> Tensor {
-        self.critic.values(obs, action)
+        self.cost.critic().values(obs, action)
     }
 
     /// Eq. 9 (eq. 11 for quantile critics): trains the cost critics toward
     /// `c + γ_c (1 − terminated) reduce(C'(s', a'))`, `[B, kept]`. `action`
     /// and `next_action` are in the actor's units, `[B, A]`. Returns the loss.
     pub fn update_critic(&mut self, batch: &Batch, action: &Tensor, next_action: &Tensor) -> f64 {
-        self.critic
-            .td_step(batch, &batch.cost, action, next_action, self.measure.gamma)
+        self.cost.update_critic(batch, action, next_action)
     }
 
     /// The head's term of the actor loss, `β C(s, a)` `[B, 1]`: C the mean
@@ -468,7 +382,7 @@ impl ConstraintHead {
     /// (gradients reach `action` only). The agent adds it to its own
     /// objective, then applies [`ConstraintHead::weigh`].
     pub fn cost_term(&self, obs: &Tensor, action: &Tensor) -> Tensor {
-        self.critic.mean_value(obs, action) * self.beta()
+        self.cost.critic().mean_value(obs, action) * self.beta()
     }
 
     /// The configured weighting of the actor's task objective `β C − V`
@@ -481,7 +395,7 @@ impl ConstraintHead {
         }
     }
 
-    /// Counts an update; every `multiplier_every` updates, estimates Ĵc over
+    /// Counts an update; every `jc_every` updates, estimates Ĵc over
     /// start states with actions from `policy` (`[B, O] → [B, A]`) and
     /// updates β. Logs the constraint metrics.
     pub fn after_update(
@@ -490,24 +404,22 @@ impl ConstraintHead {
         policy: impl FnOnce(&Tensor) -> Tensor,
         metrics: &mut Metrics,
     ) {
-        self.updates += 1;
-        if self.updates % self.config.multiplier_every as u64 == 0 {
+        if self.cost.count_update() {
             if let Some(jc) = self.estimate(replay, policy) {
-                self.jc_estimate = Some(jc);
                 let scale = self.measure.multiplier_scale;
                 self.multiplier
                     .update(jc * scale, self.measure.bound * scale);
-                metrics.push(names::CONSTRAINT_JC_ESTIMATE, jc);
+                self.cost.record_jc(jc, metrics);
             }
         }
         metrics.push(names::CONSTRAINT_BETA, self.beta());
         metrics.scoped(SLOT, |out| self.multiplier.metrics(out));
-        self.critic.metrics(metrics);
+        self.cost.critic_metrics(metrics);
     }
 
     /// The names the head's plugins report, under its slot.
     pub fn metric_names(&self) -> Vec<String> {
-        let mut all = self.critic.metric_names();
+        let mut all = self.cost.metric_names();
         all.extend(
             self.multiplier
                 .metric_names()
@@ -519,38 +431,28 @@ impl ConstraintHead {
 
     /// Polyak averaging of the target cost critics.
     pub fn update_targets(&mut self, tau: f64) {
-        self.critic.update_targets(tau);
+        self.cost.update_targets(tau);
     }
 }
 
 impl Stateful for ConstraintHead {
     fn state(&self) -> Result<PluginState> {
         let mut state = PluginState::new();
-        state
-            .put("jc_estimate", self.jc_estimate)
-            .put("updates", self.updates)
-            .put("rng", &self.rng)
-            .put(
-                "recent",
-                self.recent
-                    .iter()
-                    .map(|e| (e.cost, e.discounted_cost, e.steps))
-                    .collect::<Vec<_>>(),
-            );
-        self.critic.save_into(&mut state, "critic", "reducer")?;
-        state
-            .with_part("multiplier", self.multiplier.state()?)
-            .with_part("start_states", self.start_states.state()?);
+        self.cost.save_into(&mut state)?;
+        state.put(
+            "recent",
+            self.recent
+                .iter()
+                .map(|e| (e.cost, e.discounted_cost, e.steps))
+                .collect::<Vec<_>>(),
+        );
+        state.with_part("multiplier", self.multiplier.state()?);
         Ok(state)
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
-        self.critic.load_from(state, "critic", "reducer")?;
+        self.cost.load_from(state)?;
         self.multiplier.load_state(&state.part("multiplier")?)?;
-        self.start_states.load_state(&state.part("start_states")?)?;
-        self.jc_estimate = state.get("jc_estimate")?;
-        self.updates = state.get("updates")?;
-        self.rng = state.get("rng")?;
         let recent: Vec<(f64, f64, usize)> = state.get("recent")?;
         self.recent = recent
             .into_iter()

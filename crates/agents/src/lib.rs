@@ -15,6 +15,8 @@
 //! - [`critic`]: the critic pair (ensemble + reducer) and its config: the
 //!   TD target, the loss and the actor's value, written once.
 //! - [`constraint`]: the constraint head (cost critic, β) any agent can hold.
+//! - [`cost_side`]: the cost critic, Ĵc's schedule and the probe that the
+//!   constraint head and CVPO share.
 //! - [`actor`]: the policy config and the actor loss every agent shares.
 //! - [`agent_core`]: what SAC, TQC and TD3 share beyond their policy.
 //! - [`action_units`], [`noise`]: env ↔ actor units; seeded Gaussian noise.
@@ -23,6 +25,7 @@ pub mod action_units;
 pub mod actor;
 pub mod agent_core;
 pub mod constraint;
+pub mod cost_side;
 pub mod critic;
 pub mod cvpo;
 pub mod noise;

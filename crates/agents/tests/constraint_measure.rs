@@ -28,7 +28,7 @@ const SMALL: &str = "ensemble: {type: mlp, members: 2, hidden: [8]}";
 fn a_per_episode_budget_is_bounded_on_recent_episodes_at_its_own_scale() {
     let spec = spec(CostLimit::per_episode(50.0), 500);
     let mut head = head(
-        &format!("{{{SMALL}, multiplier: {{type: lagrangian, lr: 1.0}}, multiplier_every: 1, recent_episodes: 2}}"),
+        &format!("{{{SMALL}, multiplier: {{type: lagrangian, lr: 1.0}}, jc_every: 1, recent_episodes: 2}}"),
         &spec,
     )
     .unwrap();
@@ -88,4 +88,19 @@ fn start_states_for_a_long_budget_spread_it_and_warn() {
     assert!((head.limit() - 2.0).abs() < 1e-9);
     assert_eq!(head.warnings().len(), 1);
     assert!(head.warnings()[0].contains("recent_episodes"));
+}
+
+#[test]
+fn the_schedule_is_read_by_its_name_before_the_rename_too() {
+    let old: ConstraintConfig =
+        serde_yaml_ng::from_str("{multiplier_every: 7, multiplier_batch: 9}").unwrap();
+    let new: ConstraintConfig = serde_yaml_ng::from_str("{jc_every: 7, jc_batch: 9}").unwrap();
+    assert_eq!((old.jc_every, old.jc_batch), (7, 9));
+    assert_eq!(
+        serde_yaml_ng::to_string(&old).unwrap(),
+        serde_yaml_ng::to_string(&new).unwrap(),
+        "a config written with the old names resolves to the one written now"
+    );
+    let both = serde_yaml_ng::from_str::<ConstraintConfig>("{multiplier_every: 7, jc_every: 8}");
+    assert!(both.is_err(), "both names at once are refused");
 }

@@ -50,7 +50,7 @@ agent:
   cost_critic:
     ensemble: { type: mlp, members: 4, hidden: [16] }
     reducer: { type: aec, k_init: 2 }
-    multiplier_every: 10
+    jc_every: 10
     probe_every: 100
     probe_horizon: 100
 train: { steps: 300, warmup_steps: 100, eval_every: 0, eval_episodes: 1, log_every: 100 }

@@ -79,7 +79,7 @@ fn metrics_of(overrides: &[&str]) -> Vec<Vec<String>> {
         // A reducer that ignores the probe's feedback: the probe then only
         // reads, and training must not notice it.
         "agent.cost_critic.reducer={type: mean}",
-        "agent.cost_critic.multiplier_every=50",
+        "agent.cost_critic.jc_every=50",
     ];
     all.extend_from_slice(overrides);
     let overrides: Vec<String> = all.iter().map(|s| s.to_string()).collect();

@@ -32,8 +32,8 @@ agent:
     reducer: { type: aec, k_init: 0, pid: { kp: 2.0, ki: 0.5, kd: 0.0 }, bias_scale: relative, target: distribution, anti_windup: back_calculation }
     multiplier: { type: pid, kp: 0.1, ki: 0.01, kd: 0.01, p_ema: 0.95, d_ema: 0.95, d_delay: 10, beta_init: 0.0, beta_max: 100.0 }
     start_states: { type: first_c_buffer, capacity: 10000 }
-    multiplier_every: 100
-    multiplier_batch: 256
+    jc_every: 100
+    jc_batch: 256
     actor_weighting: plain
     probe_every: 5000
     probe_horizon: 1000

@@ -28,8 +28,8 @@ agent:
     reducer: { type: min }
     multiplier: { type: fixed, beta: 0.5 }
     start_states: { type: first_c_buffer, capacity: 10000 }
-    multiplier_every: 100
-    multiplier_batch: 256
+    jc_every: 100
+    jc_batch: 256
     actor_weighting: plain
     probe_every: 1000
     probe_horizon: 1000

@@ -32,8 +32,8 @@ agent:
     reducer: { type: mean }
     multiplier: { type: lagrangian, lr: 0.001, beta_init: 0.0, parametrization: beta, beta_max: 100.0 }
     start_states: { type: replay }
-    multiplier_every: 100
-    multiplier_batch: 256
+    jc_every: 100
+    jc_batch: 256
     actor_weighting: plain
     probe_every: 5000
     probe_horizon: 1000

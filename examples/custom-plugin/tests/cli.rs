@@ -58,7 +58,7 @@ fn train_briefly(name: &str) -> String {
             "--set",
             "train.log_every=400",
             "--set",
-            "agent.cost_critic.multiplier_every=50",
+            "agent.cost_critic.jc_every=50",
             "--set",
             "agent.cost_critic.probe_every=0",
             "--out",

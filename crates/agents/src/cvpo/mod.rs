@@ -5,7 +5,8 @@
 //! - [`e_step`]: the convex dual over (η, λ), solved exactly, and the
 //!   non-parametric weights q(a|s).
 //! - [`update`]: one update: TD for both critics, the E-step, the M-step.
-//! - [`cost`]: the cost critic with its bound q_c and its diagnostics.
+//! - [`cost`]: the shared cost side as CVPO uses it: the bound q_c and the
+//!   diagnostics.
 //! - this file: construction, acting, and saved state.
 //!
 //! Its reward and cost critics are each a CriticEnsemble plus a
@@ -30,8 +31,8 @@ pub use config::{CvpoConfig, CvpoCostConfig, EStepConfig, MStepConfig};
 
 use crate::action_units::ActionUnits;
 use crate::agent_core::AgentCore;
+use crate::cost_side::CostSide;
 use crate::noise::standard_normal;
-use cost::CostCritic;
 
 /// The metrics CVPO reports itself, beside its critics' plugins.
 pub mod metric_names {
@@ -82,9 +83,9 @@ pub struct Cvpo {
     pub(crate) old_actor: GaussianActor,
     pub(crate) actor_adam: Adam,
     /// Units, random streams, the update counter and the reward critic
-    /// (its constraint head is empty: CVPO's cost side is [`CostCritic`]).
+    /// (its constraint head is empty: CVPO's cost side is a [`CostSide`]).
     pub(crate) core: AgentCore,
-    pub(crate) cost: CostCritic,
+    pub(crate) cost: CostSide,
     pub(crate) duals: Duals,
 }
 
@@ -109,8 +110,8 @@ impl Cvpo {
             AdamConfig::with_lr(config.actor.lr),
         );
         let core = AgentCore::new("CVPO", ctx, &config.reward_critic, None, spec, config.gamma)?;
-        let cost = CostCritic::new(
-            &config.cost_critic,
+        let cost = CostSide::new(
+            &config.cost_critic.cost_side(),
             &ctx.child("cost_critic"),
             spec,
             config.gamma,
@@ -181,7 +182,7 @@ impl Agent for Cvpo {
     }
 
     fn constraint(&self) -> Option<ConstraintInfo> {
-        Some(self.cost.info())
+        Some(cost::info(&self.cost))
     }
 
     fn observe_episode_start(&mut self, obs: &[f32]) {
@@ -201,7 +202,7 @@ impl Agent for Cvpo {
         let unit_action = self.core.units.to_unit(action);
         CriticValues {
             reward: self.core.reward.values(obs, &unit_action),
-            cost: Some(self.cost.critic.values(obs, &unit_action)),
+            cost: Some(self.cost.critic().values(obs, &unit_action)),
         }
     }
 
@@ -226,7 +227,11 @@ impl Stateful for Cvpo {
         let mut state = PluginState::new();
         state
             .with_part("actor_adam", self.actor_adam.state()?)
-            .with_part("cost", self.cost.state()?)
+            .with_part("cost", {
+                let mut cost = PluginState::new();
+                self.cost.save_into(&mut cost)?;
+                cost
+            })
             .put("duals", self.duals);
         self.core.save_into(&mut state)?;
         save_store(&mut state, "actor", &self.actor_store);
@@ -238,7 +243,7 @@ impl Stateful for Cvpo {
         load_store(state, "actor", &self.actor_store)?;
         load_store(state, "old_actor", &self.old_store)?;
         self.actor_adam.load_state(&state.part("actor_adam")?)?;
-        self.cost.load_state(&state.part("cost")?)?;
+        self.cost.load_from(&state.part("cost")?)?;
         self.duals = state.get("duals")?;
         self.core.load_from(state)
     }

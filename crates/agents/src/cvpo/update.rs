@@ -50,11 +50,7 @@ pub fn update(
         &next_action,
         cvpo.config.gamma,
     );
-    let cost_gamma = cvpo.cost.gamma();
-    let cost_loss = cvpo
-        .cost
-        .critic
-        .td_step(batch, &batch.cost, &action, &next_action, cost_gamma);
+    let cost_loss = cvpo.cost.update_critic(batch, &action, &next_action);
 
     // ---- E-step ----
     let old = tch::no_grad(|| cvpo.old_actor.distribution(&batch.obs)); // [B, A] each
@@ -83,13 +79,13 @@ pub fn update(
         .expect("critic values are a float tensor")
     };
     let q = state_major(cvpo.core.reward.reduced_value(&flat_obs, &flat_action));
-    let q_cost = state_major(cvpo.cost.critic.reduced_value(&flat_obs, &flat_action));
+    let q_cost = state_major(cvpo.cost.critic().reduced_value(&flat_obs, &flat_action));
     let problem = DualProblem {
         q: &q,
         q_cost: &q_cost,
         samples,
         kl_bound: cvpo.config.e_step.kl,
-        cost_bound: cvpo.cost.threshold(),
+        cost_bound: cvpo.cost.discounted_bound(),
         max_dual: cvpo.config.e_step.max_dual,
     };
     let solution = problem.solve((cvpo.duals.eta, cvpo.duals.lambda));
@@ -142,13 +138,13 @@ pub fn update(
         cvpo.refresh_old_policy();
     }
     cvpo.core.reward.update_targets(cvpo.config.tau);
-    cvpo.cost.critic.update_targets(cvpo.config.tau);
+    cvpo.cost.update_targets(cvpo.config.tau);
     let (actor, rng) = (&cvpo.actor, &mut cvpo.core.sampling_rng);
     let policy = |states: &Tensor| {
         let noise = standard_normal(rng, states.size()[0] as usize, act_dim);
         actor.sample_clipped(states, &noise)
     };
-    cvpo.cost.after_update(replay, policy, metrics);
+    super::cost::after_update(&mut cvpo.cost, replay, policy, metrics);
 
     metrics.push(names::LOSS_REWARD_CRITIC, reward_loss);
     metrics.push(names::LOSS_COST_CRITIC, cost_loss);
