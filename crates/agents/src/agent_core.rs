@@ -22,6 +22,7 @@ pub const REWARD_SLOT: &str = "reward_critic";
 pub struct AgentCore {
     /// Env units ↔ the actor's (−1, 1) units.
     pub units: ActionUnits,
+    /// The action's dimension A.
     pub act_dim: usize,
     /// Exploration noise of training actions.
     pub exploration_rng: Rng,

@@ -32,7 +32,9 @@ pub struct CriticConfig {
 /// The two default slots of one critic block.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct CriticSlots {
+    /// The slot of the CriticEnsemble (`reward_critic.ensemble`).
     pub ensemble: &'static str,
+    /// The slot of its TargetReducer.
     pub reducer: &'static str,
 }
 

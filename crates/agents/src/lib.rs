@@ -20,6 +20,7 @@
 //! - [`actor`]: the policy config and the actor loss every agent shares.
 //! - [`agent_core`]: what SAC, TQC and TD3 share beyond their policy.
 //! - [`action_units`], [`noise`]: env ↔ actor units; seeded Gaussian noise.
+#![warn(missing_docs)]
 
 pub mod action_units;
 pub mod actor;

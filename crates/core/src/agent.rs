@@ -17,7 +17,9 @@ use crate::state::Stateful;
 /// What an agent is built for.
 #[derive(Clone, Debug, PartialEq)]
 pub struct AgentSpec {
+    /// The observations' box.
     pub observation_space: BoxSpace,
+    /// The actions' box, in the env's units.
     pub action_space: BoxSpace,
     /// The task's cost limit; constrained agents need it.
     pub cost_limit: Option<CostLimit>,
@@ -122,7 +124,9 @@ pub struct ProbeReport {
 /// `reward`: `[members, batch]`; `cost`: `[cost members, batch]`.
 #[derive(Debug)]
 pub struct CriticValues {
+    /// The reward critics' values, `[members, batch]`.
     pub reward: Tensor,
+    /// The cost critics' values, `[cost members, batch]`, for a constrained agent.
     pub cost: Option<Tensor>,
 }
 

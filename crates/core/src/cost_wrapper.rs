@@ -36,6 +36,7 @@ pub struct Readings {
     pub info: BTreeMap<String, f64>,
     /// `qpos[0:2]` before and after the step, when requested.
     pub position_before: Option<[f64; 2]>,
+    /// `qpos[0:2]` after the step.
     pub position_after: Option<[f64; 2]>,
     /// Seconds of simulated time per step (`env.unwrapped.dt`).
     pub dt: f64,
@@ -56,7 +57,9 @@ impl Readings {
 /// The reward and cost a wrapper gives a step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Shaped {
+    /// The reward the wrapper gives.
     pub reward: f64,
+    /// The cost the wrapper gives.
     pub cost: f64,
 }
 

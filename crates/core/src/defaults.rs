@@ -49,7 +49,9 @@ pub mod slots {
 /// One slot's default: a YAML block with a registered `type`.
 #[derive(Debug)]
 pub struct DefaultPlugin {
+    /// The slot it fills (`cost_critic.reducer`).
     pub slot: &'static str,
+    /// The block it fills the slot with, as YAML (`{type: aec}`).
     pub yaml: &'static str,
 }
 

@@ -11,8 +11,11 @@ use crate::space::BoxSpace;
 /// What one `step` returns.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Step {
+    /// The observation after the step.
     pub obs: Vec<f32>,
+    /// The step's reward.
     pub reward: f64,
+    /// The step's cost.
     pub cost: f64,
     /// A terminal state was reached (no bootstrapping past it).
     pub terminated: bool,

@@ -10,54 +10,86 @@ use std::path::PathBuf;
 pub enum Error {
     /// The config file does not exist.
     #[error("config file `{}` not found", path.display())]
-    ConfigNotFound { path: PathBuf },
+    ConfigNotFound {
+        /// The path as given.
+        path: PathBuf,
+    },
 
     /// The YAML could not be parsed; `message` carries the line and column.
     #[error("{source_name}: malformed YAML: {message}")]
     MalformedYaml {
+        /// The file, or the name of the text.
         source_name: String,
+        /// The parser's message, with line and column.
         message: String,
     },
 
     /// A key that no config type knows.
     #[error("unknown key `{key}`: {expected}")]
-    UnknownKey { key: String, expected: String },
+    UnknownKey {
+        /// The full key path.
+        key: String,
+        /// The keys valid there.
+        expected: String,
+    },
 
     /// A `type` that no plugin of this role registered.
     #[error("`{key}`: unknown type `{value}`; registered: {registered}")]
     UnknownType {
+        /// The `type` key's full path.
         key: String,
+        /// The type given.
         value: String,
+        /// The types registered for the role.
         registered: String,
     },
 
     /// A value of the wrong type, or missing.
     #[error("`{key}`: {message}")]
-    InvalidValue { key: String, message: String },
+    InvalidValue {
+        /// The full key path.
+        key: String,
+        /// What is wrong, and what would be right.
+        message: String,
+    },
 
     /// A value of the right type outside its valid range.
     #[error("`{key}` = {value} is out of range: expected {expected}")]
     OutOfRange {
+        /// The full key path.
         key: String,
+        /// The value given.
         value: String,
+        /// The valid range.
         expected: String,
     },
 
     /// A `--set` argument that is not `key=value`.
     #[error("override `{given}` is not of the form key.path=value")]
-    BadOverride { given: String },
+    BadOverride {
+        /// The argument as given.
+        given: String,
+    },
 
     /// A plugin name looked up in the registry that nobody registered.
     #[error("no {role} plugin named `{name}` is registered; registered: {registered}")]
     NotRegistered {
+        /// The role looked in.
         role: String,
+        /// The name looked up.
         name: String,
+        /// The names the role has.
         registered: String,
     },
 
     /// Two plugins registered the same name for one role.
     #[error("{role} `{name}` is registered twice")]
-    DuplicatePlugin { role: String, name: String },
+    DuplicatePlugin {
+        /// The role.
+        role: String,
+        /// The name registered twice.
+        name: String,
+    },
 
     /// An environment failed to reset or step, or returned malformed data.
     #[error("environment: {0}")]
@@ -69,11 +101,19 @@ pub enum Error {
 
     /// Saved state that lacks a value, a part or a tensor.
     #[error("state: the saved state lacks `{key}`")]
-    MissingState { key: String },
+    MissingState {
+        /// The key, part or tensor name.
+        key: String,
+    },
 
     /// A saved value that does not deserialise as the type that reads it.
     #[error("state: saved `{key}`: {message}")]
-    MalformedState { key: String, message: String },
+    MalformedState {
+        /// The key.
+        key: String,
+        /// The deserialiser's message.
+        message: String,
+    },
 
     /// A plugin slot left out of a config whose default plugin is not linked
     /// into this binary.
@@ -82,12 +122,22 @@ pub enum Error {
          binary; give the block a `type`, or call `aec_plugins::link_all()` (or link the crate \
          that declares the default)"
     )]
-    UnlinkedDefault { key: String, slot: String },
+    UnlinkedDefault {
+        /// The block's full key path.
+        key: String,
+        /// The slot whose default is missing.
+        slot: String,
+    },
 
     /// A run that stopped early (interrupt or pause) where a finished one was
     /// expected.
     #[error("the run stopped at step {step}; its checkpoint {} continues it", checkpoint.display())]
-    Stopped { step: u64, checkpoint: PathBuf },
+    Stopped {
+        /// The step the run stopped at.
+        step: u64,
+        /// The checkpoint written then.
+        checkpoint: PathBuf,
+    },
 
     /// A resumed run whose config differs from its checkpoint's at keys the
     /// saved state depends on.
@@ -107,13 +157,21 @@ pub enum Error {
 
     /// A metric name that would corrupt `metrics.csv`.
     #[error("metric name {name:?}: {reason}")]
-    BadMetricName { name: String, reason: &'static str },
+    BadMetricName {
+        /// The name.
+        name: String,
+        /// What in it is not allowed.
+        reason: &'static str,
+    },
 
     /// A loss, coefficient or controller output that is NaN or infinite.
     #[error("`{quantity}` is {value} at step {step}; the run stopped. {kept}")]
     NonFinite {
+        /// The metric name of the quantity.
         quantity: String,
+        /// Its value, NaN or ±∞.
         value: f64,
+        /// The step it was computed at.
         step: u64,
         /// What of the run is kept, and how to continue.
         kept: String,
@@ -125,30 +183,53 @@ pub enum Error {
          `agent.cost_critic` of an unconstrained agent, is absent, not default); add the whole \
          block in the file, or set it first with `--set '{block}={{}}'` for its defaults"
     )]
-    NoSuchBlock { key: String, block: String },
+    NoSuchBlock {
+        /// The override's key.
+        key: String,
+        /// The block it needs.
+        block: String,
+    },
 
     /// A path given as a run directory that is none.
     #[error("{} is not a run directory: {reason}", path.display())]
-    NotARunDirectory { path: PathBuf, reason: &'static str },
+    NotARunDirectory {
+        /// The path given.
+        path: PathBuf,
+        /// What it lacks.
+        reason: &'static str,
+    },
 
     /// A path given as a config file that is a folder.
     #[error(
         "`{}` is a folder, not a config file; give a YAML file{hint}",
         path.display()
     )]
-    ConfigIsFolder { path: PathBuf, hint: String },
+    ConfigIsFolder {
+        /// The folder given.
+        path: PathBuf,
+        /// A config file inside it to try, if any.
+        hint: String,
+    },
 
     /// A checkpoint asked for by step that the run does not hold.
     #[error("{} holds no checkpoint of step {step}; it holds {available}", folder.display())]
     NoSuchCheckpoint {
+        /// The run folder.
         folder: PathBuf,
+        /// The step asked for.
         step: u64,
+        /// The steps it holds.
         available: String,
     },
 
     /// A run folder with no checkpoint that verifies.
     #[error("no usable checkpoint in {}: {reason}", folder.display())]
-    NoCheckpoint { folder: PathBuf, reason: String },
+    NoCheckpoint {
+        /// The run folder.
+        folder: PathBuf,
+        /// Why none is usable.
+        reason: String,
+    },
 
     /// A resumed run whose config no longer fits its checkpoint.
     #[error("cannot resume: {0}")]
@@ -164,7 +245,9 @@ pub enum Error {
     /// chain does not repeat it.
     #[error("{}: {cause}", path.display())]
     Io {
+        /// The file or folder.
         path: PathBuf,
+        /// The operating system's error.
         cause: std::io::Error,
     },
 }

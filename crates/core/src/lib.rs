@@ -11,6 +11,7 @@
 //! implements the pair and declares itself once with [`plugin!`]: its name,
 //! summary, metrics and config. The defaults of the slots an agent leaves
 //! empty are declared by whichever crate links the plugins ([`defaults`]).
+#![warn(missing_docs)]
 
 pub mod agent;
 pub mod check;

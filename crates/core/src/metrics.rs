@@ -42,23 +42,41 @@ pub fn in_slot(slot: &str, name: &str) -> String {
 
 /// The public metric names, as they appear in `metrics.csv` and TensorBoard.
 pub mod names {
+    /// The return of a finished training episode.
     pub const TRAIN_EPISODE_RETURN: &str = "train/episode_return";
+    /// The cost of a finished training episode.
     pub const TRAIN_EPISODE_COST: &str = "train/episode_cost";
+    /// Mean return of the deterministic policy's evaluation.
     pub const EVAL_RETURN: &str = "eval/return";
+    /// Mean cost per episode of the deterministic policy's evaluation.
     pub const EVAL_COST: &str = "eval/cost";
+    /// Its mean cost return discounted at γ_c.
     pub const EVAL_DISCOUNTED_COST: &str = "eval/discounted_cost";
+    /// Mean return of the stochastic policy's evaluation.
     pub const EVAL_STOCHASTIC_RETURN: &str = "eval/stochastic_return";
+    /// Mean cost per episode of the stochastic policy's evaluation.
     pub const EVAL_STOCHASTIC_COST: &str = "eval/stochastic_cost";
+    /// Its mean cost return discounted at γ_c.
     pub const EVAL_STOCHASTIC_DISCOUNTED_COST: &str = "eval/stochastic_discounted_cost";
+    /// The actor's loss.
     pub const LOSS_ACTOR: &str = "loss/actor";
+    /// The reward critics' TD loss.
     pub const LOSS_REWARD_CRITIC: &str = "loss/reward_critic";
+    /// The cost critics' TD loss.
     pub const LOSS_COST_CRITIC: &str = "loss/cost_critic";
+    /// The Lagrange multiplier β.
     pub const CONSTRAINT_BETA: &str = "constraint/beta";
+    /// The estimate Ĵc that β follows.
     pub const CONSTRAINT_JC_ESTIMATE: &str = "constraint/jc_estimate";
+    /// The limit on Ĵc's measure.
     pub const CONSTRAINT_LIMIT: &str = "constraint/limit";
+    /// The reward critics' bias against Monte-Carlo returns (eq. 7).
     pub const PROBE_Q_BIAS: &str = "probe/q_bias";
+    /// The cost critics' bias against Monte-Carlo cost returns (eq. 7).
     pub const PROBE_C_BIAS: &str = "probe/c_bias";
+    /// The entropy coefficient α.
     pub const ENTROPY_ALPHA: &str = "entropy/alpha";
+    /// Environment steps per second since the last row.
     pub const PERF_STEPS_PER_S: &str = "perf/steps_per_s";
 
     /// Every public name, in the column order of `metrics.csv`.
@@ -87,8 +105,11 @@ pub mod names {
     /// episode and the discounted cost return.
     #[derive(Clone, Copy, Debug, PartialEq, Eq)]
     pub struct EvalColumns {
+        /// The return column.
         pub ret: &'static str,
+        /// The cost-per-episode column.
         pub cost: &'static str,
+        /// The discounted cost column.
         pub discounted_cost: &'static str,
     }
 

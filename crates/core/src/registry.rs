@@ -16,11 +16,17 @@ use crate::error::{Error, Result};
 /// The roles (and the two non-role registries) a plugin can fill.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 pub enum Role {
+    /// N critics evaluated in one call.
     CriticEnsemble,
+    /// Reduces the members' target values to the TD target.
     TargetReducer,
+    /// Updates the Lagrange multiplier β.
     MultiplierController,
+    /// Holds the states Ĵc is estimated on.
     StartStateBuffer,
+    /// An environment.
     Env,
+    /// A learner.
     Agent,
     /// The gymnasium bridge's cost wrappers (`env.cost`).
     CostWrapper,
@@ -48,6 +54,7 @@ impl fmt::Display for Role {
 /// One registered plugin.
 #[derive(Debug)]
 pub struct PluginEntry {
+    /// The role it fills.
     pub role: Role,
     /// The YAML `type` (also its typetag name).
     pub name: &'static str,

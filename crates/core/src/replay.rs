@@ -89,6 +89,7 @@ impl ReplayBuffer {
         f32s * std::mem::size_of::<f32>() + self.episode_start.capacity()
     }
 
+    /// Transitions held.
     pub fn len(&self) -> usize {
         self.len
     }

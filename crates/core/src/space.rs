@@ -8,7 +8,9 @@ use crate::error::{Error, Result};
 /// observation spaces; action spaces must be bounded.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BoxSpace {
+    /// The lower bounds.
     pub low: Vec<f32>,
+    /// The upper bounds.
     pub high: Vec<f32>,
 }
 

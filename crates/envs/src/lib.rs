@@ -8,6 +8,7 @@
 //!
 //! All three share [`point_mass::PointMass`]: action = force in [−1, 1]²,
 //! linear damping, `dt = 0.1`, terminal speed 2 per axis.
+#![warn(missing_docs)]
 
 pub mod point_circle;
 pub mod point_goal;

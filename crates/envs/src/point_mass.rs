@@ -13,7 +13,9 @@ pub const DAMPING: f64 = 0.5;
 /// A point in the plane with velocity, pushed by a bounded force.
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PointMass {
+    /// Position (x, y).
     pub position: [f64; 2],
+    /// Velocity (vx, vy).
     pub velocity: [f64; 2],
 }
 

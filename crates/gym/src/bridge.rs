@@ -29,9 +29,11 @@ pub enum CostSource {
 pub struct MakeSpec {
     /// `gymnasium` or `safety_gymnasium`.
     pub kind: &'static str,
+    /// The environment id (`Hopper-v4`).
     pub id: String,
     /// Keyword arguments of `make`, as JSON.
     pub kwargs_json: String,
+    /// The time limit, if the task sets one.
     pub max_episode_steps: Option<usize>,
     /// Python modules to import first (they register custom ids).
     pub imports: Vec<String>,

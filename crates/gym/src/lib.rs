@@ -7,6 +7,7 @@
 //! - [`bridge`]: stepping a Python environment with one GIL hold per step.
 //! - [`python`]: the embedded interpreter and its packages (`.venv-gym/`).
 //! - [`overhead`]: what the bridge adds to a Python step loop.
+#![warn(missing_docs)]
 
 pub mod bridge;
 pub mod envs;

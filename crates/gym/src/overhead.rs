@@ -14,7 +14,9 @@ use crate::python::{env_error, shim};
 /// Seconds for `steps` steps, both ways.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Overhead {
+    /// Stepping in Python alone.
     pub python_s: f64,
+    /// Stepping through the bridge.
     pub bridge_s: f64,
 }
 

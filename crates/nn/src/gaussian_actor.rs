@@ -23,7 +23,9 @@ pub struct GaussianActor {
 /// A diagonal Gaussian, `[batch, act_dim]` each.
 #[derive(Debug)]
 pub struct Gaussian {
+    /// The mean, `[batch, act_dim]`.
     pub mean: Tensor,
+    /// The standard deviation, `[batch, act_dim]`.
     pub std: Tensor,
 }
 

@@ -13,6 +13,7 @@
 //! - [`DeterministicActor`]: TD3's tanh-bounded policy.
 //! - [`GaussianActor`]: CVPO's Gaussian policy, and MPO's decoupled KL
 //!   ([`decoupled_gaussian_kl`]).
+#![warn(missing_docs)]
 
 pub mod adam;
 pub mod critic;

@@ -8,6 +8,7 @@ use crate::Mlp;
 /// smoothly into them with a tanh (as CleanRL does) rather than clipped, so the
 /// gradient never vanishes at the edges.
 pub const LOG_STD_MIN: f64 = -5.0;
+/// The largest log standard deviation.
 pub const LOG_STD_MAX: f64 = 2.0;
 
 /// A reparameterised sample and its log-probability.

@@ -13,6 +13,7 @@
 //! YAML text, JSON text to dicts, paths) and carries the docstrings and type
 //! stubs users read; this module stays a thin layer over `aec-lab`, the
 //! library the `aec` command line is built on.
+#![warn(missing_docs)]
 
 mod errors;
 mod experiments;

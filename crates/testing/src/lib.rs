@@ -9,6 +9,7 @@
 //! child process of the same test binary instead, so that the harness's
 //! threads (one per core) run as many of them at once, each with a process
 //! of its own.
+#![warn(missing_docs)]
 
 use std::process::Command;
 

@@ -79,7 +79,9 @@ pub struct Loaded {
     pub path: PathBuf,
     /// The config it was written under (YAML).
     pub config: String,
+    /// The trainer's state: step, cursors, generators, log positions.
     pub trainer: TrainerState,
+    /// The agent's state, its plugins' included.
     pub agent: PluginState,
     /// Restores the replay buffer; kept apart so that a buffer sized from
     /// the config receives the contents.

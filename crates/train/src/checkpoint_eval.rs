@@ -27,10 +27,13 @@ pub struct EvalRequest {
 /// A checkpoint's evaluation, as `aec eval` prints it.
 #[derive(Clone, Debug, Serialize)]
 pub struct CheckpointEvaluation {
+    /// The checkpoint evaluated.
     pub checkpoint: PathBuf,
+    /// Its step.
     pub step: u64,
     /// `deterministic` or `stochastic`.
     pub policy: &'static str,
+    /// The evaluation.
     pub eval: EvalSummary,
 }
 

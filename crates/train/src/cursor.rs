@@ -15,13 +15,15 @@ pub struct Cursor {
     pub obs: Vec<f32>,
     /// Whether `obs` starts an episode.
     pub episode_start: bool,
-    /// Return and cost of the episode in progress so far.
+    /// The return of the episode in progress so far.
     pub episode_return: f64,
+    /// Its cost so far.
     pub episode_cost: f64,
-    /// The episode's cost return so far, discounted at the cost measure's
-    /// γ, the discount its next step gets, and its steps.
+    /// Its cost return so far, discounted at the cost measure's γ.
     pub episode_discounted_cost: f64,
+    /// The discount its next step's cost gets.
     pub episode_discount: f64,
+    /// Its steps so far.
     pub episode_steps: usize,
     /// Warm-up actions.
     pub explore_rng: Rng,

@@ -12,7 +12,9 @@ use crate::metrics_log::MetricsLog;
 /// Per-episode results of one evaluation.
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct Evaluation {
+    /// Each episode's return.
     pub returns: Vec<f64>,
+    /// Each episode's cost.
     pub costs: Vec<f64>,
     /// Cost returns discounted with the cost measure's γ (the cost critic's
     /// γ_c, or the limit's), comparable to a discounted limit.
@@ -43,7 +45,10 @@ pub enum EvalPolicy {
     /// their noise from a generator seeded with this value, so that every
     /// evaluation of a run draws the same noise and training's own streams
     /// are untouched.
-    Stochastic { noise_seed: u64 },
+    Stochastic {
+        /// The seed of the action noise.
+        noise_seed: u64,
+    },
 }
 
 /// Runs `episodes` episodes of `policy`; episode `i` starts from
@@ -103,9 +108,11 @@ pub(crate) const EVAL_MAX_STEPS: usize = 10_000;
 /// The fixed settings of every evaluation in a run.
 #[derive(Clone, Copy, Debug)]
 pub struct EvalPlan {
+    /// Episodes per evaluation.
     pub episodes: usize,
     /// Reset seed of the first episode.
     pub seed: u64,
+    /// Steps after which an episode is cut.
     pub max_steps: usize,
     /// The discount of `eval/discounted_cost`.
     pub cost_gamma: f64,
@@ -114,7 +121,9 @@ pub struct EvalPlan {
 /// Both policies' evaluations at one point of a run.
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct EvalPair {
+    /// The deterministic policy's.
     pub deterministic: Evaluation,
+    /// The stochastic policy's.
     pub stochastic: Evaluation,
 }
 

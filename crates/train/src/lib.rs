@@ -18,6 +18,7 @@
 //! | [`summary`] | `summary.json` |
 //! | `progress` | the progress bar or lines |
 //! | [`run_dir`], [`metrics_log`], [`tensorboard`] | `config.yaml`, `metrics.csv`, `tb/` |
+#![warn(missing_docs)]
 
 pub mod checkpoint;
 pub mod checkpoint_eval;

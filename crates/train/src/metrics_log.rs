@@ -29,9 +29,11 @@ pub struct MetricsLog {
 /// same next row as one that never stopped.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct LogPosition {
+    /// Bytes of `metrics.csv` written.
     pub csv_bytes: u64,
     /// The event file's name under `tb/`.
     pub events_file: String,
+    /// Bytes of the event file written.
     pub events_bytes: u64,
     /// `(metric, sum, count)`, sorted by metric.
     pub pending: Vec<(String, f64, u64)>,
@@ -191,6 +193,8 @@ impl MetricsLog {
             .collect()
     }
 
+    /// Writes the pending means as the row of `step` to `metrics.csv` and
+    /// TensorBoard, and returns them.
     pub fn write_row(&mut self, step: u64) -> Result<HashMap<String, f64>> {
         let means: HashMap<String, f64> = self
             .pending

@@ -13,11 +13,15 @@ use crate::evaluation::Evaluation;
 /// `summary.json`.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Summary {
+    /// Environment steps trained.
     pub steps: u64,
     #[serde(default = "not_recorded")]
+    /// Wall-clock seconds of the run.
     pub wall_s: f64,
     #[serde(default = "not_recorded")]
+    /// Steps per wall-clock second.
     pub steps_per_s: f64,
+    /// The deterministic policy's final evaluation.
     pub eval: EvalSummary,
     /// The same evaluation of the stochastic (training) policy; in a
     /// summary written before it existed, an evaluation of no episodes
@@ -36,15 +40,21 @@ pub struct Summary {
 /// episodes.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct EvalSummary {
+    /// Mean return.
     pub return_mean: f64,
     #[serde(default = "not_recorded")]
+    /// Standard deviation of the returns.
     pub return_std: f64,
+    /// Mean cost per episode.
     pub cost_mean: f64,
     #[serde(default = "not_recorded")]
+    /// Standard deviation of the costs.
     pub cost_std: f64,
     #[serde(default = "not_recorded")]
+    /// Mean cost return discounted at γ_c.
     pub discounted_cost_mean: f64,
     #[serde(default)]
+    /// Episodes evaluated.
     pub episodes: usize,
 }
 
@@ -118,7 +128,9 @@ impl Summary {
 /// evaluation of the stochastic policy met the limit.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct LimitSummary {
+    /// The configured limit b.
     pub limit: f64,
+    /// Per episode or discounted.
     pub kind: aec_core::LimitKind,
     /// A discounted limit's discount.
     #[serde(default, skip_serializing_if = "Option::is_none")]

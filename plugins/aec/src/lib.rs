@@ -7,6 +7,7 @@
 //!   corrected so that an over-estimate lowers K.
 //! - [`theory`]: a Monte-Carlo check of Theorem 1 and the closed forms that
 //!   replace its printed bounds.
+#![warn(missing_docs)]
 
 pub mod reducer;
 pub mod theory;

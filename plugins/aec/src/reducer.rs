@@ -19,8 +19,11 @@ pub const METRIC_BIAS: &str = "aec/bias";
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct KGains {
+    /// Proportional gain.
     pub kp: f64,
+    /// Integral gain.
     pub ki: f64,
+    /// Derivative gain.
     pub kd: f64,
 }
 
@@ -170,8 +173,11 @@ pub struct KController {
 /// run takes its gains from the config.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct KState {
+    /// The integral term's sum.
     pub integral: f64,
+    /// The previous error, for the derivative.
     pub previous: Option<f64>,
+    /// The current K.
     pub k: i64,
 }
 

@@ -41,18 +41,26 @@ pub enum SelectionMode {
 /// One Monte-Carlo experiment.
 #[derive(Clone, Debug, Serialize)]
 pub struct TheorySetup {
+    /// N, the members.
     pub n: usize,
+    /// M, the actions a' is chosen among.
     pub m: usize,
+    /// τ: member errors uniform on [−τ, τ].
     pub tau: f64,
+    /// The discount γ.
     pub gamma: f64,
+    /// How a' is chosen.
     pub mode: SelectionMode,
+    /// Monte-Carlo samples.
     pub samples: usize,
+    /// The generator's seed.
     pub seed: u64,
 }
 
 /// E[Z^{N,K}] for one K.
 #[derive(Clone, Debug, Serialize)]
 pub struct TheoryRow {
+    /// K.
     pub k: i64,
     /// The Monte-Carlo mean.
     pub mean: f64,
@@ -65,6 +73,7 @@ pub struct TheoryRow {
 /// The bounds that hold for any selection rule.
 #[derive(Clone, Debug, Serialize)]
 pub struct TheoryBounds {
+    /// t_{M,N}, the theorem's constant.
     pub t_mn: f64,
     /// `E[Z^{N,N−1}] ≥ γτ(2t − 1)`.
     pub lower_bound_at_k_max: f64,
@@ -77,8 +86,11 @@ pub struct TheoryBounds {
 /// The whole table.
 #[derive(Clone, Debug, Serialize)]
 pub struct TheoryReport {
+    /// The experiment.
     pub setup: TheorySetup,
+    /// One row per K.
     pub rows: Vec<TheoryRow>,
+    /// The bounds.
     pub bounds: TheoryBounds,
     /// Whether the means increase strictly with K.
     pub monotone_in_k: bool,

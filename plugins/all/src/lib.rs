@@ -23,6 +23,7 @@
 //!
 //! The gymnasium bridge (`aec-gym`) embeds Python, so it is linked by the
 //! binaries that want it (the `aec` CLI) rather than by this crate.
+#![warn(missing_docs)]
 
 use aec_core::default_plugin;
 use aec_core::defaults::slots;

@@ -9,6 +9,7 @@
 //! | MultiplierController | `fixed` | a constant β |
 //! | MultiplierController | `lagrangian` | gradient ascent on β or log β |
 //! | StartStateBuffer | `replay` | replay states (the "w/o FCB" baseline) |
+#![warn(missing_docs)]
 
 pub mod mlp_ensemble;
 pub mod multipliers;

@@ -9,8 +9,11 @@ use tch::{Kind, Tensor};
 /// Which fixed reduction over members.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Reduction {
+    /// The members' minimum.
     Min,
+    /// The members' maximum.
     Max,
+    /// The members' mean.
     Mean,
 }
 

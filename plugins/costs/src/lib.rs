@@ -14,6 +14,7 @@
 //!
 //! [`Needs`]: aec_core::Needs
 //! [`Readings`]: aec_core::Readings
+#![warn(missing_docs)]
 
 pub mod circle;
 pub mod info;

@@ -2,6 +2,7 @@
 //! first observation of every training episode. J_c is then estimated as
 //! `E_{s0 ~ FCB}[C(s0, π(s0))]`, which is what the limit b bounds, instead of
 //! the mean of C over replay states, most of which are not start states.
+#![warn(missing_docs)]
 
 use aec_core::plugin::BuildContext;
 use aec_core::rng::Rng;

@@ -24,6 +24,7 @@
 //!
 //! The gains come from the config; only I, the EMAs, the cost history and β
 //! are saved, so a resumed run with new gains applies them to that state.
+#![warn(missing_docs)]
 
 use std::collections::VecDeque;
 

@@ -4,6 +4,7 @@
 //! |---|---|---|
 //! | CriticEnsemble | `quantile` | N1 networks, each with N2 quantile atoms: `[N1, B, N2]` |
 //! | TargetReducer | `tqc_truncation` | pools the N1·N2 atoms and keeps the smallest N1·(N2 − d) |
+#![warn(missing_docs)]
 
 pub mod quantile_ensemble;
 pub mod truncation;

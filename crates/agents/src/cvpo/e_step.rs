@@ -31,7 +31,9 @@
 /// The E-step's problem: `q`, `q_cost` are `[B, K]` row-major (state-major).
 #[derive(Clone, Copy, Debug)]
 pub struct DualProblem<'a> {
+    /// Q(s, a_k) of the sampled actions, `[B, K]`.
     pub q: &'a [f64],
+    /// Q_c(s, a_k), `[B, K]`.
     pub q_cost: &'a [f64],
     /// K, the actions per state.
     pub samples: usize,
@@ -50,8 +52,11 @@ pub const ETA_MIN: f64 = 1e-6;
 /// statistics there.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DualPoint {
+    /// The temperature η.
     pub eta: f64,
+    /// The cost multiplier λ.
     pub lambda: f64,
+    /// The dual's value g(η, λ).
     pub value: f64,
     /// `[∂g/∂η, ∂g/∂λ]`.
     pub gradient: [f64; 2],
@@ -66,6 +71,7 @@ pub struct DualPoint {
 /// The solution of one E-step.
 #[derive(Clone, Debug, PartialEq)]
 pub struct DualSolution {
+    /// The dual at the solution.
     pub point: DualPoint,
     /// Newton iterations taken.
     pub iterations: usize,

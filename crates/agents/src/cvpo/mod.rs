@@ -36,14 +36,23 @@ use crate::noise::standard_normal;
 
 /// The metrics CVPO reports itself, beside its critics' plugins.
 pub mod metric_names {
+    /// The E-step's temperature η.
     pub const ETA: &str = "cvpo/eta";
+    /// The E-step's cost multiplier λ.
     pub const LAMBDA: &str = "cvpo/lambda";
+    /// mean_s KL(q ‖ π_old) of the E-step's solution.
     pub const E_STEP_KL: &str = "cvpo/e_step_kl";
+    /// mean_s E_q[Q_c] of the E-step's solution.
     pub const E_STEP_COST: &str = "cvpo/e_step_cost";
+    /// The weights' effective sample size, mean over states.
     pub const ESS: &str = "cvpo/ess";
+    /// The M-step's KL of the mean from π_old.
     pub const KL_MEAN: &str = "cvpo/kl_mean";
+    /// The M-step's KL of the standard deviation from π_old.
     pub const KL_STD: &str = "cvpo/kl_std";
+    /// The M-step's multiplier of the mean's KL bound.
     pub const ALPHA_MEAN: &str = "cvpo/alpha_mean";
+    /// The M-step's multiplier of the standard deviation's KL bound.
     pub const ALPHA_STD: &str = "cvpo/alpha_std";
     /// All of them, in column order.
     pub const ALL: [&str; 9] = [

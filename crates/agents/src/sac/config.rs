@@ -73,6 +73,7 @@ pub struct SacFamilyConfig<P: SacPreset> {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cost_critic: Option<ConstraintConfig>,
     #[serde(skip)]
+    /// Which preset (SAC or TQC) filled the defaults; not a key.
     pub preset: PhantomData<P>,
 }
 

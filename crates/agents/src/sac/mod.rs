@@ -28,10 +28,15 @@ use crate::critic::ActorValue;
 /// The hyper-parameters an update reads, copied out of the config.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SacSettings {
+    /// The reward discount γ.
     pub gamma: f64,
+    /// Polyak coefficient τ of the target critics.
     pub tau: f64,
+    /// Transitions per update.
     pub batch_size: usize,
+    /// Whether the entropy coefficient α is tuned.
     pub learn_alpha: bool,
+    /// How the actor reads the reward critics.
     pub actor_value: ActorValue,
 }
 

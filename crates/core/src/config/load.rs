@@ -23,7 +23,12 @@ pub enum Source<'a> {
     /// A YAML file on disk.
     File(&'a Path),
     /// YAML text, e.g. the embedded default; `name` is used in messages.
-    Text { name: &'a str, text: &'a str },
+    Text {
+        /// The name messages give it.
+        name: &'a str,
+        /// The YAML.
+        text: &'a str,
+    },
 }
 
 /// Loads a run config from `source`, applies `overrides` (`key.path=value`,

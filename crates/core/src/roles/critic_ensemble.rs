@@ -12,7 +12,9 @@ use crate::state::Stateful;
 /// What a critic ensemble is built for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct CriticSpec {
+    /// The observation's dimension.
     pub obs_dim: usize,
+    /// The action's dimension.
     pub act_dim: usize,
     /// The hidden layers' matmuls (`train.precision`).
     pub precision: Precision,

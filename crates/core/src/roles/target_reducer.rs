@@ -12,7 +12,9 @@ use crate::state::Stateful;
 /// The ensemble a reducer is built for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ReducerSpec {
+    /// N, the ensemble's members.
     pub members: usize,
+    /// Atoms per member: 1 for scalar critics.
     pub atoms: usize,
 }
 
