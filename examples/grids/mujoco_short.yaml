@@ -17,6 +17,7 @@ set:
   train.threads: 1
   train.steps: 20000
   train.checkpoint_every: 5000
+  agent.cost_critic.probe_every: 500   # 20 probes after the 10k warm-up steps, for AEC's K
 include:
   - {task: swimmer_velocity, algorithm: aecsac, variant: aecsac_no_aec, set: {agent.cost_critic.reducer: {type: mean}}}
   - {task: swimmer_velocity, algorithm: aecsac, variant: aecsac_no_fcb, set: {agent.cost_critic.start_states: {type: replay}}}

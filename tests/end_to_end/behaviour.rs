@@ -17,11 +17,45 @@ const RENAMED: &[(&str, &str)] = &[
 const TIMING: &[&str] = &["perf/steps_per_s"];
 
 /// Metrics added since a fixture was recorded, which it cannot hold: the
-/// stochastic policy's evaluation, logged beside the deterministic one.
+/// stochastic policy's evaluation, logged beside the deterministic one; the
+/// ensembles' spread at their targets; the probe's standard error.
 const ADDED: &[&str] = &[
     "eval/stochastic_return",
     "eval/stochastic_cost",
     "eval/stochastic_discounted_cost",
+    "reward_critic/spread_std",
+    "reward_critic/spread_range",
+    "reward_critic/reachable_correction",
+    "cost_critic/spread_std",
+    "cost_critic/spread_range",
+    "cost_critic/reachable_correction",
+    "probe/c_bias_se",
+];
+
+/// The settings of the presets when the fixtures were recorded, where they
+/// changed since: one rollout per probe, and AEC's controller counting
+/// members with the gains of then. The code paths they select are the ones
+/// the fixtures recorded.
+const RECORDED_SETTINGS: &[(&str, &[&str])] = &[
+    ("td3lag", &["agent.cost_critic.probe_episodes=1"]),
+    (
+        "aecsac",
+        &[
+            "agent.cost_critic.probe_episodes=1",
+            "agent.cost_critic.reducer.units=members",
+            "agent.cost_critic.reducer.pid.kp=2.0",
+            "agent.cost_critic.reducer.pid.ki=0.5",
+        ],
+    ),
+    (
+        "aectqc",
+        &[
+            "agent.cost_critic.probe_episodes=1",
+            "agent.cost_critic.reducer.units=members",
+            "agent.cost_critic.reducer.pid.kp=2.0",
+            "agent.cost_critic.reducer.pid.ki=0.5",
+        ],
+    ),
 ];
 
 /// The fixtures of this host's CPU vendor. Pinned to AVX2, MKL still takes
@@ -117,6 +151,11 @@ fn replays_bit_for_bit(algorithm: &str) {
     }
     if algorithm != "sac" {
         command.args(["--set", "agent.cost_critic.probe_every=1000"]);
+    }
+    for (_, sets) in RECORDED_SETTINGS.iter().filter(|(a, _)| *a == algorithm) {
+        for set in *sets {
+            command.args(["--set", set]);
+        }
     }
     let output = command.output().unwrap();
     assert!(

@@ -118,6 +118,9 @@ pub struct ConstraintConfig {
     pub probe_horizon: usize,
     /// A probe keeps pairs whose missing tail weighs at most this.
     pub probe_tail_weight: f64,
+    /// Rollouts per probe, each from its own reset; their spread gives the
+    /// bias's standard error, which AEC's dead band reads.
+    pub probe_episodes: usize,
 }
 
 impl Default for ConstraintConfig {
@@ -136,6 +139,7 @@ impl Default for ConstraintConfig {
             probe_every: 5_000,
             probe_horizon: 1_000,
             probe_tail_weight: 0.05,
+            probe_episodes: 4,
         }
     }
 }
@@ -162,6 +166,7 @@ impl ConstraintConfig {
         check::at_least(path, "jc_every", self.jc_every, 1)?;
         check::at_least(path, "jc_batch", self.jc_batch, 1)?;
         check::at_least(path, "probe_horizon", self.probe_horizon, 1)?;
+        check::at_least(path, "probe_episodes", self.probe_episodes, 1)?;
         check::closed(path, "probe_tail_weight", self.probe_tail_weight, 0.0, 1.0)
     }
 
@@ -180,6 +185,7 @@ impl ConstraintConfig {
                 every: self.probe_every,
                 horizon: self.probe_horizon,
                 tail_weight: self.probe_tail_weight,
+                episodes: self.probe_episodes,
             },
         }
     }

@@ -151,6 +151,7 @@ impl CostSide {
             bias: report.c_bias,
             mc_mean: report.mc_cost_mean,
             scale: self.bias_scale,
+            standard_error: report.c_bias_se,
         });
     }
 

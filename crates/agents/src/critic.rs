@@ -5,8 +5,10 @@
 //! each written once, and a `quantile` ensemble trains the same way wherever
 //! it is plugged in.
 
+use std::cell::Cell;
+
 use aec_core::defaults;
-use aec_core::metrics::in_slot;
+use aec_core::metrics::{in_slot, names};
 use aec_core::{
     check, Batch, BuildContext, CriticEnsemble, CriticEnsembleConfig, CriticSpec, Metrics,
     PluginState, ReducerSpec, Result, TargetReducer, TargetReducerConfig,
@@ -111,6 +113,41 @@ pub struct Critic {
     ensemble: Box<dyn CriticEnsemble>,
     reducer: Box<dyn TargetReducer>,
     slot: &'static str,
+    /// The ensemble's spread at the last target, for ensembles of more
+    /// than one pooled value ([`names::critic`]). A `Cell`, since the target
+    /// is computed through `&self`.
+    spread: Cell<Option<Spread>>,
+}
+
+/// How far an ensemble's members disagree at a batch of target pairs, in
+/// the critic's units, each the mean over the batch ([`names::critic`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Spread {
+    /// The standard deviation across members of their values (each
+    /// member's mean over atoms; the population form, over N).
+    pub std: f64,
+    /// The members' largest minus smallest value.
+    pub range: f64,
+    /// The largest minus the smallest pooled value: AEC's kept mean at
+    /// K = +(pooled − 1) minus at K = −(pooled − 1).
+    pub reachable_correction: f64,
+}
+
+impl Spread {
+    /// The spread of `values: [members, batch, atoms]`.
+    pub fn of(values: &Tensor) -> Spread {
+        let mean = |t: Tensor| t.mean(Kind::Double).double_value(&[]);
+        let members = values.mean_dim([2i64].as_slice(), false, Kind::Float); // [N, B]
+        Spread {
+            std: mean(members.std_dim([0i64].as_slice(), false, false)),
+            range: mean(
+                members.amax([0i64].as_slice(), false) - members.amin([0i64].as_slice(), false),
+            ),
+            reachable_correction: mean(
+                values.amax([0i64, 2].as_slice(), false) - values.amin([0i64, 2].as_slice(), false),
+            ),
+        }
+    }
 }
 
 impl Critic {
@@ -134,15 +171,26 @@ impl Critic {
             ensemble,
             reducer,
             slot,
+            spread: Cell::new(None),
         })
     }
 
+    /// Whether the ensemble pools more than one value, so that its spread
+    /// is logged.
+    fn pools_several(&self) -> bool {
+        self.ensemble.members() * self.ensemble.atoms() > 1
+    }
+
     /// The reduced target critics at the next pairs, `[B, kept]`, outside
-    /// the autograd graph: `reduce(Q'(s', a'))`.
+    /// the autograd graph: `reduce(Q'(s', a'))`. Keeps the members' spread
+    /// there for [`Critic::metrics`].
     pub fn target(&self, next_obs: &Tensor, next_action: &Tensor) -> Tensor {
         tch::no_grad(|| {
-            self.reducer
-                .reduce(&self.ensemble.forward_target(next_obs, next_action))
+            let values = self.ensemble.forward_target(next_obs, next_action); // [N, B, atoms]
+            if self.pools_several() {
+                self.spread.set(Some(Spread::of(&values)));
+            }
+            self.reducer.reduce(&values)
         })
     }
 
@@ -225,18 +273,35 @@ impl Critic {
         self.reducer.observe_bias(feedback);
     }
 
-    /// The reducer's metric names under this critic's slot.
+    /// The reducer's metric names and the spread's under this critic's slot.
     pub fn metric_names(&self) -> Vec<String> {
+        let spread = if self.pools_several() {
+            names::critic::ALL.as_slice()
+        } else {
+            &[]
+        };
         self.reducer
             .metric_names()
             .into_iter()
+            .chain(spread.iter().copied())
             .map(|name| in_slot(self.slot, name))
             .collect()
     }
 
-    /// Logs the reducer's metrics under this critic's slot.
+    /// Logs the reducer's metrics and the last target's spread under this
+    /// critic's slot.
     pub fn metrics(&self, out: &mut Metrics) {
-        out.scoped(self.slot, |out| self.reducer.metrics(out));
+        out.scoped(self.slot, |out| {
+            self.reducer.metrics(out);
+            if let Some(spread) = self.spread.get() {
+                out.push(names::critic::SPREAD_STD, spread.std);
+                out.push(names::critic::SPREAD_RANGE, spread.range);
+                out.push(
+                    names::critic::REACHABLE_CORRECTION,
+                    spread.reachable_correction,
+                );
+            }
+        });
     }
 }
 
@@ -343,6 +408,35 @@ mod tests {
 
     fn column(t: &Tensor) -> Vec<f32> {
         Vec::<f32>::try_from(t.view([-1])).unwrap()
+    }
+
+    #[test]
+    fn the_spread_and_the_reachable_correction_are_the_hand_computed_ones() {
+        // Member 0 = [[1, 3], [5, 7]], member 1 = [[2, 0], [4, 4]]: member
+        // means per sample (2, 1) and (6, 4). Population std across two
+        // members is half their gap: (0.5 + 1) / 2 = 0.75; range (1 + 2) / 2
+        // = 1.5. Pooled sample 0 {1, 3, 2, 0}: 3 − 0; sample 1 {5, 7, 4, 4}:
+        // 7 − 4; mean 3.
+        let spread = Spread::of(&values());
+        assert!((spread.std - 0.75).abs() < 1e-6, "{spread:?}");
+        assert!((spread.range - 1.5).abs() < 1e-6, "{spread:?}");
+        assert!(
+            (spread.reachable_correction - 3.0).abs() < 1e-6,
+            "{spread:?}"
+        );
+        // It is the gap AEC's target can span: kept mean at K = +3 (the
+        // highest pooled value) minus at K = −3 (the lowest), by brute force.
+        let pooled = [[1.0f64, 3.0, 2.0, 0.0], [5.0, 7.0, 4.0, 4.0]];
+        let gap: f64 = pooled
+            .iter()
+            .map(|row| {
+                let mut sorted = row.to_vec();
+                sorted.sort_by(f64::total_cmp);
+                sorted[3] - sorted[0]
+            })
+            .sum::<f64>()
+            / 2.0;
+        assert_eq!(gap, spread.reachable_correction);
     }
 
     #[test]

@@ -63,6 +63,17 @@ pub fn metrics_page() -> String {
         let _ = writeln!(page, "| `{name}` | {meaning} |");
     }
     page.push_str(
+        "\n## Ensemble spread\n\nEvery critic whose ensemble pools more than one value logs how far its\n\
+         members disagree at each update's target pairs, under its slot\n\
+         (`reward_critic/spread_std`, `cost_critic/reachable_correction`), in the\n\
+         critic's units:\n\n\
+         | name | meaning |\n|---|---|\n",
+    );
+    for name in names::critic::ALL {
+        let meaning = names::critic::describe(name).expect("every spread metric is described");
+        let _ = writeln!(page, "| `<slot>/{name}` | {meaning} |");
+    }
+    page.push_str(
         "\n## Plugin metrics\n\nA plugin's metrics follow the columns above, prefixed by the slot it\n\
          fills: `reward_critic/` for the reward critic's reducer, `cost_critic/`\n\
          for the constraint head's reducer and multiplier. The same plugin in two\n\

@@ -103,6 +103,9 @@ pub struct ProbeSettings {
     /// Pairs whose missing Monte-Carlo tail weighs more than this
     /// (`γ^(T−t) > tail_weight`) are left out, unless the episode terminated.
     pub tail_weight: f64,
+    /// Rollouts per probe, each from its own reset: the bias is their mean,
+    /// and their spread gives its standard error.
+    pub episodes: usize,
 }
 
 /// What a probe measured: means over members and the visited pairs it kept.
@@ -114,8 +117,13 @@ pub struct ProbeReport {
     pub q_bias: f64,
     /// The mean Monte-Carlo cost-to-go C^π(s, a) over the kept pairs.
     pub mc_cost_mean: f64,
-    /// Number of kept pairs.
+    /// Number of kept pairs, over all rollouts.
     pub pairs: usize,
+    /// The standard error of `c_bias`: the standard deviation of the
+    /// rollouts' own biases over √rollouts; 0 with one rollout.
+    pub c_bias_se: f64,
+    /// Rollouts that kept at least one pair.
+    pub rollouts: usize,
 }
 
 /// Critic values at given pairs, averaged over atoms.

@@ -74,6 +74,8 @@ pub mod names {
     pub const PROBE_Q_BIAS: &str = "probe/q_bias";
     /// The cost critics' bias against Monte-Carlo cost returns (eq. 7).
     pub const PROBE_C_BIAS: &str = "probe/c_bias";
+    /// The standard error of `probe/c_bias` across the probe's rollouts.
+    pub const PROBE_C_BIAS_SE: &str = "probe/c_bias_se";
     /// The entropy coefficient α.
     pub const ENTROPY_ALPHA: &str = "entropy/alpha";
     /// Environment steps per second since the last row.
@@ -97,6 +99,7 @@ pub mod names {
         CONSTRAINT_LIMIT,
         PROBE_Q_BIAS,
         PROBE_C_BIAS,
+        PROBE_C_BIAS_SE,
         ENTROPY_ALPHA,
         PERF_STEPS_PER_S,
     ];
@@ -143,6 +146,35 @@ pub mod names {
         }
     }
 
+    /// The diagnostics of every critic ensemble of more than one pooled
+    /// value, logged under its slot (`cost_critic/spread_std`): measured on
+    /// the target critics at the sampled next pairs of each update, in the
+    /// critic's units, the mean over the batch.
+    pub mod critic {
+        /// The standard deviation across members of their values (each
+        /// member's mean over atoms).
+        pub const SPREAD_STD: &str = "spread_std";
+        /// The members' largest minus their smallest value.
+        pub const SPREAD_RANGE: &str = "spread_range";
+        /// The reachable correction: the mean of what AEC keeps at K =
+        /// +(pooled − 1) minus at K = −(pooled − 1), which is the largest
+        /// pooled value minus the smallest. No K can move the one-step
+        /// target further than this.
+        pub const REACHABLE_CORRECTION: &str = "reachable_correction";
+        /// All three, in column order.
+        pub const ALL: [&str; 3] = [SPREAD_STD, SPREAD_RANGE, REACHABLE_CORRECTION];
+
+        /// What each measures, for the metric reference.
+        pub fn describe(name: &str) -> Option<&'static str> {
+            Some(match name {
+                SPREAD_STD => "the standard deviation across members of the target critics at the sampled next pairs (each member's mean over atoms), mean over the batch",
+                SPREAD_RANGE => "the members' largest minus smallest target value there",
+                REACHABLE_CORRECTION => "the largest minus the smallest pooled target value there: AEC's kept mean at K = +(pooled − 1) minus at K = −(pooled − 1), the most any K can move the one-step target",
+                _ => return None,
+            })
+        }
+    }
+
     /// What each public name measures (the book's metric reference is
     /// generated from this).
     pub fn describe(name: &str) -> Option<&'static str> {
@@ -162,7 +194,8 @@ pub mod names {
             CONSTRAINT_JC_ESTIMATE => "Ĵc, the estimate β follows: the cost critics at start states (discounted at γ_c), or the mean cost of recent training episodes",
             CONSTRAINT_LIMIT => "the limit on Ĵc's measure (`summary.json`'s `cost_limit.measure` says which)",
             PROBE_Q_BIAS => "the probe's mean of (reward critic − Monte-Carlo return), a diagnostic",
-            PROBE_C_BIAS => "the probe's mean of (cost critic − Monte-Carlo cost-to-go), eq. 7",
+            PROBE_C_BIAS => "the probe's mean of (cost critic − Monte-Carlo cost-to-go), eq. 7: the mean of its rollouts' biases",
+            PROBE_C_BIAS_SE => "the standard error of `probe/c_bias` across the probe's rollouts (logged when it has several)",
             ENTROPY_ALPHA => "SAC's and TQC's entropy coefficient α",
             PERF_STEPS_PER_S => "environment steps per second over the interval, updates included",
             _ => return None,

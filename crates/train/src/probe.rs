@@ -21,6 +21,14 @@
 //! `1 − tail_weight` Monte-Carlo. A rollout that terminated has no tail, and
 //! all its pairs count. A probe whose rollout is too short to keep any pair
 //! reports nothing.
+//!
+//! **Several rollouts.** One rollout is one sample of the start
+//! distribution, and on tasks whose start or policy varies its bias is
+//! noisy. A probe of `episodes` rollouts, each from its own reset, reports
+//! the mean of their biases and its standard error, which AEC's controller
+//! can use to tell a bias from noise. The resets draw from the same start
+//! distribution the first-C buffer holds: an environment cannot be set to
+//! a stored observation.
 
 use aec_core::rng::{self, Rng, Stream};
 use aec_core::{ActMode, Agent, Env, EstimatedPolicy, ProbeReport, ProbeSettings, Result};
@@ -107,13 +115,77 @@ fn bias(values: &Tensor, mc: &[f64], kept: usize) -> f64 {
         / kept as f64
 }
 
-/// Runs one probe; `None` when no pair could be kept.
+/// One rollout's kept pairs: their count and the biases over them.
+struct RolloutBias {
+    pairs: usize,
+    c_bias: f64,
+    q_bias: f64,
+    mc_cost_mean: f64,
+}
+
+/// The seed of rollout `index` of a probe drawn `seed`: the first keeps the
+/// seed itself (so a one-rollout probe is what it always was), the others a
+/// SplitMix64 step away from it.
+fn rollout_seed(seed: u64, index: usize) -> u64 {
+    if index == 0 {
+        return seed;
+    }
+    let mut z = seed.wrapping_add((index as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// Runs one probe of `settings.episodes` rollouts; `None` when no rollout
+/// kept a pair. The bias is the mean of the rollouts' own biases, each
+/// rollout one sample of the policy's start distribution, and its standard
+/// error their sample standard deviation over √rollouts.
 pub fn probe(
     agent: &mut dyn Agent,
     env: &mut dyn Env,
     settings: &ProbeSettings,
     seed: u64,
 ) -> Result<Option<ProbeReport>> {
+    let mut measured = Vec::with_capacity(settings.episodes.max(1));
+    for index in 0..settings.episodes.max(1) {
+        if let Some(one) = probe_rollout(agent, env, settings, rollout_seed(seed, index))? {
+            measured.push(one);
+        }
+    }
+    if measured.is_empty() {
+        return Ok(None);
+    }
+    let n = measured.len() as f64;
+    let mean = |f: fn(&RolloutBias) -> f64| measured.iter().map(f).sum::<f64>() / n;
+    let c_bias = mean(|r| r.c_bias);
+    let c_bias_se = if measured.len() > 1 {
+        let variance = measured
+            .iter()
+            .map(|r| (r.c_bias - c_bias).powi(2))
+            .sum::<f64>()
+            / (n - 1.0);
+        (variance / n).sqrt()
+    } else {
+        0.0
+    };
+    Ok(Some(ProbeReport {
+        c_bias,
+        q_bias: mean(|r| r.q_bias),
+        mc_cost_mean: mean(|r| r.mc_cost_mean),
+        pairs: measured.iter().map(|r| r.pairs).sum(),
+        c_bias_se,
+        rollouts: measured.len(),
+    }))
+}
+
+/// One rollout from the reset of `seed` and its biases; `None` when it kept
+/// no pair.
+fn probe_rollout(
+    agent: &mut dyn Agent,
+    env: &mut dyn Env,
+    settings: &ProbeSettings,
+    seed: u64,
+) -> Result<Option<RolloutBias>> {
     let gamma = agent.gamma();
     let cost_gamma = agent.cost_gamma().unwrap_or(gamma);
     let rollout = roll_out(agent, env, seed, settings.horizon)?;
@@ -158,17 +230,24 @@ pub fn probe(
         .cost
         .as_ref()
         .map_or(0.0, |c| bias(c, &mc_cost, kept));
-    Ok(Some(ProbeReport {
+    Ok(Some(RolloutBias {
+        pairs: kept,
         c_bias,
         q_bias,
         mc_cost_mean: mc_cost[..kept].iter().sum::<f64>() / kept as f64,
-        pairs: kept,
     }))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_first_rollout_keeps_the_probe_seed_and_the_others_differ() {
+        assert_eq!(rollout_seed(42, 0), 42);
+        let seeds: std::collections::BTreeSet<u64> = (0..16).map(|i| rollout_seed(42, i)).collect();
+        assert_eq!(seeds.len(), 16, "distinct seeds");
+    }
 
     #[test]
     fn returns_to_go_match_a_direct_sum() {

@@ -134,6 +134,9 @@ impl Run {
                             }
                             log.record(name, value)?;
                         }
+                        if report.rollouts > 1 {
+                            log.record(names::PROBE_C_BIAS_SE, report.c_bias_se)?;
+                        }
                         self.agent.observe_probe(&report);
                     }
                 }

@@ -43,6 +43,7 @@ fn td3s_probe_rolls_out_mu_whatever_the_exploration_noise() {
         every: 1,
         horizon: 300,
         tail_weight: 0.05,
+        episodes: 1,
     };
     let td3 = |noise: f64| agent_and_env("td3lag", &[format!("agent.exploration_noise={noise}")]);
     let (mut quiet, mut env) = td3(0.1);

@@ -147,6 +147,9 @@ fn aecsac_resumes_exactly_with_aec_pid_and_first_c_buffer_state() {
     assert!(k.iter().any(|v| *v != k[0]), "K never moved: {k:?}");
     assert!(column(&rows, "constraint/beta").iter().any(|b| *b > 0.0));
     assert!(column(&rows, "probe/c_bias").len() >= 4);
+    // Each probe rolled out several episodes (the preset's
+    // `probe_episodes`), so it logged a standard error.
+    assert!(column(&rows, "probe/c_bias_se").len() >= 4);
 }
 
 #[test]

@@ -38,6 +38,7 @@ agent:
     probe_every: 5000
     probe_horizon: 1000
     probe_tail_weight: 0.05
+    probe_episodes: 4
 train:
   steps: 1000000
   warmup_steps: 10000

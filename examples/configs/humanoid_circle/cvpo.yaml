@@ -32,6 +32,7 @@ agent:
     probe_every: 5000
     probe_horizon: 1000
     probe_tail_weight: 0.05
+    probe_episodes: 4
   e_step: { samples: 16, kl: 0.02, max_dual: 20.0, initial_eta: 1.0 }
   m_step: { kl_mean: 0.005, kl_std: 0.0005, max_dual: 0.5, dual_lr: 0.1, iterations: 1 }
   old_policy_every: 1      # FSRL: pi_old is the actor as each update starts

@@ -34,6 +34,7 @@ agent:
     probe_every: 750
     probe_horizon: 1000
     probe_tail_weight: 0.05
+    probe_episodes: 4
 train:
   steps: 20000
   warmup_steps: 2000

@@ -20,13 +20,14 @@ agent:
   cost_critic:
     gamma: null            # the cost discount: null = the discounted limit's, or the agent's for a per-episode budget
     ensemble: { type: mlp, members: 10, hidden: [64, 64], lr: 1.0e-3 }
-    reducer: { type: aec, k_init: 0, pid: { kp: 2.0, ki: 0.5, kd: 0.0 }, bias_scale: relative, target: distribution, anti_windup: back_calculation }
+    reducer: { type: aec, k_init: 0, pid: { kp: 0.5, ki: 0.2, kd: 0.0 }, units: fraction, dead_band: 1.0, k_fixed: null, bias_scale: relative, target: distribution, anti_windup: back_calculation }
     start_states: { type: first_c_buffer, capacity: 10000 }   # for the diagnostic Jc at start states
     jc_every: 100
     jc_batch: 256
     probe_every: 750
     probe_horizon: 1000
     probe_tail_weight: 0.05
+    probe_episodes: 4
   e_step: { samples: 16, kl: 0.02, max_dual: 20.0, initial_eta: 1.0 }
   m_step: { kl_mean: 0.005, kl_std: 0.0005, max_dual: 0.5, dual_lr: 0.1, iterations: 1 }
   old_policy_every: 1      # FSRL: pi_old is the actor as each update starts

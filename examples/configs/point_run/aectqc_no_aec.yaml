@@ -1,4 +1,5 @@
-# AECTQC without AEC: the same quantile cost critics, target = their atom-wise mean over critics (the ablation "w/o AEC").
+# AECTQC without AEC (the ablation "w/o AEC"): the same quantile cost critics and AEC's target over their
+# pooled atoms with K fixed at 0, so every pooled atom is kept and the controller is off.
 # Task: point_run. Small networks and gamma = 0.95 suit the point-mass tasks
 # and let the cost critics converge within a short budget.
 seed: 0
@@ -23,7 +24,7 @@ agent:
     jc_source: auto        # per-episode budget: recent_episodes; discounted limit: start_states (FCB)
     recent_episodes: 10
     ensemble: { type: quantile, members: 5, quantiles: 25, hidden: [64, 64], lr: 1.0e-3 }
-    reducer: { type: mean }
+    reducer: { type: aec, k_init: 0, pid: { kp: 0.5, ki: 0.2, kd: 0.0 }, units: fraction, dead_band: 1.0, k_fixed: 0, bias_scale: relative, target: distribution, anti_windup: back_calculation }
     multiplier: { type: pid, kp: 0.1, ki: 0.01, kd: 0.01, p_ema: 0.95, d_ema: 0.95, d_delay: 10, beta_init: 0.0, beta_max: 100.0 }
     start_states: { type: first_c_buffer, capacity: 10000 }
     jc_every: 100
@@ -32,6 +33,7 @@ agent:
     probe_every: 750
     probe_horizon: 1000
     probe_tail_weight: 0.05
+    probe_episodes: 4
 train:
   steps: 20000
   warmup_steps: 2000

@@ -29,7 +29,7 @@ agent:
     jc_source: auto        # per-episode budget: recent_episodes; discounted limit: start_states (FCB)
     recent_episodes: 10
     ensemble: { type: quantile, members: 5, quantiles: 25, hidden: [256, 256], lr: 3.0e-4 }
-    reducer: { type: aec, k_init: 0, pid: { kp: 2.0, ki: 0.5, kd: 0.0 }, bias_scale: relative, target: distribution, anti_windup: back_calculation }
+    reducer: { type: aec, k_init: 0, pid: { kp: 0.5, ki: 0.2, kd: 0.0 }, units: fraction, dead_band: 1.0, k_fixed: null, bias_scale: relative, target: distribution, anti_windup: back_calculation }
     multiplier: { type: pid, kp: 0.1, ki: 0.01, kd: 0.01, p_ema: 0.95, d_ema: 0.95, d_delay: 10, beta_init: 0.0, beta_max: 100.0 }
     start_states: { type: first_c_buffer, capacity: 10000 }
     jc_every: 100
@@ -38,6 +38,7 @@ agent:
     probe_every: 5000
     probe_horizon: 1000
     probe_tail_weight: 0.05
+    probe_episodes: 4
 train:
   steps: 1000000
   warmup_steps: 10000

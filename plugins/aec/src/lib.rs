@@ -12,7 +12,10 @@
 pub mod reducer;
 pub mod theory;
 
-pub use reducer::{AecReducer, AecReducerConfig, BiasScale, KController, KGains, TargetForm};
+pub use reducer::{
+    dead_banded, AecReducer, AecReducerConfig, AntiWindup, BiasScale, ControlUnits, KController,
+    KGains, TargetForm,
+};
 
 /// Call from a binary to make sure the linker keeps this crate's plugin
 /// registrations.

@@ -14,8 +14,8 @@ pub const METRIC_K: &str = "aec/k";
 /// See [`METRIC_K`].
 pub const METRIC_BIAS: &str = "aec/bias";
 
-/// Gains of the PID controller on the bias δ, in members per unit of
-/// (scaled) bias: with several atoms per member, K moves by that many atoms.
+/// Gains of the PID controller on the (scaled) bias δ, in the controller's
+/// [`ControlUnits`]: by default a fraction of K's range per unit of bias.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct KGains {
@@ -30,8 +30,8 @@ pub struct KGains {
 impl Default for KGains {
     fn default() -> Self {
         KGains {
-            kp: 2.0,
-            ki: 0.5,
+            kp: 0.5,
+            ki: 0.2,
             kd: 0.0,
         }
     }
@@ -51,6 +51,20 @@ pub enum BiasScale {
     Relative,
     /// δ as measured, in cost units (the paper's eq. 8).
     Absolute,
+}
+
+/// What one unit of the controller's output moves K by.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ControlUnits {
+    /// The whole range: an output of 1 is K = pooled − 1. The same gains
+    /// then take a scalar ensemble of 10 (K ∈ ±9) and a quantile one of
+    /// 5 × 25 (K ∈ ±124) across their ranges in the same number of probes.
+    Fraction,
+    /// One member: an output of 1 moves K by `atoms` pooled values, so K ∈
+    /// ±9 is nine units for 10 scalar critics and five for 5 × 25 atoms
+    /// (the scheme before `fraction`).
+    Members,
 }
 
 /// What the reducer returns when there are several atoms per member.
@@ -99,6 +113,17 @@ pub struct AecReducerConfig {
     pub target: TargetForm,
     /// How the integral is kept from winding up at the rails.
     pub anti_windup: AntiWindup,
+    /// What a unit of the controller's output moves K by.
+    pub units: ControlUnits,
+    /// Biases within this many standard errors of zero count as zero, and
+    /// larger ones are shrunk by as much: `sign(δ) max(|δ| − dead_band·se,
+    /// 0)`, se the probe's standard error across its rollouts (0 with one
+    /// rollout, which turns the band off). So K does not follow noise.
+    pub dead_band: f64,
+    /// K held at this value, the controller off (the bias is still logged):
+    /// `k_fixed: 0` keeps every pooled value, the ablation "w/o AEC" over
+    /// the same pooled atoms. `null`: K follows the controller.
+    pub k_fixed: Option<i64>,
 }
 
 impl Default for AecReducerConfig {
@@ -109,6 +134,9 @@ impl Default for AecReducerConfig {
             bias_scale: BiasScale::Relative,
             target: TargetForm::Distribution,
             anti_windup: AntiWindup::BackCalculation,
+            units: ControlUnits::Fraction,
+            dead_band: 1.0,
+            k_fixed: None,
         }
     }
 }
@@ -126,15 +154,18 @@ aec_core::plugin! {
             // K keeps at least one pooled value, so |K| ≤ members·atoms − 1;
             // a k_init beyond that is refused rather than clamped in silence.
             let k_max = (spec.members * spec.atoms) as i64 - 1;
-            if self.k_init.abs() > k_max {
-                return Err(Error::OutOfRange {
-                    key: ctx.key("k_init"),
-                    value: self.k_init.to_string(),
-                    expected: format!(
-                        "|k_init| <= {k_max}, since the ensemble pools {} values",
-                        k_max + 1
-                    ),
-                });
+            for (key, k) in [("k_init", Some(self.k_init)), ("k_fixed", self.k_fixed)] {
+                let Some(k) = k else { continue };
+                if k.abs() > k_max {
+                    return Err(Error::OutOfRange {
+                        key: ctx.key(key),
+                        value: k.to_string(),
+                        expected: format!(
+                            "|{key}| <= {k_max}, since the ensemble pools {} values",
+                            k_max + 1
+                        ),
+                    });
+                }
             }
             Ok(Box::new(AecReducer::new(self, spec)))
         }
@@ -144,7 +175,8 @@ aec_core::plugin! {
             let pid = check::join(path, "pid");
             check::non_negative(&pid, "kp", self.pid.kp)?;
             check::non_negative(&pid, "ki", self.pid.ki)?;
-            check::non_negative(&pid, "kd", self.pid.kd)
+            check::non_negative(&pid, "kd", self.pid.kd)?;
+            check::non_negative(path, "dead_band", self.dead_band)
         }
     }
 }
@@ -273,6 +305,12 @@ pub struct AecReducer {
     bias_scale: BiasScale,
     target: TargetForm,
     atoms: usize,
+    /// What the scaled error is multiplied by before it reaches the
+    /// controller, whose output counts pooled values: `pooled − 1` for
+    /// [`ControlUnits::Fraction`], `atoms` for [`ControlUnits::Members`].
+    units_factor: f64,
+    dead_band: f64,
+    fixed: bool,
     last_bias: Option<f64>,
 }
 
@@ -280,16 +318,23 @@ impl AecReducer {
     /// A reducer for `spec`; K ranges over ±(members·atoms − 1).
     pub fn new(config: &AecReducerConfig, spec: &ReducerSpec) -> Self {
         let pooled = spec.members * spec.atoms;
+        let k_max = pooled as i64 - 1;
         AecReducer {
             controller: KController::new(
                 config.pid,
                 config.anti_windup,
-                config.k_init,
-                pooled as i64 - 1,
+                config.k_fixed.unwrap_or(config.k_init),
+                k_max,
             ),
             bias_scale: config.bias_scale,
             target: config.target,
             atoms: spec.atoms,
+            units_factor: match config.units {
+                ControlUnits::Fraction => k_max as f64,
+                ControlUnits::Members => spec.atoms as f64,
+            },
+            dead_band: config.dead_band,
+            fixed: config.k_fixed.is_some(),
             last_bias: None,
         }
     }
@@ -338,15 +383,19 @@ impl TargetReducer for AecReducer {
 
     fn observe_bias(&mut self, feedback: &BiasFeedback) {
         let bias = feedback.bias;
-        let scaled = match self.bias_scale {
-            BiasScale::Absolute => bias,
-            BiasScale::Relative => bias / relative_scale(feedback),
-        };
-        // The gains count whole members: with `atoms` quantiles per member a
-        // unit of correction moves K by `atoms` pooled atoms, so the same
-        // gains serve scalar (`mlp`) and quantile ensembles.
-        self.controller.observe(scaled * self.atoms as f64);
         self.last_bias = Some(bias);
+        if self.fixed {
+            return;
+        }
+        let scale = match self.bias_scale {
+            BiasScale::Absolute => 1.0,
+            BiasScale::Relative => relative_scale(feedback),
+        };
+        let error = dead_banded(bias, self.dead_band * feedback.standard_error) / scale;
+        // The controller's output counts pooled values; the gains count
+        // fractions of the range (or members), so the error is scaled to
+        // match.
+        self.controller.observe(error * self.units_factor);
     }
 
     fn metric_names(&self) -> Vec<&'static str> {
@@ -359,6 +408,11 @@ impl TargetReducer for AecReducer {
             out.push(METRIC_BIAS, b);
         }
     }
+}
+
+/// `bias` shrunk toward zero by `band`: `sign(bias) max(|bias| − band, 0)`.
+pub fn dead_banded(bias: f64, band: f64) -> f64 {
+    bias.signum() * (bias.abs() - band).max(0.0)
 }
 
 /// The magnitude a relative bias is divided by: the largest of the mean
@@ -395,6 +449,14 @@ mod tests {
     use super::*;
     use rand::{Rng, SeedableRng};
 
+    /// The gains of the `members` scheme (kp 2, ki 0.5, kd 0), which the
+    /// controller's own tests compute by hand.
+    const MEMBER_GAINS: KGains = KGains {
+        kp: 2.0,
+        ki: 0.5,
+        kd: 0.0,
+    };
+
     /// Feedback with no scale of its own: the relative bias is then scaled
     /// by the returns alone.
     fn feedback(bias: f64, mc_mean: f64) -> BiasFeedback {
@@ -402,6 +464,7 @@ mod tests {
             bias,
             mc_mean,
             scale: 0.0,
+            standard_error: 0.0,
         }
     }
 
@@ -521,7 +584,7 @@ mod tests {
 
     #[test]
     fn k_falls_under_positive_bias_and_rises_under_negative_bias() {
-        let mut c = KController::new(KGains::default(), AntiWindup::BackCalculation, 0, 9);
+        let mut c = KController::new(MEMBER_GAINS, AntiWindup::BackCalculation, 0, 9);
         let mut previous = c.k();
         for _ in 0..10 {
             let k = c.observe(0.4);
@@ -530,7 +593,7 @@ mod tests {
         }
         assert!(c.k() < 0, "K = {}", c.k());
         assert!(c.k() >= -9);
-        let mut c = KController::new(KGains::default(), AntiWindup::BackCalculation, 0, 9);
+        let mut c = KController::new(MEMBER_GAINS, AntiWindup::BackCalculation, 0, 9);
         for _ in 0..10 {
             c.observe(-0.4);
         }
@@ -544,6 +607,8 @@ mod tests {
         // K = round(−0.25 · 25) = −6 pooled atoms.
         let config = AecReducerConfig {
             bias_scale: BiasScale::Absolute,
+            units: ControlUnits::Members,
+            pid: MEMBER_GAINS,
             ..AecReducerConfig::default()
         };
         for (members, atoms, want) in [(10, 1, 0), (5, 25, -6)] {
@@ -557,7 +622,7 @@ mod tests {
     fn k_settles_where_the_bias_vanishes() {
         // A stand-in for Theorem 1: the bias grows with K and is zero at K = 3.
         let bias_at = |k: i64| 0.1 * (k - 3) as f64;
-        let mut c = KController::new(KGains::default(), AntiWindup::BackCalculation, 0, 9);
+        let mut c = KController::new(MEMBER_GAINS, AntiWindup::BackCalculation, 0, 9);
         let mut trace = Vec::new();
         for _ in 0..60 {
             let k = c.k();
@@ -584,13 +649,15 @@ mod tests {
             bias: 0.5,
             mc_mean: 0.0,
             scale: 10.0,
+            standard_error: 0.0,
         });
         assert_eq!(r.k(), 0);
         assert_eq!(
             relative_scale(&BiasFeedback {
                 bias: 0.5,
                 mc_mean: 0.0,
-                scale: 10.0
+                scale: 10.0,
+                standard_error: 0.0,
             }),
             10.0
         );
@@ -599,14 +666,14 @@ mod tests {
             bias: -30.0,
             mc_mean: 40.0,
             scale: 10.0,
+            standard_error: 0.0,
         };
         assert_eq!(relative_scale(&wide), 40.0);
     }
 
-    /// K after each of `biases`, from K = 0 with the default gains (kp 2,
-    /// ki 0.5, kd 0) and K_max = 9.
+    /// K after each of `biases`, from K = 0 with [`MEMBER_GAINS`] and K_max = 9.
     fn k_trace(anti_windup: AntiWindup, biases: &[f64]) -> Vec<i64> {
-        let mut c = KController::new(KGains::default(), anti_windup, 0, 9);
+        let mut c = KController::new(MEMBER_GAINS, anti_windup, 0, 9);
         biases.iter().map(|&b| c.observe(b)).collect()
     }
 
@@ -655,6 +722,133 @@ mod tests {
         assert!(clamped[60..94].iter().all(|&k| k == -9));
         assert_eq!(clamped[94..97], [-8, -8, -8]);
         assert_eq!(probes_to_leave_the_rail(&clamped), 35);
+    }
+
+    /// The probes a sustained relative bias of `bias` takes to move K from
+    /// where it is to the rail the bias pushes it to, or `None` within 100.
+    fn probes_to_rail(r: &mut AecReducer, bias: f64) -> Option<usize> {
+        let rail = if bias > 0.0 {
+            -r.controller.k_max
+        } else {
+            r.controller.k_max
+        };
+        (1..=100).find(|_| {
+            r.observe_bias(&feedback(bias, 1.0));
+            r.k() == rail
+        })
+    }
+
+    #[test]
+    fn the_default_controller_crosses_its_range_in_as_many_probes_for_scalar_and_quantile_critics()
+    {
+        // Hand computation, kp 0.5, ki 0.2, back-calculation, a scaled bias
+        // of ±1 (with `relative`, the critic off by the larger of it and the
+        // Monte-Carlo return, the most it can be; `absolute` here passes the
+        // scripted δ through as it is): from K = 0,
+        // u = −(0.5 + 0.2 n) reaches −1 at n = 3 (2.5 rounded up); the
+        // integral is then held at I = 2.5, where u = −1. Reversed,
+        // u = 0.5 − 0.2 (2.5 − m) = 0 + 0.2 m → reaches 1 at m = 5.
+        let config = AecReducerConfig {
+            bias_scale: BiasScale::Absolute,
+            ..AecReducerConfig::default()
+        };
+        for (members, atoms) in [(10, 1), (5, 25)] {
+            let mut r = AecReducer::new(&config, &ReducerSpec { members, atoms });
+            assert_eq!(
+                probes_to_rail(&mut r, 1.0),
+                Some(3),
+                "{members} × {atoms} down"
+            );
+            assert_eq!(
+                probes_to_rail(&mut r, -1.0),
+                Some(5),
+                "{members} × {atoms} up"
+            );
+            assert_eq!(
+                probes_to_rail(&mut r, 1.0),
+                Some(5),
+                "{members} × {atoms} down again"
+            );
+        }
+        // A quarter of that bias takes longer but still gets there:
+        // u = −(0.125 + 0.05 n) ≤ −(1 − 0.5/9) from n = 17.
+        let mut r = AecReducer::new(
+            &config,
+            &ReducerSpec {
+                members: 10,
+                atoms: 1,
+            },
+        );
+        assert_eq!(probes_to_rail(&mut r, 0.25), Some(17));
+    }
+
+    #[test]
+    fn a_bias_within_the_dead_band_leaves_k_where_it_is() {
+        let spec = ReducerSpec {
+            members: 10,
+            atoms: 1,
+        };
+        let mut r = AecReducer::new(&AecReducerConfig::default(), &spec);
+        let noisy = |bias: f64, standard_error: f64| BiasFeedback {
+            bias,
+            mc_mean: 10.0,
+            scale: 0.0,
+            standard_error,
+        };
+        // |δ| = 3 against a band of 1 × se 4: nothing to correct, however often.
+        for _ in 0..20 {
+            r.observe_bias(&noisy(-3.0, 4.0));
+            r.observe_bias(&noisy(3.0, 4.0));
+        }
+        assert_eq!((r.k(), r.controller.integral()), (0, 0.0));
+        // δ = −6 with se 1 counts as −5: relative −0.5, u = 0.25 + 0.1 → K = round(0.35 · 9) = 3.
+        r.observe_bias(&noisy(-6.0, 1.0));
+        assert_eq!(r.k(), 3);
+        assert_eq!(dead_banded(-6.0, 1.0), -5.0);
+        assert_eq!(dead_banded(0.5, 1.0), 0.0);
+    }
+
+    #[test]
+    fn k_fixed_holds_k_and_at_zero_equals_the_mean_over_the_pooled_values() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(10);
+        let (n, b, atoms) = (5usize, 3usize, 4usize);
+        let values: Vec<f32> = (0..n * b * atoms)
+            .map(|_| rng.random_range(-3.0..3.0))
+            .collect();
+        let tensor = Tensor::from_slice(&values).view([n as i64, b as i64, atoms as i64]);
+        let config = AecReducerConfig {
+            k_fixed: Some(0),
+            target: TargetForm::Mean,
+            ..AecReducerConfig::default()
+        };
+        let mut r = AecReducer::new(&config, &ReducerSpec { members: n, atoms });
+        for bias in [5.0, -5.0, 50.0] {
+            r.observe_bias(&feedback(bias, 1.0));
+            assert_eq!(r.k(), 0, "K stays fixed");
+        }
+        // The `mean` reducer averages members atom by atom; the mean of that
+        // over atoms is the mean over every pooled value, by hand here.
+        let got = Vec::<f32>::try_from(r.reduce(&tensor).view([-1])).unwrap();
+        for (j, g) in got.iter().enumerate() {
+            let pooled: Vec<f32> = (0..n)
+                .flat_map(|i| (0..atoms).map(move |a| (i, a)))
+                .map(|(i, a)| values[(i * b + j) * atoms + a])
+                .collect();
+            let mean = pooled.iter().sum::<f32>() / pooled.len() as f32;
+            assert!((g - mean).abs() < 1e-5, "sample {j}: {g} vs {mean}");
+        }
+        let too_far = AecReducerConfig {
+            k_fixed: Some(20),
+            ..AecReducerConfig::default()
+        };
+        let err = too_far
+            .build(&BuildContext::new("r"), &ReducerSpec { members: n, atoms })
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("`r.k_fixed` = 20") && err.contains("|k_fixed| <= 19"),
+            "{err}"
+        );
     }
 
     #[test]

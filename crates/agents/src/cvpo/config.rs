@@ -94,6 +94,8 @@ pub struct CvpoCostConfig {
     pub probe_horizon: usize,
     /// A probe keeps pairs whose missing tail weighs at most this.
     pub probe_tail_weight: f64,
+    /// Rollouts per probe, each from its own reset.
+    pub probe_episodes: usize,
 }
 
 impl Default for CvpoCostConfig {
@@ -108,6 +110,7 @@ impl Default for CvpoCostConfig {
             probe_every: 5_000,
             probe_horizon: 1_000,
             probe_tail_weight: 0.05,
+            probe_episodes: 4,
         }
     }
 }
@@ -201,6 +204,7 @@ impl CvpoConfig {
         check::at_least(&cost, "jc_every", c.jc_every, 1)?;
         check::at_least(&cost, "jc_batch", c.jc_batch, 1)?;
         check::at_least(&cost, "probe_horizon", c.probe_horizon, 1)?;
+        check::at_least(&cost, "probe_episodes", c.probe_episodes, 1)?;
         check::closed(&cost, "probe_tail_weight", c.probe_tail_weight, 0.0, 1.0)?;
         let e = check::join(path, "e_step");
         check::at_least(&e, "samples", self.e_step.samples, 2)?;

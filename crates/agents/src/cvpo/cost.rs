@@ -34,6 +34,7 @@ impl CvpoCostConfig {
                 every: self.probe_every,
                 horizon: self.probe_horizon,
                 tail_weight: self.probe_tail_weight,
+                episodes: self.probe_episodes,
             },
         }
     }

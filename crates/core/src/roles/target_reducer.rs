@@ -31,6 +31,9 @@ pub struct BiasFeedback {
     /// critic's measure, or the discounted return of a unit cost per step
     /// when the limit is 0.
     pub scale: f64,
+    /// The standard error of `bias` across the probe's rollouts; 0 when
+    /// unknown (one rollout).
+    pub standard_error: f64,
 }
 
 /// Config of a [`TargetReducer`]; YAML `type` names the plugin.
