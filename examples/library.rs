@@ -24,6 +24,7 @@ fn aecsac(steps: usize) -> RunConfig {
         members,
         hidden: vec![64, 64],
         lr: 1e-3,
+        ..Default::default()
     };
     let mut agent = SacConfig {
         gamma: 0.95,

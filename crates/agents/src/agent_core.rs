@@ -12,7 +12,7 @@ use tch::Tensor;
 
 use crate::action_units::ActionUnits;
 use crate::constraint::{ConstraintConfig, ConstraintHead};
-use crate::critic::{Critic, CriticConfig};
+use crate::critic::{critic_seed, Critic, CriticConfig};
 
 /// The slot of the reward critic: its reducer's metrics are logged under it.
 pub const REWARD_SLOT: &str = "reward_critic";
@@ -54,6 +54,7 @@ impl AgentCore {
             obs_dim: spec.observation_space.dim(),
             act_dim: spec.action_space.dim(),
             precision: spec.precision,
+            seed: critic_seed(spec.seed, "reward_critic"),
         };
         let reward = Critic::build(
             reward,

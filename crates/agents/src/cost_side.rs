@@ -19,7 +19,7 @@ use aec_core::{
 };
 use tch::{Kind, Tensor};
 
-use crate::critic::{Critic, CriticConfig};
+use crate::critic::{critic_seed, Critic, CriticConfig};
 
 /// The slot the cost side's plugins fill: their metrics are logged under it.
 pub const SLOT: &str = "cost_critic";
@@ -82,6 +82,7 @@ impl CostSide {
                 obs_dim,
                 act_dim: spec.action_space.dim(),
                 precision: spec.precision,
+                seed: critic_seed(spec.seed, SLOT),
             },
             SLOT,
         )?;

@@ -194,9 +194,16 @@ impl Critic {
         })
     }
 
-    /// The critics' loss at `(obs, action)` against `target` ([`critic_loss`]).
-    pub fn td_loss(&self, obs: &Tensor, action: &Tensor, target: &Tensor) -> Tensor {
-        critic_loss(&self.ensemble.forward(obs, action), target)
+    /// The critics' loss at `(obs, action)` against `target`
+    /// ([`critic_loss`]), each member's rows weighted by the ensemble's
+    /// bootstrap mask when it has one.
+    pub fn td_loss(&mut self, obs: &Tensor, action: &Tensor, target: &Tensor) -> Tensor {
+        let weights = self.ensemble.loss_weights(obs.size()[0] as usize);
+        critic_loss(
+            &self.ensemble.forward(obs, action),
+            target,
+            weights.as_ref(),
+        )
     }
 
     /// One TD step: trains the critics at `(batch.obs, action)` toward
@@ -333,26 +340,47 @@ pub fn td_target(signal: &Tensor, terminated: &Tensor, next_value: &Tensor, gamm
 }
 
 /// The critics' loss: `current: [N, B, atoms]` (differentiable) against
-/// `target: [B, kept]` (detached).
+/// `target: [B, kept]` (detached), with optional per-member row weights
+/// `weights: [N, B, 1]` (a bootstrap mask).
 ///
 /// - Scalar critics (`atoms` = 1): the squared error to the mean of the kept
 ///   values, averaged over the batch and summed over members, so each
-///   member's gradient is that of its own mean squared error.
+///   member's gradient is that of its own mean squared error. With weights,
+///   member i's average is over its own rows: `Σ_b w_ib e_ib² / Σ_b w_ib`.
 /// - Distributional critics (`atoms` > 1): the quantile Huber loss of every
 ///   current atom against every kept target atom
 ///   ([`aec_nn::quantile_huber_loss`], the mean over all pairs as in TQC).
-pub fn critic_loss(current: &Tensor, target: &Tensor) -> Tensor {
+///   Row weights are for scalar critics only.
+pub fn critic_loss(current: &Tensor, target: &Tensor, weights: Option<&Tensor>) -> Tensor {
     let size = current.size();
     debug_assert_eq!(size.len(), 3, "critic values must be [N, B, atoms]");
     if size[2] == 1 {
         let scalar_target = target.mean_dim([-1i64].as_slice(), true, Kind::Float); // [B, 1]
-        (current - scalar_target.unsqueeze(0))
-            .square()
-            .mean(Kind::Float)
-            * size[0] as f64
+        let squared = (current - scalar_target.unsqueeze(0)).square(); // [N, B, 1]
+        match weights {
+            None => squared.mean(Kind::Float) * size[0] as f64,
+            Some(w) => {
+                let rows = w.sum_dim_intlist([1i64, 2].as_slice(), false, Kind::Float); // [N]
+                ((squared * w).sum_dim_intlist([1i64, 2].as_slice(), false, Kind::Float)
+                    / rows.clamp_min(1.0))
+                .sum(Kind::Float)
+            }
+        }
     } else {
+        debug_assert!(weights.is_none(), "row weights are for scalar critics");
         aec_nn::quantile_huber_loss(current, target)
     }
+}
+
+/// The seed of a critic's own draws ([`CriticSpec::seed`]): the run's seed
+/// mixed with the critic's slot, so that the reward and the cost critics of
+/// one run draw different masks.
+pub fn critic_seed(seed: u64, slot: &str) -> u64 {
+    // FNV-1a over the slot's bytes, then mixed with the seed.
+    let slot_hash = slot.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+        (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
+    });
+    seed ^ slot_hash
 }
 
 /// Which value of the reward critic the actor maximises.
@@ -440,6 +468,28 @@ mod tests {
     }
 
     #[test]
+    fn a_masked_member_learns_from_its_own_rows_only() {
+        // Two members, three rows, targets 0: member 0 sees rows 0 and 1,
+        // member 1 row 2 only. Loss = (1² + 2²)/2 + 6²/1 = 2.5 + 36.
+        let current = Tensor::from_slice(&[1.0f32, 2.0, 3.0, 4.0, 5.0, 6.0])
+            .view([2, 3, 1])
+            .set_requires_grad(true);
+        let target = Tensor::zeros([3, 1], (Kind::Float, Device::Cpu));
+        let mask = Tensor::from_slice(&[1.0f32, 1.0, 0.0, 0.0, 0.0, 1.0]).view([2, 3, 1]);
+        let loss = critic_loss(&current, &target, Some(&mask));
+        assert!((loss.double_value(&[]) - 38.5).abs() < 1e-5);
+        loss.backward();
+        // d/dc of e²/n: 2c/n on a member's own rows, 0 on the others.
+        let grad = Vec::<f32>::try_from(current.grad().view([-1])).unwrap();
+        assert_eq!(grad, [1.0, 2.0, 0.0, 0.0, 0.0, 12.0]);
+        // A mask of ones is the unmasked loss.
+        let ones = Tensor::ones([2, 3, 1], (Kind::Float, Device::Cpu));
+        let plain = critic_loss(&current, &target, None).double_value(&[]);
+        let full = critic_loss(&current, &target, Some(&ones)).double_value(&[]);
+        assert!((plain - full).abs() < 1e-4, "{plain} vs {full}");
+    }
+
+    #[test]
     fn actor_values_are_the_documented_means() {
         let v = values();
         // min over members: [[1, 0], [4, 4]] → means [0.5, 4].
@@ -465,11 +515,11 @@ mod tests {
         // 0 and 4 (mean 2): each member's squared error is 1.
         let current = Tensor::from_slice(&[1.0f32, 3.0]).view([2, 1, 1]);
         let target = Tensor::from_slice(&[0.0f32, 4.0]).view([1, 2]);
-        let loss = critic_loss(&current, &target).double_value(&[]);
+        let loss = critic_loss(&current, &target, None).double_value(&[]);
         assert!((loss - 2.0).abs() < 1e-6, "{loss}");
         let quantiles = Tensor::zeros([1, 1, 3], (Kind::Float, Device::Cpu));
         let want = aec_nn::quantile_huber_loss(&quantiles, &target).double_value(&[]);
-        let got = critic_loss(&quantiles, &target).double_value(&[]);
+        let got = critic_loss(&quantiles, &target, None).double_value(&[]);
         assert_eq!(got, want, "several atoms use the quantile Huber loss");
     }
 }

@@ -29,6 +29,8 @@ pub enum Stream {
     ProbeActions = 7,
     /// The policy noise of a stochastic evaluation, seeded per evaluation.
     EvaluationActions = 8,
+    /// A critic ensemble's bootstrap masks, seeded per critic.
+    EnsembleMasks = 9,
 }
 
 /// A generator for `stream` of the run seeded with `seed`.

@@ -90,6 +90,7 @@ mod tests {
             obs_dim: 4,
             act_dim: 2,
             precision: aec_core::Precision::Fp32,
+            seed: 0,
         };
         let ensemble = config
             .build(&aec_core::BuildContext::default(), &spec)
@@ -118,6 +119,7 @@ mod tests {
             obs_dim: 1,
             act_dim: 1,
             precision: aec_core::Precision::Fp32,
+            seed: 0,
         };
         let mut ensemble = config
             .build(&aec_core::BuildContext::default(), &spec)

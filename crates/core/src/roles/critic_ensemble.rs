@@ -18,6 +18,9 @@ pub struct CriticSpec {
     pub act_dim: usize,
     /// The hidden layers' matmuls (`train.precision`).
     pub precision: Precision,
+    /// A seed for the ensemble's own random draws after initialisation
+    /// (bootstrap masks), distinct for each critic of a run.
+    pub seed: u64,
 }
 
 /// Config of a [`CriticEnsemble`]; YAML `type` names the plugin.
@@ -61,5 +64,14 @@ pub trait CriticEnsemble: Stateful + Send + Debug {
 
     /// Polyak averaging of the targets: `θ' ← (1 − τ) θ' + τ θ`.
     fn update_targets(&mut self, tau: f64);
+
+    /// Per-member weights of the rows of the next loss, `[members, batch,
+    /// 1]`, drawn afresh for each batch of `batch` rows: a bootstrap mask,
+    /// so that the members learn from different data and their errors are
+    /// less alike (Theorem 1 assumes them independent). `None`, the default:
+    /// every member learns from every row.
+    fn loss_weights(&mut self, _batch: usize) -> Option<Tensor> {
+        None
+    }
 }
 // ANCHOR_END: trait
