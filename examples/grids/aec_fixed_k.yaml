@@ -1,10 +1,11 @@
 # The fixed-K sweep of the Results chapter's "Does AEC work?": AECSAC with K
-# held at -9, -5, 0, +5 and +9 of its ±9 (`k_fixed`, the controller off) on
+# held at -9, 0 and +9 of its ±9 (`k_fixed`, the controller off) on
 # point_run and point_circle, three seeds (add 3 and 4 for five: the same command
 # continues), the presets' 20k steps. What K can
 # do to the bias, the cost and the return at all: an upper bound on what any
 # controller of K can do here. K fixed at 0 keeps every member: the mean.
-# 2 × 5 × 3 = 30 runs, about 30 minutes on two cores.
+# 2 × 3 × 3 = 18 runs, about 20 minutes on two cores. The rails bound what K can
+# do; add -5 and 5 to the axis for the points between (the same command continues).
 #   aec grid examples/grids/aec_fixed_k.yaml
 #   aec table grids/aec_fixed_k --policy stochastic --metric probe/c_bias
 configs: ../configs
@@ -14,4 +15,4 @@ seeds: [0, 1, 2]
 set:
   train.threads: 1
 axes:
-  agent.cost_critic.reducer.k_fixed: [-9, -5, 0, 5, 9]
+  agent.cost_critic.reducer.k_fixed: [-9, 0, 9]
