@@ -38,24 +38,16 @@ const ADDED: &[&str] = &[
 /// the fixtures recorded.
 const RECORDED_SETTINGS: &[(&str, &[&str])] = &[
     ("td3lag", &["agent.cost_critic.probe_episodes=1"]),
-    (
-        "aecsac",
-        &[
-            "agent.cost_critic.probe_episodes=1",
-            "agent.cost_critic.reducer.units=members",
-            "agent.cost_critic.reducer.pid.kp=2.0",
-            "agent.cost_critic.reducer.pid.ki=0.5",
-        ],
-    ),
-    (
-        "aectqc",
-        &[
-            "agent.cost_critic.probe_episodes=1",
-            "agent.cost_critic.reducer.units=members",
-            "agent.cost_critic.reducer.pid.kp=2.0",
-            "agent.cost_critic.reducer.pid.ki=0.5",
-        ],
-    ),
+    ("aecsac", AEC_RECORDED),
+    ("aectqc", AEC_RECORDED),
+];
+
+/// Those of the presets with AEC's reducer.
+const AEC_RECORDED: &[&str] = &[
+    "agent.cost_critic.probe_episodes=1",
+    "agent.cost_critic.reducer.units=members",
+    "agent.cost_critic.reducer.pid.kp=2.0",
+    "agent.cost_critic.reducer.pid.ki=0.5",
 ];
 
 /// The fixtures of this host's CPU vendor. Pinned to AVX2, MKL still takes
