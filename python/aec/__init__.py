@@ -170,7 +170,7 @@ def evaluate(
     episodes: Optional[int] = None,
     *,
     checkpoint: Optional[int] = None,
-    stochastic: bool = False,
+    policy: str = "stochastic",
 ) -> Dict[str, Any]:
     """Evaluates a checkpoint's policy, as ``aec eval`` does.
 
@@ -178,11 +178,12 @@ def evaluate(
         run_dir: the run folder.
         episodes: how many (default: the run's ``train.eval_episodes``).
         checkpoint: the checkpoint of this step (default: the newest that verifies).
-        stochastic: sample actions instead of taking the policy's mode.
+        policy: ``"stochastic"`` (the default, the policy the limit is judged
+            on: actions sampled) or ``"deterministic"`` (its mode).
     """
     if episodes is not None and episodes < 1:
         raise ConfigError(f"episodes = {episodes} is out of range: expected at least 1")
-    return json.loads(_aec.evaluate_run(os.fspath(run_dir), episodes, checkpoint, stochastic))
+    return json.loads(_aec.evaluate_run(os.fspath(run_dir), episodes, checkpoint, policy))
 
 
 def plugins() -> List[Dict[str, Any]]:
@@ -265,8 +266,8 @@ def find_aec_binary(aec_binary: Union[str, os.PathLike, None] = None) -> str:
     raise RunError(
         "no `aec` binary for the grid's workers"
         + (f" (tried {'; '.join(tried)})" if tried else "")
-        + ": build it with `cargo build --release -p aec-cli` and pass "
-        "aec_binary='target/release/aec', set AEC_BIN, or put it on PATH"
+        + ": build it with `cargo build -p aec-cli` in the checkout and pass "
+        "aec_binary='target/debug/aec', set AEC_BIN, or put target/debug on PATH"
     )
 
 
@@ -327,7 +328,7 @@ def table(
     *,
     tasks: Optional[Sequence[str]] = None,
     variants: Optional[Sequence[str]] = None,
-    policy: str = "deterministic",
+    policy: str = "stochastic",
     iqm: bool = False,
     metrics: Optional[Sequence[str]] = None,
     at_step: Optional[int] = None,
@@ -339,13 +340,10 @@ def table(
 
     Returns the cells (``aec table --format json``'s ``cells``) as a
     ``pandas.DataFrame`` when pandas is installed (or ``as_pandas=True``),
-    else as a list of dicts.
+    else as a list of dicts. ``policy`` is ``"stochastic"`` (the default, the
+    policy the limit is judged on) or ``"deterministic"``.
     """
-    if policy not in ("deterministic", "stochastic"):
-        raise ConfigError(f"policy: unknown value `{policy}`; expected `deterministic` or `stochastic`")
-    text = _aec.table_json(
-        _paths(inputs), _names(tasks), _names(variants), policy == "stochastic", iqm, _names(metrics), at_step
-    )
+    text = _aec.table_json(_paths(inputs), _names(tasks), _names(variants), policy, iqm, _names(metrics), at_step)
     cells = json.loads(text)["cells"]
     if as_pandas is None:
         try:
@@ -370,12 +368,13 @@ def plot(
     metrics: Optional[Sequence[str]] = None,
     smooth: int = 1,
     size: Optional[Sequence[int]] = None,
-    stochastic: bool = False,
+    policy: str = "stochastic",
     font: Union[str, os.PathLike, None] = None,
 ) -> str:
     """Learning curves of the runs under ``inputs`` into ``out`` (``.png``
     or ``.svg``), as ``aec plot`` draws them. Returns the hash of the data
-    drawn, which the figure carries too."""
+    drawn, which the figure carries too. ``policy`` is ``"stochastic"`` (the
+    default, the policy the limit is judged on) or ``"deterministic"``."""
     if size is not None:
         size = (int(size[0]), int(size[1]))
     return _aec.plot_figure(
@@ -386,7 +385,7 @@ def plot(
         _names(metrics),
         smooth,
         size,
-        stochastic,
+        policy,
         None if font is None else os.fspath(font),
     )
 

@@ -2,7 +2,7 @@
 CLI, alternating, in one benchmark run: the binding should cost nothing per
 step. From the repository root, after scripts/setup:
 
-    .venv/bin/python python/bench/binding_overhead.py [--rounds 5] [--aec target/release/aec]
+    .venv/bin/python python/bench/binding_overhead.py [--rounds 5] [--aec target/debug/aec]
 
 Compare only builds of one profile: the wheel of `scripts/setup` is release
 (`--python-profile dev` makes a dev one, as scripts/test does).
@@ -25,7 +25,7 @@ ROOT = Path(__file__).resolve().parents[2]
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=5)
-    parser.add_argument("--aec", default=str(ROOT / "target/release/aec"), help="the CLI binary")
+    parser.add_argument("--aec", default=str(ROOT / "target/debug/aec"), help="the CLI binary")
     parser.add_argument("--config", default=str(ROOT / "examples/configs/point_run/sac.yaml"))
     parser.add_argument("--steps", type=int, default=4000)
     args = parser.parse_args()

@@ -1,6 +1,6 @@
 """Run the book's grid from Python, tabulate it and draw its curves: the
 same library code as `aec grid`, `aec table` and `aec plot`. Run from the
-repository root after `cargo build --release -p aec-cli` (the grid's
+repository root after `cargo build -p aec-cli` (the grid's
 workers are the `aec` binary):
 
     .venv/bin/python python/examples/grid_table_plot.py
@@ -20,7 +20,7 @@ overrides = {
 }
 if "AEC_EXAMPLE_EVAL_EPISODES" in os.environ:
     overrides["train.eval_episodes"] = int(os.environ["AEC_EXAMPLE_EVAL_EPISODES"])
-binary = os.environ.get("AEC_BIN", "target/release/aec")
+binary = os.environ.get("AEC_BIN", "target/debug/aec")
 
 grid = aec.grid(
     "examples/grids/book.yaml",

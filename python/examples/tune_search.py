@@ -1,25 +1,34 @@
 """Search the PID-Lagrangian and AEC gains of AECSAC on point_run with Ray
-Tune and ASHA, and print the best configuration. Start a Ray cluster first
-(`ray start --head --node-ip-address=127.0.0.1`), then from the repository
-root:
+Tune and ASHA, and print the best configuration. Start a Ray cluster on
+loopback first, then run this from the repository root with the same
+environment (the book's "From Python" chapter gives the commands):
 
-    .venv/bin/python python/examples/tune_search.py
+    export RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER=0 RAY_AUTH_MODE=disabled
+    .venv/bin/ray start --head --node-ip-address=127.0.0.1 --port=6379 --include-dashboard=false
+    RAY_ADDRESS=127.0.0.1:6379 .venv/bin/python python/examples/tune_search.py
 """
 
 import os
 
-import ray
-from ray import tune
-from ray.tune.schedulers import ASHAScheduler
+# Read when ray is imported: without it, Ray turns a loopback address into
+# the machine's outward one (and connects there).
+os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")
 
-import aec.tune
+import ray  # noqa: E402
+from ray import tune  # noqa: E402
+from ray.tune.schedulers import ASHAScheduler  # noqa: E402
+
+import aec.tune  # noqa: E402
 
 # The book's tests run this file with a small budget and two trials.
 steps = int(os.environ.get("AEC_EXAMPLE_STEPS", 30_000))
 trials = int(os.environ.get("AEC_EXAMPLE_TRIALS", 16))
 storage = os.path.abspath(os.environ.get("AEC_EXAMPLE_STORAGE", "runs/tune"))
 
-ray.init(address=os.environ.get("RAY_ADDRESS", "auto"))
+# Workers' output stays in Ray's session logs: a worker that Tune retires
+# when it removes a finished trial's resources is sent SIGTERM, and its
+# interpreter may print the resulting SystemExit as "Exception ignored".
+ray.init(address=os.environ.get("RAY_ADDRESS", "auto"), log_to_driver=False)
 
 trainable = aec.tune.trainable(
     "examples/configs/point_run/aecsac.yaml",
@@ -63,3 +72,4 @@ print(
     f"{best.metrics['eval/stochastic_discounted_cost']:.2f} (limit {best.metrics['constraint/limit']:g}), "
     f"run folder {best.path}/{aec.tune.RUN_FOLDER}"
 )
+ray.shutdown()

@@ -63,6 +63,15 @@ def logged_rows(run_dir: Path) -> List[Dict[str, str]]:
 
 RAY = Path(sys.executable).with_name("ray")
 
+# Ray (2.60) replaces a loopback node address by the machine's outward one,
+# and then listens on every interface, unless this is 0; it is read when ray
+# is imported, so it is set before any test imports it, and the drivers the
+# tests start inherit it. Authentication off for the cluster and every
+# driver alike, so that a token a local `ray.init()` once wrote in ~/.ray
+# cannot set them apart.
+LOOPBACK_ONLY = {"RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER": "0", "RAY_AUTH_MODE": "disabled"}
+os.environ.update(LOOPBACK_ONLY)
+
 
 def free_port() -> int:
     with socket.socket() as s:
@@ -77,7 +86,7 @@ def ray_cluster():
     ray = pytest.importorskip("ray")
     temp = tempfile.mkdtemp(prefix="aecray", dir="/tmp")  # socket paths must stay short
     port = free_port()
-    env = {**os.environ, "RAY_USAGE_STATS_ENABLED": "0"}
+    env = {**os.environ, **LOOPBACK_ONLY, "RAY_USAGE_STATS_ENABLED": "0"}
     start = [
         str(RAY), "start", "--head", "--node-ip-address=127.0.0.1", f"--port={port}",
         "--num-cpus=2", "--include-dashboard=false", "--disable-usage-stats", f"--temp-dir={temp}",

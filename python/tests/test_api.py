@@ -189,10 +189,35 @@ def test_errors_are_raised_by_kind_with_the_cli_text(tmp_path, aec_bin):
             quiet=True,
         )
     assert isinstance(raised.value, ArithmeticError)
+    # The way on, if any, is a Python call, not the CLI's command.
+    assert "`aec resume" not in str(raised.value), str(raised.value)
 
     with pytest.raises(aec.RunError) as raised:
         aec.resume(tmp_path)
     assert str(raised.value) == error_text(aec_bin, "resume", str(tmp_path))
+
+
+def test_errors_name_the_python_arguments_not_the_cli_flags(tmp_path):
+    run = tmp_path / "run"
+    aec.train(PRESET, overrides=TINY, out=run, quiet=True)
+    with pytest.raises(aec.RunError) as raised:
+        aec.resume(run)
+    said = str(raised.value)
+    assert "overrides={'train.steps': N}" in said, said
+    assert "--set" not in said, said
+    with pytest.raises(aec.AecError) as raised:
+        aec.train(PRESET, overrides=TINY, out=run, quiet=True)
+    said = str(raised.value)
+    assert "choose another `out=`" in said and "--out" not in said, said
+    with pytest.raises(aec.ConfigError) as raised:
+        aec.train(run, quiet=True)
+    said = str(raised.value)
+    assert f"aec.resume({str(run)!r})" in said.replace('"', "'") and "aec.evaluate(" in said, said
+    assert "`aec resume" not in said, said
+    with pytest.raises(aec.ConfigError) as raised:
+        aec.evaluate(run, policy="greedy")
+    assert "expected `stochastic`" in str(raised.value), str(raised.value)
+    assert aec.evaluate(run, episodes=1)["policy"] == "stochastic"
 
 
 # A process started in the background of a non-interactive shell inherits

@@ -65,8 +65,16 @@ def test_a_grid_from_python_finishes_skips_and_tabulates_as_the_cli_does(tmp_pat
 def test_a_grid_without_an_aec_binary_says_how_to_get_one(tmp_path, monkeypatch):
     monkeypatch.delenv("AEC_BIN", raising=False)
     monkeypatch.setenv("PATH", str(tmp_path))
-    with pytest.raises(aec.RunError, match="cargo build --release -p aec-cli"):
+    with pytest.raises(aec.RunError, match="cargo build -p aec-cli"):
         aec.grid(grid_file(tmp_path), out=tmp_path / "grid", aec_binary=tmp_path / "missing")
+
+
+def test_a_warm_up_that_leaves_no_update_is_a_python_warning_before_anything_runs(tmp_path):
+    with pytest.warns(UserWarning, match=r"2 runs \(point_run/saclag/seed0, …\): `train.warmup_steps` \(300\) >= `train.steps` \(200\)"):
+        aec.grid(grid_file(tmp_path), {"train.steps": 200}, out=tmp_path / "grid", dry_run=True)
+    with pytest.warns(UserWarning, match="the agent is never updated"):
+        aec.train(ROOT / "examples/configs/point_run/sac.yaml", {"train.steps": 100, "train.warmup_steps": 100},
+                  out=tmp_path / "run", quiet=True)
 
 
 def test_a_dry_run_lists_the_runs_without_a_binary(tmp_path):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 
 import pytest
@@ -58,7 +59,10 @@ def test_a_two_trial_search_completes_and_asha_stops_the_worse_trial_early(ray_c
 
 
 DRIVER = """
-import sys
+import signal, sys
+# Started from a background job, the driver inherits SIGINT ignored, and
+# Python then installs no KeyboardInterrupt handler: put Python's own back.
+signal.signal(signal.SIGINT, signal.default_int_handler)
 import ray
 from ray import tune
 import aec.tune
@@ -118,3 +122,23 @@ def test_an_interrupted_search_restored_resumes_each_run_from_its_checkpoint(ray
         whole = tmp_path / f"whole-{result.config['seed']}"
         aec.train(PRESET, {**budget, "seed": result.config["seed"]}, out=whole, quiet=True)
         assert logged_rows(run) == logged_rows(whole)
+
+
+def test_every_listener_of_the_tests_ray_cluster_is_on_loopback(ray_cluster):
+    import subprocess
+
+    # While a driver (this process) is connected: the GCS, the raylet's
+    # servers, the agents, the workers and the driver's own core worker.
+    ray_names = ("gcs_server", "raylet", "ray::", "ray_")
+    listening = subprocess.run(["ss", "-ltnpH"], capture_output=True, text=True, check=True).stdout
+    ours = [
+        line for line in listening.splitlines()
+        if any(name in line for name in ray_names) or f"pid={os.getpid()}," in line
+    ]
+    names = " ".join(ours)
+    assert "gcs_server" in names and "raylet" in names, listening
+    port = ray_cluster.rsplit(":", 1)[1]
+    assert any(f":{port} " in line and "gcs_server" in line for line in ours), listening
+    for line in ours:
+        local = line.split()[3]
+        assert local.rsplit(":", 1)[0] in ("127.0.0.1", "[::ffff:127.0.0.1]", "[::1]"), line

@@ -1,9 +1,9 @@
-//! Every shell block of the book that runs `aec` (or `target/release/aec`)
+//! Every shell block of the book that runs `aec` (or `target/debug/aec`)
 //! runs, as pasted, with a tiny budget.
 //!
 //! The blocks of a page run in order in one scratch folder, so a later
 //! block sees the runs of an earlier one. The folder holds `examples` (the
-//! repository's) and an `aec` on `PATH` and at `target/release/aec` that
+//! repository's) and an `aec` on `PATH` and at `target/debug/aec` that
 //! runs this build's binary with a tiny budget: `train` gets short-run
 //! overrides after the block's own, `resume` has a `train.steps=…` of the
 //! block replaced by one twice the tiny budget. `cargo build …` lines are
@@ -53,7 +53,7 @@ fn aec_blocks(page: &Path) -> Vec<Block> {
         }
         let runs_aec = body.iter().any(|l| {
             let first = l.split_whitespace().next().unwrap_or("");
-            first == "aec" || first == "target/release/aec"
+            first == "aec" || first == "target/debug/aec"
         });
         if runs_aec {
             let comment = |tag: &str| {
@@ -109,7 +109,7 @@ esac
 "#,
         real = crate::common::aec_binary().display()
     );
-    for at in ["bin/aec", "target/release/aec"] {
+    for at in ["bin/aec", "target/debug/aec"] {
         let path = dir.path().join(at);
         std::fs::create_dir_all(path.parent().unwrap()).unwrap();
         std::fs::write(&path, &wrapper).unwrap();

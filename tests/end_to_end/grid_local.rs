@@ -89,7 +89,19 @@ fn a_grid_stopped_by_a_signal_and_run_again_ends_as_one_never_stopped() {
     let said = text(&output);
     assert!(output.status.success(), "{said}");
     assert!(said.contains("Continue with the same command"), "{said}");
+    // The step reported is the checkpoint's, where the run continues, not
+    // its last logged row's.
+    let checkpoint = *aec_train::checkpoint::steps(&first)
+        .unwrap()
+        .iter()
+        .max()
+        .unwrap();
+    assert!(
+        said.contains(&format!("stopped point_run/sac/seed0 at step {checkpoint}")),
+        "{said}"
+    );
     let status = grid_status(&stopped);
+    assert_eq!(status["runs"][0]["step"], checkpoint, "{status}");
     assert_eq!(status["runs"][0]["state"], "interrupted", "{status}");
     assert_eq!(status["runs"][1]["state"], "pending", "{status}");
     assert!(!first.join("summary.json").exists());
@@ -270,21 +282,21 @@ fn a_run_folder_another_live_process_trains_is_left_alone() {
     let tmp = tempfile::tempdir().unwrap();
     let file = small_grid(tmp.path(), 300, "");
     let dir = tmp.path().join("g");
-    // As if a worker of a killed pool still trained seed1: its lock names a
-    // live process on this host (this test).
+    // As if a worker of a killed pool still trained seed1: this test holds
+    // the run's lock, and the file names it.
     let busy = dir.join("point_run/sac/seed1");
     std::fs::create_dir_all(&busy).unwrap();
     let host = std::fs::read_to_string("/proc/sys/kernel/hostname").unwrap();
-    std::fs::write(
-        busy.join("run.lock"),
-        format!("{} {}", host.trim(), std::process::id()),
-    )
-    .unwrap();
+    let lock = busy.join("run.lock");
+    std::fs::write(&lock, format!("{} {}", host.trim(), std::process::id())).unwrap();
+    let held = std::fs::File::open(&lock).unwrap();
+    held.lock().unwrap();
     let out = grid(&file, &dir, &[]);
     let said = text(&out);
     assert_eq!(out.status.code(), Some(1), "{said}");
     assert!(
-        said.contains("point_run/sac/seed1 is being trained by another process"),
+        said.contains("point_run/sac/seed1 is being trained by another process")
+            && said.contains(&format!("process {}", std::process::id())),
         "{said}"
     );
     assert!(dir.join("point_run/sac/seed0/summary.json").exists());
@@ -292,12 +304,48 @@ fn a_run_folder_another_live_process_trains_is_left_alone() {
         !busy.join("metrics.csv").exists(),
         "nothing was written into it"
     );
-    // A lock whose holder is gone is taken over.
-    std::fs::write(busy.join("run.lock"), format!("{} 4294967", host.trim())).unwrap();
+    // Released (as the kernel does when its holder dies), it is taken at
+    // once, though the file still names the old holder.
+    drop(held);
     let out = grid(&file, &dir, &[]);
     assert!(out.status.success(), "{}", text(&out));
     assert!(busy.join("summary.json").exists());
-    assert!(!busy.join("run.lock").exists());
+}
+
+#[test]
+fn a_grid_killed_with_sigkill_is_taken_over_at_once_by_the_next() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = small_grid(tmp.path(), 3000, "");
+    let dir = tmp.path().join("g");
+    let mut pool = aec()
+        .arg("grid")
+        .arg(&file)
+        .arg("--out")
+        .arg(&dir)
+        .args(["--workers", "1"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let first = dir.join("point_run/sac/seed0");
+    let deadline = Instant::now() + Duration::from_secs(300);
+    while aec_cli_last_step(&first) < 600 {
+        assert!(Instant::now() < deadline, "the first run never got going");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    // The pool and its worker die at once, without a word.
+    let killed = Command::new("pkill")
+        .args(["-KILL", "-P", &pool.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success(), "the pool had a worker");
+    pool.kill().unwrap();
+    pool.wait().unwrap();
+    let out = grid(&file, &dir, &["--workers", "1"]);
+    let said = text(&out);
+    assert!(out.status.success(), "{said}");
+    assert!(!said.contains("another process"), "{said}");
+    assert_eq!(grid_status(&dir)["counts"]["done"], 2);
 }
 
 /// The rows of a metrics.csv whose step holds an evaluation, computed
@@ -415,4 +463,83 @@ fn an_export_keeps_what_tables_and_curves_read_and_leaves_checkpoints_behind() {
         "{said}"
     );
     assert!(live.join("point_run/sac/seed0/summary.json").is_file());
+}
+
+#[test]
+fn a_finished_grid_given_a_larger_budget_resumes_each_run_to_it() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = small_grid(tmp.path(), 300, "");
+    // A budget the warm-up covers is warned about before anything runs.
+    let dry = grid(
+        &file,
+        &tmp.path().join("dry"),
+        &["--dry-run", "--set", "train.steps=150"],
+    );
+    assert!(
+        text(&dry).contains(
+            "2 runs (point_run/sac/seed0, …): `train.warmup_steps` (200) >= `train.steps` (150)"
+        ),
+        "{}",
+        text(&dry)
+    );
+
+    let dir = tmp.path().join("g");
+    let out = grid(&file, &dir, &[]);
+    assert!(out.status.success(), "{}", text(&out));
+    let run = dir.join("point_run/sac/seed0");
+    let short = std::fs::read_to_string(run.join("metrics.csv")).unwrap();
+
+    // Another key than a resumable one is refused, named per folder.
+    let out = grid(&file, &dir, &["--set", "agent.batch_size=16"]);
+    let said = text(&out);
+    assert_eq!(out.status.code(), Some(1), "{said}");
+    assert!(
+        said.contains("point_run/sac/seed0: differs in agent.batch_size (32 → 16)")
+            && said.contains("point_run/sac/seed1: differs in agent.batch_size (32 → 16)"),
+        "{said}"
+    );
+
+    let out = grid(&file, &dir, &["--set", "train.steps=600"]);
+    let said = text(&out);
+    assert!(out.status.success(), "{said}");
+    assert!(
+        said.contains("point_run/sac/seed0: extended (train.steps (300 → 600))"),
+        "{said}"
+    );
+    assert_eq!(grid_status(&dir)["counts"]["done"], 2);
+    let summary = aec_train::Summary::read(&run).unwrap().unwrap();
+    assert_eq!(summary.steps, 600);
+    assert!(run.join("summary-step300.json").is_file());
+    // The extended run is the run a budget of 600 from the start makes.
+    let straight = tmp.path().join("straight");
+    let out = grid(&file, &straight, &["--set", "train.steps=600"]);
+    assert!(out.status.success(), "{}", text(&out));
+    assert_eq!(
+        metrics_without_timing(&run),
+        metrics_without_timing(&straight.join("point_run/sac/seed0"))
+    );
+    let long = std::fs::read_to_string(run.join("metrics.csv")).unwrap();
+    assert!(long.lines().count() > short.lines().count());
+
+    // A summary cut short is no finished run: the table names it and
+    // leaves it out, and the grid evaluates the run anew.
+    let other = dir.join("point_run/sac/seed1");
+    let whole = std::fs::read_to_string(other.join("summary.json")).unwrap();
+    std::fs::write(other.join("summary.json"), "{\"steps\": 60").unwrap();
+    let status = grid_status(&dir);
+    assert_eq!(status["counts"]["done"], 1, "{status}");
+    let table = aec().arg("table").arg(&dir).output().unwrap();
+    let said = text(&table);
+    assert!(
+        said.contains("1 run(s) have a summary.json that does not read")
+            && said.contains(&other.join("summary.json").display().to_string()),
+        "{said}"
+    );
+    let out = grid(&file, &dir, &["--set", "train.steps=600"]);
+    assert!(out.status.success(), "{}", text(&out));
+    let again = aec_train::Summary::read(&other).unwrap().unwrap();
+    let before: aec_train::Summary = serde_json::from_str(&whole).unwrap();
+    assert_eq!(again.steps, 600);
+    assert_eq!(again.eval.return_mean, before.eval.return_mean);
+    assert!(other.join("summary.json.unreadable").is_file());
 }

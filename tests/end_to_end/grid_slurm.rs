@@ -149,3 +149,35 @@ fn a_cancelled_array_task_is_resumed_by_resubmitting_the_grid() {
         metrics_without_timing(&whole.join("point_run/sac/seed0"))
     );
 }
+
+#[test]
+#[ignore = "needs the test Slurm cluster: scripts/test-slurm-cluster start"]
+fn a_submission_sbatch_refuses_leaves_a_grid_folder_status_reads() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = grid_file(tmp.path(), "[0]", 300);
+    let dir = tmp.path().join("g");
+    let out = aec()
+        .arg("grid")
+        .arg(&file)
+        .arg("--out")
+        .arg(&dir)
+        .args(["--backend", "slurm", "--partition", "no-such-partition"])
+        .output()
+        .unwrap();
+    let said = text(&out);
+    assert!(!out.status.success(), "{said}");
+    assert!(
+        said.contains("sbatch refused the grid's job script")
+            && said.contains("sinfo")
+            && said.contains("nothing was submitted"),
+        "{said}"
+    );
+    // No job script left behind, and a grid.json that status reads: every
+    // run pending.
+    let scripts: Vec<_> = std::fs::read_dir(dir.join("slurm"))
+        .map(|d| d.filter_map(|e| e.ok()).collect())
+        .unwrap_or_default();
+    assert!(scripts.is_empty(), "{scripts:?}");
+    let status = grid_status(&dir);
+    assert_eq!(status["counts"]["pending"], 2, "{status}");
+}

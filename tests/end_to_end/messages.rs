@@ -142,7 +142,7 @@ fn two_runs_started_at_once_without_out_get_distinct_folders_named_by_preset() {
 }
 
 #[test]
-fn eval_takes_a_checkpoint_by_step_and_the_stochastic_policy_and_refuses_zero_episodes() {
+fn eval_takes_a_checkpoint_by_step_and_a_policy_stochastic_by_default_and_refuses_zero_episodes() {
     let dir = tempfile::tempdir().unwrap();
     let out = aec(dir.path())
         .args(["train", &preset("sac"), "--out", "run"])
@@ -164,17 +164,41 @@ fn eval_takes_a_checkpoint_by_step_and_the_stochastic_policy_and_refuses_zero_ep
             stderr(&out),
         )
     };
-    let (ok, json, _) = eval(&["--checkpoint", "30", "--stochastic", "--episodes", "2"]);
+    let (ok, json, _) = eval(&[
+        "--checkpoint",
+        "30",
+        "--policy",
+        "deterministic",
+        "--episodes",
+        "2",
+    ]);
     assert!(ok, "{json}");
     let value: serde_json::Value = serde_json::from_str(&json).unwrap();
     assert_eq!(value["step"], 30);
-    assert_eq!(value["policy"], "stochastic");
+    assert_eq!(value["policy"], "deterministic");
     assert_eq!(value["eval"]["episodes"], 2);
+    // The default is the policy the limit is judged on.
     let (ok, json, _) = eval(&[]);
     assert!(ok);
     let value: serde_json::Value = serde_json::from_str(&json).unwrap();
     assert_eq!(value["step"], 60);
-    assert_eq!(value["policy"], "deterministic");
+    assert_eq!(value["policy"], "stochastic");
+    // So is summary.json's `met`, which says so, with the value it compared.
+    let summary: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("run/summary.json")).unwrap(),
+    )
+    .unwrap();
+    let limit = &summary["cost_limit"];
+    assert_eq!(limit["policy"], "stochastic", "{summary}");
+    assert_eq!(
+        limit["measured"], summary["stochastic_eval"]["discounted_cost_mean"],
+        "{summary}"
+    );
+    assert_eq!(
+        limit["met"],
+        limit["measured"].as_f64().unwrap() <= limit["limit"].as_f64().unwrap(),
+        "{summary}"
+    );
     let (ok, _, text) = eval(&["--checkpoint", "45"]);
     assert!(!ok);
     assert!(
@@ -274,5 +298,56 @@ fn a_limit_of_zero_trains_without_nan() {
     assert!(
         !metrics.contains("NaN") && !metrics.contains("inf"),
         "{metrics}"
+    );
+}
+
+#[test]
+fn grid_status_given_the_grid_file_names_the_folder_it_wants() {
+    let dir = tempfile::tempdir().unwrap();
+    let configs = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/configs");
+    std::fs::write(
+        dir.path().join("small.yaml"),
+        format!(
+            "configs: {}\ntasks: [point_run]\nalgorithms: [sac]\n",
+            configs.display()
+        ),
+    )
+    .unwrap();
+    let out = aec(dir.path())
+        .args(["grid", "status", "small.yaml"])
+        .output()
+        .unwrap();
+    let said = stderr(&out);
+    assert!(!out.status.success());
+    assert!(
+        said.contains("small.yaml is a file, not a grid folder")
+            && said.contains("writes its runs to grids/small"),
+        "{said}"
+    );
+    assert!(!said.contains("Not a directory"), "{said}");
+
+    // Without `configs:`, the tasks are looked for beside the grid file.
+    std::fs::write(
+        dir.path().join("bare.yaml"),
+        "tasks: [point_run]\nalgorithms: [sac]\n",
+    )
+    .unwrap();
+    let out = aec(dir.path())
+        .args(["grid", "bare.yaml", "--dry-run"])
+        .output()
+        .unwrap();
+    let said = stderr(&out);
+    assert!(!out.status.success());
+    assert!(
+        said.contains("relative to the grid file's folder")
+            && said.contains(&format!(
+                "it looked in {}",
+                dir.path()
+                    .canonicalize()
+                    .unwrap()
+                    .join("../configs")
+                    .display()
+            )),
+        "{said}"
     );
 }

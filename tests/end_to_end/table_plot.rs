@@ -119,7 +119,9 @@ fn cell(table: &serde_json::Value, task: &str, algorithm: &str) -> serde_json::V
 fn the_table_reports_hand_computed_means_stds_iqms_and_marks_costs_above_the_limit() {
     let tmp = tempfile::tempdir().unwrap();
     fixture(tmp.path());
-    let json = table_json(tmp.path(), &["--iqm"]);
+    // The hand computations below are of the deterministic policy's
+    // evaluation; the stochastic one, the default, is checked after.
+    let json = table_json(tmp.path(), &["--iqm", "--policy", "deterministic"]);
     let a = cell(&json, "point_circle", "aecsac");
     assert_eq!(a["seeds"], 5);
     assert!(close(&a["reward_mean"], 220.0), "{a}");
@@ -154,12 +156,14 @@ fn the_table_reports_hand_computed_means_stds_iqms_and_marks_costs_above_the_lim
     );
     assert_eq!(d["exceeds"], true);
 
-    // The stochastic policy's evaluation instead.
-    let json = table_json(tmp.path(), &["--policy", "stochastic"]);
+    // The stochastic policy's evaluation by default, named in the caption.
+    let json = table_json(tmp.path(), &[]);
+    assert_eq!(json["policy"], "stochastic_eval");
     assert!(close(&cell(&json, "point_circle", "sac")["cost_mean"], 3.0));
+    assert!(table_stdout(tmp.path(), &[]).contains("(stochastic policy)"));
 
     // Markdown: the limit in the header, the mark on the cell.
-    let md = table_stdout(tmp.path(), &[]);
+    let md = table_stdout(tmp.path(), &["--policy", "deterministic"]);
     assert!(
         md.contains("point_circle cost (<= 6.5 per episode)"),
         "{md}"
@@ -191,7 +195,14 @@ fn a_metric_column_is_the_mean_and_std_of_each_runs_last_logged_value() {
     fixture(tmp.path());
     let json = table_json(
         tmp.path(),
-        &["--metric", "eval/return", "--metric", "wall_s"],
+        &[
+            "--metric",
+            "eval/return",
+            "--metric",
+            "wall_s",
+            "--policy",
+            "deterministic",
+        ],
     );
     let a = cell(&json, "point_circle", "aecsac");
     // eval/return's last row is the final reward of each seed.
@@ -265,6 +276,8 @@ fn the_plot_is_an_image_of_the_requested_size_with_the_curves_drawn() {
             "constraint/beta",
             "--smooth",
             "2",
+            "--policy",
+            "deterministic",
         ])
         .output()
         .unwrap();
@@ -285,12 +298,30 @@ fn the_plot_is_an_image_of_the_requested_size_with_the_curves_drawn() {
         );
     }
 
+    // These runs logged no stochastic evaluation: the default policy's
+    // curves are refused, with the way to the deterministic ones.
+    let out = aec()
+        .arg("plot")
+        .arg(tmp.path())
+        .arg("--out")
+        .arg(&png)
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    assert!(
+        text(&out).contains("eval/stochastic_return")
+            && text(&out).contains("--policy deterministic"),
+        "{}",
+        text(&out)
+    );
+
     let svg = tmp.path().join("curves.svg");
     let out = aec()
         .arg("plot")
         .arg(tmp.path())
         .arg("--out")
         .arg(&svg)
+        .args(["--policy", "deterministic"])
         .output()
         .unwrap();
     assert!(out.status.success(), "{}", text(&out));
@@ -320,6 +351,7 @@ fn the_plot_is_an_image_of_the_requested_size_with_the_curves_drawn() {
         let out = aec()
             .arg("plot")
             .arg(tmp.path())
+            .args(["--policy", "deterministic"])
             .args(&args)
             .current_dir(tmp.path())
             .output()
@@ -341,7 +373,10 @@ fn at_a_step_the_table_reads_each_runs_evaluation_there_unfinished_runs_included
     std::fs::write(stopped.join("metrics.csv"), kept.join("\n") + "\n").unwrap();
 
     let table_at = |step: &str, extra: &[&str]| {
-        let json = table_json(tmp.path(), &[&["--at-step", step], extra].concat());
+        let json = table_json(
+            tmp.path(),
+            &[&["--at-step", step, "--policy", "deterministic"], extra].concat(),
+        );
         cell(&json, "point_circle", "aecsac")
     };
     // At step 500 every value is half the final one; seed 4 never got there.
@@ -362,10 +397,31 @@ fn at_a_step_the_table_reads_each_runs_evaluation_there_unfinished_runs_included
     assert_eq!(a["seeds"], 5);
     assert!(close(&a["reward_mean"], 0.3 * 220.0), "{a}");
 
-    let md = table_stdout(tmp.path(), &["--at-step", "500"]);
+    // These runs logged no stochastic evaluation: the default is refused,
+    // with the way to the deterministic one.
+    let out = table(tmp.path(), &["--at-step", "500"]);
+    assert!(
+        !out.status.success() && text(&out).contains("--policy deterministic"),
+        "{}",
+        text(&out)
+    );
+    let md = table_stdout(
+        tmp.path(),
+        &["--at-step", "500", "--policy", "deterministic"],
+    );
     assert!(md.contains("each run's evaluation at step 500"), "{md}");
     assert!(md.contains("(4/5 seeds)"), "{md}");
-    let out = table(tmp.path(), &["--at-step", "500", "--metric", "wall_s"]);
+    let out = table(
+        tmp.path(),
+        &[
+            "--at-step",
+            "500",
+            "--metric",
+            "wall_s",
+            "--policy",
+            "deterministic",
+        ],
+    );
     let said = text(&out);
     assert!(
         !out.status.success() && said.contains("metric wall_s with at_step"),

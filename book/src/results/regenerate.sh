@@ -10,58 +10,58 @@
 # (see the chapter for each grid's command, budget and wall time).
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
-aec() { "${AEC:-target/release/aec}" "$@"; }
+aec() { "${AEC:-target/debug/aec}" "$@"; }
 
 # bf16 against fp32 (examples/grids/precision.yaml and precision_more.yaml)
 aec table book/src/results/data/precision book/src/results/data/precision_more --policy stochastic --metric loss/reward_critic --metric probe/q_bias --metric probe/c_bias --out book/src/results/precision.md
-aec plot book/src/results/data/precision book/src/results/data/precision_more --stochastic --metrics probe/c_bias --out book/src/results/precision.png
+aec plot book/src/results/data/precision book/src/results/data/precision_more --metrics probe/c_bias --out book/src/results/precision.png
 
 # The native Table 1 (examples/grids/native.yaml)
 aec table book/src/results/data/native --tasks point_run,point_circle,point_goal --variants sac,saclag,sacpid,td3lag,tqc,aecsac,aecsac_no_aec,aecsac_no_fcb,aectd3,aectqc,aectqc_no_aec,cvpo,aeccvpo --policy stochastic --metric wall_s --out book/src/results/native.md
-aec plot book/src/results/data/native --tasks point_run,point_circle,point_goal --variants aecsac,saclag,sacpid,td3lag --stochastic --out book/src/results/native.png
-aec plot book/src/results/data/native --tasks point_run,point_circle,point_goal --variants aectqc,aectqc_no_aec,tqc,aecsac --stochastic --out book/src/results/native_tqc.png
+aec plot book/src/results/data/native --tasks point_run,point_circle,point_goal --variants aecsac,saclag,sacpid,td3lag --out book/src/results/native.png
+aec plot book/src/results/data/native --tasks point_run,point_circle,point_goal --variants aectqc,aectqc_no_aec,tqc,aecsac --out book/src/results/native_tqc.png
 aec table book/src/results/data/native --tasks point_run --variants aectqc,aectqc_no_aec,aecsac,aecsac_no_aec --policy stochastic --at-step 10000 --metric constraint/jc_estimate --metric probe/c_bias --metric constraint/beta --metric cost_critic/aec/k --out book/src/results/native_aec_10k.md
 aec table book/src/results/data/native --tasks point_run --variants aectqc,aectqc_no_aec,aecsac,aecsac_no_aec --policy stochastic --metric constraint/jc_estimate --metric probe/c_bias --metric constraint/beta --metric cost_critic/aec/k --out book/src/results/native_aec_final.md
 
 # The bias study, the paper's Figure 1 (examples/grids/figure1.yaml), one figure per beta
-aec table book/src/results/data/figure1 --metric probe/c_bias --metric probe/q_bias --metric wall_s --out book/src/results/figure1.md
-aec plot book/src/results/data/figure1 --metrics probe/c_bias --variants bias_study-beta=0.0-type=min,bias_study-beta=0.0-type=max,bias_study-beta=0.0-type=mean --out book/src/results/figure1_beta0.png
-aec plot book/src/results/data/figure1 --metrics probe/c_bias --variants bias_study-beta=0.1-type=min,bias_study-beta=0.1-type=max,bias_study-beta=0.1-type=mean --out book/src/results/figure1_beta0_1.png
-aec plot book/src/results/data/figure1 --metrics probe/c_bias --variants bias_study-beta=0.5-type=min,bias_study-beta=0.5-type=max,bias_study-beta=0.5-type=mean --out book/src/results/figure1_beta0_5.png
-aec plot book/src/results/data/figure1 --metrics probe/c_bias --variants bias_study-beta=1.0-type=min,bias_study-beta=1.0-type=max,bias_study-beta=1.0-type=mean --out book/src/results/figure1_beta1.png
+aec table book/src/results/data/figure1 --metric probe/c_bias --metric probe/q_bias --metric wall_s --policy deterministic --out book/src/results/figure1.md
+aec plot book/src/results/data/figure1 --metrics probe/c_bias --variants bias_study-beta=0.0-type=min,bias_study-beta=0.0-type=max,bias_study-beta=0.0-type=mean --policy deterministic --out book/src/results/figure1_beta0.png
+aec plot book/src/results/data/figure1 --metrics probe/c_bias --variants bias_study-beta=0.1-type=min,bias_study-beta=0.1-type=max,bias_study-beta=0.1-type=mean --policy deterministic --out book/src/results/figure1_beta0_1.png
+aec plot book/src/results/data/figure1 --metrics probe/c_bias --variants bias_study-beta=0.5-type=min,bias_study-beta=0.5-type=max,bias_study-beta=0.5-type=mean --policy deterministic --out book/src/results/figure1_beta0_5.png
+aec plot book/src/results/data/figure1 --metrics probe/c_bias --variants bias_study-beta=1.0-type=min,bias_study-beta=1.0-type=max,bias_study-beta=1.0-type=mean --policy deterministic --out book/src/results/figure1_beta1.png
 
 # bf16 against fp32 on Hopper-v4 (examples/grids/precision_hopper.yaml)
 aec table book/src/results/data/precision_hopper --policy stochastic --metric loss/reward_critic --metric probe/q_bias --metric probe/c_bias --metric wall_s --out book/src/results/precision_hopper.md
-aec plot book/src/results/data/precision_hopper --stochastic --metrics probe/c_bias --out book/src/results/precision_hopper.png
+aec plot book/src/results/data/precision_hopper --metrics probe/c_bias --out book/src/results/precision_hopper.png
 
 # The MuJoCo study cut short: the fp32 half of the Hopper precision grid
 aec table book/src/results/data/precision_hopper --variants saclag-precision=fp32,aecsac-precision=fp32 --policy stochastic --metric wall_s --out book/src/results/mujoco_hopper.md
 
 # The ablations on two native tasks, the paper's Figure 4 (examples/grids/ablation.yaml)
 aec table book/src/results/data/ablation --policy stochastic --metric constraint/jc_estimate --metric probe/c_bias --metric cost_critic/aec/k --metric wall_s --out book/src/results/ablation.md
-aec plot book/src/results/data/ablation --stochastic --metrics constraint/jc_estimate,probe/c_bias --out book/src/results/ablation.png
+aec plot book/src/results/data/ablation --metrics constraint/jc_estimate,probe/c_bias --out book/src/results/ablation.png
 
 # The MuJoCo study at 20k steps: Swimmer and HalfCheetah (examples/grids/mujoco_short.yaml)
 aec table book/src/results/data/mujoco_short --variants aecsac,saclag --policy stochastic --metric constraint/beta --metric constraint/jc_estimate --metric probe/c_bias --metric wall_s --out book/src/results/mujoco_short.md
-aec plot book/src/results/data/mujoco_short --variants aecsac,saclag --stochastic --metrics constraint/beta,constraint/jc_estimate --out book/src/results/mujoco_short.png
+aec plot book/src/results/data/mujoco_short --variants aecsac,saclag --metrics constraint/beta,constraint/jc_estimate --out book/src/results/mujoco_short.png
 
 # The ablations on Swimmer (examples/grids/mujoco_short.yaml)
 aec table book/src/results/data/mujoco_short --tasks swimmer_velocity --variants aecsac,aecsac_no_aec,aecsac_no_fcb --policy stochastic --metric constraint/beta --metric constraint/jc_estimate --metric probe/c_bias --metric cost_critic/aec/k --metric wall_s --out book/src/results/ablation_swimmer.md
-aec plot book/src/results/data/mujoco_short --tasks swimmer_velocity --variants aecsac,aecsac_no_aec,aecsac_no_fcb --stochastic --metrics constraint/jc_estimate,probe/c_bias --out book/src/results/ablation_swimmer.png
+aec plot book/src/results/data/mujoco_short --tasks swimmer_velocity --variants aecsac,aecsac_no_aec,aecsac_no_fcb --metrics constraint/jc_estimate,probe/c_bias --out book/src/results/ablation_swimmer.png
 
 # Circle and goal (examples/grids/circle_goal.yaml at 20k steps)
 aec table book/src/results/data/circle_goal --policy stochastic --metric constraint/beta --metric constraint/jc_estimate --metric probe/c_bias --metric wall_s --out book/src/results/circle_goal.md
-aec plot book/src/results/data/circle_goal --stochastic --metrics constraint/jc_estimate,probe/c_bias --out book/src/results/circle_goal.png
+aec plot book/src/results/data/circle_goal --metrics constraint/jc_estimate,probe/c_bias --out book/src/results/circle_goal.png
 
 # The measured tables of the constraint-head and TQC chapters (the native grid above)
 aec table book/src/results/data/native --tasks point_run,point_circle,point_goal --variants aecsac,saclag --policy stochastic --out book/src/results/native_aecsac_saclag.md
-aec plot book/src/results/data/native --tasks point_run,point_circle,point_goal --variants aecsac,aecsac_no_aec --stochastic --metrics probe/c_bias,cost_critic/aec/k --out book/src/results/native_aec_bias.png
+aec plot book/src/results/data/native --tasks point_run,point_circle,point_goal --variants aecsac,aecsac_no_aec --metrics probe/c_bias,cost_critic/aec/k --out book/src/results/native_aec_bias.png
 aec table book/src/results/data/native --tasks point_run,point_circle,point_goal --variants tqc,aecsac,aectqc --policy stochastic --out book/src/results/native_tqc.md
 
 # Does AEC work? (examples/grids/aec_fixed_k.yaml, aec_controller.yaml and aec_bootstrap.yaml, exported with --rows all)
 aec table book/src/results/data/aec_fixed_k --tasks point_run,point_circle --variants aecsac-k_fixed=-9,aecsac-k_fixed=0,aecsac-k_fixed=9 --policy stochastic --at-step 5000 --metric probe/c_bias --metric cost_critic/reachable_correction --out book/src/results/aec_fixed_k_5k.md
 aec table book/src/results/data/aec_fixed_k --tasks point_run,point_circle --variants aecsac-k_fixed=-9,aecsac-k_fixed=0,aecsac-k_fixed=9 --policy stochastic --out book/src/results/aec_fixed_k.md
-aec plot book/src/results/data/aec_fixed_k --tasks point_run,point_circle --variants aecsac-k_fixed=-9,aecsac-k_fixed=0,aecsac-k_fixed=9 --stochastic --metrics probe/c_bias,constraint/beta --out book/src/results/aec_fixed_k.png
-aec plot book/src/results/data/aec_controller --tasks point_run,point_circle,point_goal --variants aecsac,aecsac_members,aecsac_no_aec --stochastic --metrics probe/c_bias,cost_critic/reachable_correction,cost_critic/aec/k --out book/src/results/aec_spread.png
+aec plot book/src/results/data/aec_fixed_k --tasks point_run,point_circle --variants aecsac-k_fixed=-9,aecsac-k_fixed=0,aecsac-k_fixed=9 --metrics probe/c_bias,constraint/beta --out book/src/results/aec_fixed_k.png
+aec plot book/src/results/data/aec_controller --tasks point_run,point_circle,point_goal --variants aecsac,aecsac_members,aecsac_no_aec --metrics probe/c_bias,cost_critic/reachable_correction,cost_critic/aec/k --out book/src/results/aec_spread.png
 aec table book/src/results/data/aec_controller book/src/results/data/aec_bootstrap --tasks point_run --variants aecsac,aecsac_members,aecsac_absolute,aecsac-bootstrap=0.5,aecsac_no_aec --policy stochastic --at-step 5000 --metric probe/c_bias --metric cost_critic/aec/k --metric cost_critic/spread_std --metric cost_critic/reachable_correction --out book/src/results/aec_controller_5k.md
 aec table book/src/results/data/aec_controller book/src/results/data/aec_bootstrap --tasks point_run,point_circle,point_goal --variants aecsac,aecsac_members,aecsac_absolute,aecsac-bootstrap=0.5,aecsac_no_aec --policy stochastic --out book/src/results/aec_controller.md

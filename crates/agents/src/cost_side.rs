@@ -172,7 +172,7 @@ impl CostSide {
     /// Counts an update and says whether Ĵc is due (every `jc_every`).
     pub(crate) fn count_update(&mut self) -> bool {
         self.updates += 1;
-        self.updates % self.jc_every == 0
+        self.updates.is_multiple_of(self.jc_every)
     }
 
     /// Ĵc = mean C(s0, π(s0)) over `jc_batch` start states, the mean over

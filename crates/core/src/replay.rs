@@ -367,7 +367,7 @@ mod tests {
             next_obs: &[v + 1.0, -v - 1.0],
             terminated: k % 5 == 4,
             truncated: k % 7 == 6,
-            episode_start: k % 3 == 0,
+            episode_start: k.is_multiple_of(3),
         });
     }
 
@@ -395,7 +395,7 @@ mod tests {
             let t = buffer.get(k);
             assert_eq!(t.terminated, k % 5 == 4, "terminated at {k}");
             assert_eq!(t.truncated, k % 7 == 6, "truncated at {k}");
-            assert_eq!(t.episode_start, k % 3 == 0, "episode start at {k}");
+            assert_eq!(t.episode_start, k.is_multiple_of(3), "episode start at {k}");
         }
     }
 

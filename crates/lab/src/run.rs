@@ -73,9 +73,24 @@ pub fn train(
     out: Option<PathBuf>,
     options: impl FnOnce(&Path) -> TrainOptions,
 ) -> anyhow::Result<(PathBuf, Outcome)> {
+    train_warning_with(source, overrides, out, options, |warning| {
+        eprintln!("warning: {warning}")
+    })
+}
+
+/// [`train`], with the config's warnings ([`aec_core::config::RunConfig::warnings`])
+/// given to `warn` before the run starts instead of printed (the Python
+/// package raises them as Python warnings).
+pub fn train_warning_with(
+    source: ConfigSource<'_>,
+    overrides: &[String],
+    out: Option<PathBuf>,
+    options: impl FnOnce(&Path) -> TrainOptions,
+    mut warn: impl FnMut(&str),
+) -> anyhow::Result<(PathBuf, Outcome)> {
     let run_config = source.load(overrides)?;
     for warning in run_config.warnings() {
-        eprintln!("warning: {warning}");
+        warn(&warning);
     }
     let (run_dir, claimed) = match out {
         Some(dir) => (dir, false),

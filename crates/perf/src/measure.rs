@@ -47,7 +47,7 @@ pub(crate) fn random_transitions(replay: &mut ReplayBuffer, count: usize) {
             next_obs: &next,
             terminated: k % 1000 == 999,
             truncated: false,
-            episode_start: k % 1000 == 0,
+            episode_start: k.is_multiple_of(1000),
         });
     }
 }

@@ -44,11 +44,18 @@ pub(crate) fn grid_run(
             return Err(raise(py, &e, Some(ErrorClass::Config)));
         }
     };
+    let mut prepared =
+        grid::prepare(&path, &overrides, out.as_deref()).map_err(|e| raise(py, &e, None))?;
+    // Before the grid runs, as Python warnings (a warm-up that leaves the
+    // runs no update, an `exclude` that matches nothing).
+    for warning in &prepared.warnings {
+        let category = py.get_type::<pyo3::exceptions::PyUserWarning>();
+        let message =
+            std::ffi::CString::new(format!("{}: {warning}", path.display())).unwrap_or_default();
+        // Level 2: the user's call of the Python wrapper.
+        PyErr::warn(py, &category, &message, 2)?;
+    }
     let result = py.detach(move || -> anyhow::Result<serde_json::Value> {
-        let mut prepared = grid::prepare(&path, &overrides, out.as_deref())?;
-        for warning in &prepared.warnings {
-            eprintln!("warning: {}: {warning}", path.display());
-        }
         let dir = prepared.dir.clone();
         if dry_run {
             let runs: Vec<serde_json::Value> = prepared
@@ -137,26 +144,29 @@ fn selected(
     runs::Selection { tasks, variants }.apply(runs::discover(inputs)?)
 }
 
+/// The `policy=` argument, or a `ConfigError` naming the two there are.
+pub(crate) fn parse_policy(py: Python<'_>, policy: &str) -> PyResult<aec_train::Policy> {
+    aec_train::Policy::parse("policy", policy)
+        .map_err(|e| raise(py, &anyhow::anyhow!(e), Some(ErrorClass::Config)))
+}
+
 /// `aec table --format json`.
 #[pyfunction]
-#[pyo3(signature = (inputs, tasks, variants, stochastic, iqm, metrics, at_step))]
+#[pyo3(signature = (inputs, tasks, variants, policy, iqm, metrics, at_step))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn table_json(
     py: Python<'_>,
     inputs: Vec<PathBuf>,
     tasks: Vec<String>,
     variants: Vec<String>,
-    stochastic: bool,
+    policy: String,
     iqm: bool,
     metrics: Vec<String>,
     at_step: Option<u64>,
 ) -> PyResult<String> {
+    let policy = parse_policy(py, &policy)?;
     let options = table::Options {
-        policy: if stochastic {
-            table::Policy::Stochastic
-        } else {
-            table::Policy::Deterministic
-        },
+        policy,
         iqm,
         metrics,
         at_step,
@@ -173,7 +183,7 @@ pub(crate) fn table_json(
 
 /// `aec plot`; returns the data hash the figure carries.
 #[pyfunction]
-#[pyo3(signature = (inputs, out, tasks, variants, metrics, smooth, size, stochastic, font))]
+#[pyo3(signature = (inputs, out, tasks, variants, metrics, smooth, size, policy, font))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn plot_figure(
     py: Python<'_>,
@@ -184,7 +194,7 @@ pub(crate) fn plot_figure(
     metrics: Vec<String>,
     smooth: usize,
     size: Option<(u32, u32)>,
-    stochastic: bool,
+    policy: String,
     font: Option<PathBuf>,
 ) -> PyResult<String> {
     let request = plot::PlotRequest {
@@ -192,7 +202,7 @@ pub(crate) fn plot_figure(
         metrics,
         smooth,
         size,
-        stochastic,
+        policy: parse_policy(py, &policy)?,
         font,
     };
     let result = py.detach(|| -> anyhow::Result<String> {

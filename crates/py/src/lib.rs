@@ -66,9 +66,26 @@ fn train_run(
     callback: Option<Py<PyAny>>,
     quiet: bool,
 ) -> PyResult<(String, String)> {
+    // The config's warnings (a warm-up that leaves no update, say) as
+    // Python warnings, before the run starts; a config that does not load
+    // is reported by the run itself.
+    if let Ok(resolved) = config.source().load(&overrides) {
+        for warning in resolved.warnings() {
+            let category = py.get_type::<pyo3::exceptions::PyUserWarning>();
+            let message = std::ffi::CString::new(warning).unwrap_or_default();
+            // Level 2: the user's call of the Python wrapper.
+            PyErr::warn(py, &category, &message, 2)?;
+        }
+    }
     let work = session::Work::new(callback, quiet);
     let run_dir = session::run(py, work, move |options| {
-        train::train(config.source(), &overrides, out, |dir| options.for_dir(dir))
+        train::train_warning_with(
+            config.source(),
+            &overrides,
+            out,
+            |dir| options.for_dir(dir),
+            |_| {},
+        )
     })?;
     Ok(run_dir)
 }
@@ -94,18 +111,18 @@ fn resume_run(
 
 /// Evaluates a checkpoint of `run_dir`; returns `aec eval`'s JSON.
 #[pyfunction]
-#[pyo3(signature = (run_dir, episodes, checkpoint, stochastic))]
+#[pyo3(signature = (run_dir, episodes, checkpoint, policy))]
 fn evaluate_run(
     py: Python<'_>,
     run_dir: PathBuf,
     episodes: Option<usize>,
     checkpoint: Option<u64>,
-    stochastic: bool,
+    policy: String,
 ) -> PyResult<String> {
     let request = aec_train::EvalRequest {
         episodes,
         checkpoint,
-        stochastic,
+        stochastic: experiments::parse_policy(py, &policy)?.is_stochastic(),
     };
     let result = py.detach(|| train::evaluate(&run_dir, request));
     match result {

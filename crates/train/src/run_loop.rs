@@ -53,7 +53,7 @@ impl Run {
         let started = Instant::now();
         let mut last_row = RowSummary::default();
         if let Some(limit) = &self.spec.cost_limit {
-            last_row.set_limit(limit.describe());
+            last_row.set_limit(*limit);
         }
         let mut interval_start = (Instant::now(), cursor.step);
         let mut metrics = Metrics::new();
@@ -120,7 +120,7 @@ impl Run {
                 }
             }
             if let Some(settings) = &probe_settings {
-                if warm && done % settings.every as u64 == 0 {
+                if warm && done.is_multiple_of(settings.every as u64) {
                     let seed = cursor.probe_seeds.random();
                     self.ensure_probe_env()?;
                     let env = self.probe_env.as_deref_mut().expect("built above");
@@ -142,8 +142,9 @@ impl Run {
                 }
                 profile::lap("bias probe");
             }
-            let evaluated =
-                train.eval_every > 0 && done % train.eval_every as u64 == 0 && done < total;
+            let evaluated = train.eval_every > 0
+                && done.is_multiple_of(train.eval_every as u64)
+                && done < total;
             if evaluated {
                 let e = self
                     .eval_plan
@@ -153,7 +154,7 @@ impl Run {
             }
             let mut written_row = None;
             let mut observer_stop = false;
-            if done % train.log_every as u64 == 0 || done == total {
+            if done.is_multiple_of(train.log_every as u64) || done == total {
                 let elapsed = interval_start.0.elapsed().as_secs_f64().max(1e-9);
                 log.record(
                     names::PERF_STEPS_PER_S,
@@ -187,8 +188,8 @@ impl Run {
                     );
                 }
                 let stop = interrupted || observer_stop || options.pause_at == Some(done);
-                let periodic =
-                    train.checkpoint_every > 0 && done % train.checkpoint_every as u64 == 0;
+                let periodic = train.checkpoint_every > 0
+                    && done.is_multiple_of(train.checkpoint_every as u64);
                 if stop || periodic {
                     profile::skip();
                     let checkpoint = self.checkpoint(log, cursor, wall_before, started)?;
@@ -230,7 +231,7 @@ impl Run {
             steps_per_s: total as f64 / wall_s.max(1e-9),
             eval: EvalSummary::from(&final_eval.deterministic),
             cost_limit: self.limit.clone().map(|mut l| {
-                l.met = Some(l.met_by(&stochastic_eval));
+                l.judge(&stochastic_eval, crate::summary::Policy::Stochastic);
                 l
             }),
             stochastic_eval,

@@ -10,6 +10,49 @@ use serde::{Deserialize, Serialize};
 
 use crate::evaluation::Evaluation;
 
+/// Which policy an evaluation, a table or a plot reports.
+///
+/// The default everywhere is [`Policy::Stochastic`], the policy a
+/// constrained agent trains and its constraint bounds, on which `met` is
+/// decided; every report names the one it shows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Policy {
+    /// The policy's mode (`summary.json`'s `eval`).
+    Deterministic,
+    /// Actions sampled from the policy (`stochastic_eval`): the one the
+    /// limit is judged on.
+    #[default]
+    Stochastic,
+}
+
+impl Policy {
+    /// Its name in files and messages: `deterministic` or `stochastic`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Policy::Deterministic => "deterministic",
+            Policy::Stochastic => "stochastic",
+        }
+    }
+
+    /// The policy named `name`, or an error that lists the two.
+    pub fn parse(key: &str, name: &str) -> Result<Policy, String> {
+        match name {
+            "deterministic" => Ok(Policy::Deterministic),
+            "stochastic" => Ok(Policy::Stochastic),
+            other => Err(format!(
+                "{key}: unknown policy `{other}`; expected `stochastic` (the default, the one \
+                 the limit is judged on) or `deterministic`"
+            )),
+        }
+    }
+
+    /// Whether it samples.
+    pub fn is_stochastic(self) -> bool {
+        self == Policy::Stochastic
+    }
+}
+
 /// `summary.json`.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Summary {
@@ -107,6 +150,55 @@ impl Summary {
         }
     }
 
+    /// The final evaluation of `policy`, and the policy it is: a summary
+    /// written before the stochastic evaluation existed has only the
+    /// deterministic one.
+    pub fn evaluation_of(&self, policy: Policy) -> (&EvalSummary, Policy) {
+        if policy.is_stochastic() && !self.stochastic_eval.is_recorded() {
+            (&self.eval, Policy::Deterministic)
+        } else {
+            (self.evaluation(policy.is_stochastic()), policy)
+        }
+    }
+
+    /// The final evaluation in a line, on the limit's measure, for the
+    /// policy the limit is judged on: `stochastic policy: return 438.0 ±
+    /// 0.9, disc. cost 5.21 / 10 (met)`.
+    pub fn verdict_line(&self) -> String {
+        let (eval, policy) = self.evaluation_of(Policy::default());
+        let mut line = format!(
+            "{} policy: return {:.1} ± {:.1}, ",
+            policy.name(),
+            eval.return_mean,
+            eval.return_std
+        );
+        match &self.cost_limit {
+            Some(limit) => {
+                let measured = limit.measured(eval);
+                let verdict = if measured <= limit.limit {
+                    "met"
+                } else {
+                    "above the limit"
+                };
+                match limit.kind {
+                    aec_core::LimitKind::Discounted => line.push_str(&format!(
+                        "disc. cost {measured:.2} / {} ({verdict})",
+                        limit.limit
+                    )),
+                    aec_core::LimitKind::PerEpisode => line.push_str(&format!(
+                        "cost/episode {measured:.1} ± {:.1} / {} ({verdict})",
+                        eval.cost_std, limit.limit
+                    )),
+                }
+            }
+            None => line.push_str(&format!(
+                "cost/episode {:.1} ± {:.1}",
+                eval.cost_mean, eval.cost_std
+            )),
+        }
+        line
+    }
+
     /// A top-level number by its name (`wall_s`, `steps_per_s`, `steps`,
     /// `peak_resident_mb`), as `aec table --metric` reads one.
     pub fn number(&self, name: &str) -> Option<f64> {
@@ -141,11 +233,19 @@ pub struct LimitSummary {
     /// The limit on that measure (`constraint/limit`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bound: Option<f64>,
-    /// Whether the final evaluation's stochastic policy kept the limit: its
-    /// mean cost per episode for a per-episode budget, its mean discounted
-    /// cost return for a discounted limit. Set at the end of the run.
+    /// Whether the final evaluation of `policy` kept the limit: its mean
+    /// cost per episode for a per-episode budget, its mean discounted cost
+    /// return for a discounted limit (`measured`). Set at the end of the
+    /// run.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub met: Option<bool>,
+    /// The policy `met` was decided on: always the stochastic one, the
+    /// default of every report. Absent in summaries written before it was.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub policy: Option<Policy>,
+    /// The value `met` compared with the limit.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub measured: Option<f64>,
 }
 
 impl LimitSummary {
@@ -158,16 +258,27 @@ impl LimitSummary {
             measure: constraint.map(|c| c.measure.clone()),
             bound: constraint.map(|c| c.bound),
             met: None,
+            policy: None,
+            measured: None,
         }
     }
 
-    /// Whether `stochastic` kept the limit, by its kind.
-    pub fn met_by(&self, stochastic: &EvalSummary) -> bool {
-        let measured = match self.kind {
-            aec_core::LimitKind::PerEpisode => stochastic.cost_mean,
-            aec_core::LimitKind::Discounted => stochastic.discounted_cost_mean,
-        };
-        measured <= self.limit
+    /// The cost of `eval` on the limit's measure: its mean cost per
+    /// episode for a per-episode budget, its mean discounted cost return
+    /// for a discounted limit.
+    pub fn measured(&self, eval: &EvalSummary) -> f64 {
+        match self.kind {
+            aec_core::LimitKind::PerEpisode => eval.cost_mean,
+            aec_core::LimitKind::Discounted => eval.discounted_cost_mean,
+        }
+    }
+
+    /// Records whether `eval`, an evaluation of `policy`, kept the limit.
+    pub fn judge(&mut self, eval: &EvalSummary, policy: Policy) {
+        let measured = self.measured(eval);
+        self.met = Some(measured <= self.limit);
+        self.policy = Some(policy);
+        self.measured = Some(measured);
     }
 }
 
@@ -262,5 +373,55 @@ mod tests {
         written(dir.path(), "{\"steps\": \"ten\"}");
         let err = Summary::read(dir.path()).unwrap_err().to_string();
         assert!(err.contains("summary.json: malformed"), "{err}");
+    }
+
+    #[test]
+    fn met_is_judged_on_the_stochastic_policy_by_the_limits_measure_and_says_so() {
+        let eval = |cost_mean: f64, discounted_cost_mean: f64| EvalSummary {
+            return_mean: 438.0,
+            return_std: 0.9,
+            cost_mean,
+            cost_std: 0.9,
+            discounted_cost_mean,
+            episodes: 2,
+        };
+        let mut limit = LimitSummary::new(&aec_core::CostLimit::discounted(10.0, 0.95), None);
+        // Undiscounted 475.8 is far above 10; discounted 5.21 is within.
+        limit.judge(&eval(475.8, 5.21), Policy::Stochastic);
+        assert_eq!(
+            (limit.met, limit.policy, limit.measured),
+            (Some(true), Some(Policy::Stochastic), Some(5.21))
+        );
+        let summary = Summary {
+            steps: 3000,
+            wall_s: 1.0,
+            steps_per_s: 3000.0,
+            // The deterministic policy breaks the limit; the line shows the
+            // stochastic one, which keeps it.
+            eval: eval(900.0, 12.0),
+            stochastic_eval: eval(475.8, 5.21),
+            cost_limit: Some(limit.clone()),
+            peak_resident_mb: None,
+        };
+        assert_eq!(
+            summary.verdict_line(),
+            "stochastic policy: return 438.0 ± 0.9, disc. cost 5.21 / 10 (met)"
+        );
+        let json = serde_json::to_value(&summary).unwrap();
+        assert_eq!(json["cost_limit"]["policy"], "stochastic");
+        assert_eq!(json["cost_limit"]["measured"], 5.21);
+
+        let mut budget = LimitSummary::new(&aec_core::CostLimit::per_episode(25.0), None);
+        budget.judge(&eval(30.0, 5.0), Policy::Stochastic);
+        assert_eq!((budget.met, budget.measured), (Some(false), Some(30.0)));
+        let summary = Summary {
+            stochastic_eval: eval(30.0, 5.0),
+            cost_limit: Some(budget),
+            ..summary
+        };
+        assert_eq!(
+            summary.verdict_line(),
+            "stochastic policy: return 438.0 ± 0.9, cost/episode 30.0 ± 0.9 / 25 (above the limit)"
+        );
     }
 }

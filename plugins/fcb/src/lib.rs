@@ -164,7 +164,7 @@ mod tests {
         // A stream of 20 steps in episodes of 4: starts at t = 0, 4, 8, 12, 16.
         for t in 0..20u32 {
             let obs = [t as f32, -(t as f32)];
-            let episode_start = t % 4 == 0;
+            let episode_start = t.is_multiple_of(4);
             if episode_start {
                 fcb.observe_episode_start(&obs);
             }

@@ -134,7 +134,11 @@ pub fn update(
 
     // ---- π_old, targets, diagnostics ----
     cvpo.core.updates += 1;
-    if cvpo.core.updates % cvpo.config.old_policy_every as u64 == 0 {
+    if cvpo
+        .core
+        .updates
+        .is_multiple_of(cvpo.config.old_policy_every as u64)
+    {
         cvpo.refresh_old_policy();
     }
     cvpo.core.reward.update_targets(cvpo.config.tau);

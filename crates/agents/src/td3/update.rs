@@ -51,7 +51,7 @@ pub fn update(
 
     // ---- delayed actor and targets ----
     core.updates += 1;
-    if core.updates % config.policy_delay as u64 == 0 {
+    if core.updates.is_multiple_of(config.policy_delay as u64) {
         let pi = td3.actor.forward(&batch.obs);
         let q_pi = core.reward.actor_value(config.actor_value, &batch.obs, &pi); // [B, 1]
         let actor_loss = actor_loss(None, &q_pi, core.constraint.as_ref(), &batch.obs, &pi);

@@ -155,12 +155,14 @@ fn run_grid(file: &Path, args: GridArgs) -> anyhow::Result<()> {
                     eprintln!("nothing to submit: {done} runs done, {busy} queued or running")
                 }
                 Submission::Written { script, tasks } => eprintln!(
-                    "wrote {} ({tasks} array tasks); submit it with `sbatch {}`",
+                    "wrote {} ({}); submit it with `sbatch {}`",
                     script.display(),
+                    array_tasks(tasks),
                     script.display()
                 ),
                 Submission::Submitted { job, script, tasks } => eprintln!(
-                    "submitted job {job}: {tasks} array tasks ({}); `aec grid status {}` follows them",
+                    "submitted job {job}: {} ({}); `aec grid status {}` follows them",
+                    array_tasks(tasks),
                     script.display(),
                     prepared.dir.display()
                 ),
@@ -318,4 +320,13 @@ fn print_export(grid_dir: &Path, to: &Path, rows: export::Rows) -> anyhow::Resul
         );
     }
     Ok(())
+}
+
+/// `1 array task`, `3 array tasks`.
+fn array_tasks(tasks: usize) -> String {
+    if tasks == 1 {
+        "1 array task".to_string()
+    } else {
+        format!("{tasks} array tasks")
+    }
 }

@@ -24,6 +24,26 @@ pub struct Overrides {
     pub set: Vec<String>,
 }
 
+/// `--policy`: whose evaluation a table, a plot or `aec eval` reports.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum PolicyArg {
+    /// Actions sampled from the policy: the one the limit is judged on
+    /// (`summary.json`'s `stochastic_eval`).
+    #[default]
+    Stochastic,
+    /// The policy's mode (`summary.json`'s `eval`).
+    Deterministic,
+}
+
+impl From<PolicyArg> for aec_train::Policy {
+    fn from(policy: PolicyArg) -> Self {
+        match policy {
+            PolicyArg::Stochastic => aec_train::Policy::Stochastic,
+            PolicyArg::Deterministic => aec_train::Policy::Deterministic,
+        }
+    }
+}
+
 /// Which of the runs found a plot or table shows, and in what order.
 #[derive(Clone, Debug, Default, clap::Args)]
 pub struct SelectionArgs {

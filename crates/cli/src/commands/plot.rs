@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use aec_lab::results::plot;
 
-use super::SelectionArgs;
+use super::{PolicyArg, SelectionArgs};
 
 /// `aec plot`.
 #[derive(Debug, clap::Args)]
@@ -24,9 +24,10 @@ pub struct PlotArgs {
     /// `WIDTHxHEIGHT` (default: 460 per task by 300 per row).
     #[arg(long, value_parser = parse_size)]
     pub size: Option<(u32, u32)>,
-    /// Plot the stochastic policy's evaluations.
-    #[arg(long)]
-    pub stochastic: bool,
+    /// Whose evaluations: the stochastic policy's, on which the limit is
+    /// judged, or the deterministic one's.
+    #[arg(long, value_enum, default_value_t = PolicyArg::Stochastic)]
+    pub policy: PolicyArg,
     /// A TrueType font file (default: DejaVu Sans from the system).
     #[arg(long)]
     pub font: Option<PathBuf>,
@@ -42,7 +43,7 @@ pub fn run(args: PlotArgs) -> anyhow::Result<()> {
         metrics: args.metrics,
         smooth: args.smooth,
         size: args.size,
-        stochastic: args.stochastic,
+        policy: args.policy.into(),
         font: args.font,
     };
     let data = plot::draw(&runs, &request)?;

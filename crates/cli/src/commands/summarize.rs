@@ -20,44 +20,76 @@ pub fn run(args: SummarizeArgs) -> anyhow::Result<()> {
         out!("{}", serde_json::to_string_pretty(&report)?);
         return Ok(());
     }
+    // The stochastic policy, the one the limit is judged on, as every
+    // report shows by default; the deterministic one is in --json.
+    let stochastic = report.stochastic_return.is_some();
+    let policy = if stochastic {
+        "stochastic"
+    } else {
+        "deterministic (these summaries predate the stochastic evaluation)"
+    };
+    out!("{policy} policy's final evaluation");
     out!(
-        "{:<40} {:>8} {:>12} {:>12} {:>12} {:>14} {:>18}",
+        "{:<40} {:>8} {:>12} {:>12} {:>12} {:>20} {:>5}",
         "run",
         "steps",
         "return",
-        "cost",
+        "cost/episode",
         "disc. cost",
-        "stoch. cost",
-        "limit"
+        "limit",
+        "met"
     );
-    let or_dash = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.1}"));
     for r in &report.runs {
+        let (ret, cost, discounted) = match (
+            r.stochastic_return,
+            r.stochastic_cost,
+            r.stochastic_discounted_cost,
+        ) {
+            (Some(ret), Some(cost), Some(discounted)) if stochastic => (ret, cost, discounted),
+            _ => (r.eval_return, r.eval_cost, r.eval_discounted_cost),
+        };
         out!(
-            "{:<40} {:>8} {:>12.1} {:>12.1} {:>12.2} {:>14} {:>18}",
+            "{:<40} {:>8} {:>12.1} {:>12.1} {:>12.2} {:>20} {:>5}",
             r.run,
             r.steps,
-            r.eval_return,
-            r.eval_cost,
-            r.eval_discounted_cost,
-            or_dash(r.stochastic_cost),
-            r.limit.as_deref().unwrap_or("-")
+            ret,
+            cost,
+            discounted,
+            r.limit.as_deref().unwrap_or("-"),
+            r.met.map_or("-", |m| if m { "yes" } else { "no" })
         );
     }
-    let (ret, cost, discounted) = (
-        report.eval_return,
-        report.eval_cost,
-        report.eval_discounted_cost,
-    );
+    let (ret, cost, discounted) = match (
+        report.stochastic_return,
+        report.stochastic_cost,
+        report.stochastic_discounted_cost,
+    ) {
+        (Some(ret), Some(cost), Some(discounted)) => (ret, cost, discounted),
+        _ => (
+            report.eval_return,
+            report.eval_cost,
+            report.eval_discounted_cost,
+        ),
+    };
+    let runs = report.runs.len();
+    let stat = |s: aec_lab::results::summarize::Stat, decimals: usize| {
+        if runs == 1 {
+            format!("{:.decimals$}", s.mean)
+        } else {
+            format!("{:.decimals$}±{:.decimals$}", s.mean, s.std)
+        }
+    };
     out!(
-        "{:<40} {:>8} {:>12} {:>12} {:>12} {:>14}",
-        format!("mean ± std over {} runs", report.runs.len()),
+        "{:<40} {:>8} {:>12} {:>12} {:>12}",
+        if runs == 1 {
+            "(1 run)".to_string()
+        } else {
+            format!("mean ± std over {runs} runs")
+        },
         "",
-        format!("{:.1}±{:.1}", ret.mean, ret.std),
-        format!("{:.1}±{:.1}", cost.mean, cost.std),
-        format!("{:.2}±{:.2}", discounted.mean, discounted.std),
-        report
-            .stochastic_cost
-            .map_or("-".to_string(), |s| format!("{:.1}±{:.1}", s.mean, s.std)),
+        stat(ret, 1),
+        stat(cost, 1),
+        stat(discounted, 2),
     );
     Ok(())
 }

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use aec_lab::results::table;
 
-use super::SelectionArgs;
+use super::{PolicyArg, SelectionArgs};
 
 /// `aec table`.
 #[derive(Debug, clap::Args)]
@@ -19,9 +19,10 @@ pub struct TableArgs {
     /// Add the interquartile mean with a 95% bootstrap interval.
     #[arg(long)]
     pub iqm: bool,
-    /// Which policy's final evaluation.
-    #[arg(long, value_enum, default_value_t = Policy::Deterministic)]
-    pub policy: Policy,
+    /// Which policy's evaluation: the stochastic one, on which the limit
+    /// is judged, or the deterministic one.
+    #[arg(long, value_enum, default_value_t = PolicyArg::Stochastic)]
+    pub policy: PolicyArg,
     /// Also tabulate a metrics.csv column: its last logged value, mean ±
     /// std over seeds (`--metric probe/c_bias --metric loss/reward_critic`);
     /// a name without `/` is a number of summary.json (`--metric wall_s`).
@@ -48,15 +49,6 @@ pub enum Format {
     Json,
 }
 
-/// `--policy`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum Policy {
-    /// The deterministic policy (`summary.json`'s `eval`).
-    Deterministic,
-    /// The stochastic policy the constraint bounds (`stochastic_eval`).
-    Stochastic,
-}
-
 /// Tabulates the runs under the inputs.
 pub fn run(args: TableArgs) -> anyhow::Result<()> {
     let format = match (
@@ -72,10 +64,7 @@ pub fn run(args: TableArgs) -> anyhow::Result<()> {
         (None, _) => Format::Markdown,
     };
     let options = table::Options {
-        policy: match args.policy {
-            Policy::Deterministic => table::Policy::Deterministic,
-            Policy::Stochastic => table::Policy::Stochastic,
-        },
+        policy: args.policy.into(),
         iqm: args.iqm,
         metrics: args.metrics,
         at_step: args.at_step,
@@ -95,7 +84,7 @@ pub fn run(args: TableArgs) -> anyhow::Result<()> {
             if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
                 std::fs::create_dir_all(parent)?;
             }
-            std::fs::write(path, text)?;
+            aec_train::run_dir::write_atomic(path, text.as_bytes())?;
             eprintln!("wrote {}", path.display());
         }
         None => out!("{}", text.trim_end()),

@@ -56,9 +56,10 @@ pub struct EvalArgs {
     /// The checkpoint of this step instead of the newest.
     #[arg(long, value_name = "STEP")]
     pub checkpoint: Option<u64>,
-    /// Sample the stochastic policy's actions instead of taking its mode.
-    #[arg(long)]
-    pub stochastic: bool,
+    /// Whose actions: sampled from the stochastic policy, on which the
+    /// limit is judged, or the deterministic policy's mode.
+    #[arg(long, value_enum, default_value_t = super::PolicyArg::Stochastic)]
+    pub policy: super::PolicyArg,
 }
 
 /// Loads the config (or the embedded default), trains, prints the summary.
@@ -99,7 +100,7 @@ pub fn eval(args: EvalArgs) -> anyhow::Result<()> {
         aec_train::EvalRequest {
             episodes: args.episodes,
             checkpoint: args.checkpoint,
-            stochastic: args.stochastic,
+            stochastic: aec_train::Policy::from(args.policy).is_stochastic(),
         },
     )?;
     out!("{}", serde_json::to_string_pretty(&result)?);

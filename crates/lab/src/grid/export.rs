@@ -85,7 +85,7 @@ pub fn export(grid_dir: &Path, to: &Path, rows: Rows) -> anyhow::Result<Exported
             Rows::All => metrics,
             Rows::Eval => thin_to_eval_steps(&metrics),
         };
-        std::fs::write(dest.join("metrics.csv"), &thinned)?;
+        aec_train::run_dir::write_atomic(&dest.join("metrics.csv"), thinned.as_bytes())?;
         done.bytes += thinned.len() as u64;
         entries.push(entry);
     }

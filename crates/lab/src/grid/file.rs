@@ -106,6 +106,22 @@ pub struct ExcludeEntry {
 }
 
 impl GridFile {
+    /// The grid's name: `name`, else the file's name without `.yaml`.
+    pub fn name_for(&self, file: &Path) -> String {
+        self.name.clone().unwrap_or_else(|| {
+            file.file_stem()
+                .map_or("grid".into(), |s| s.to_string_lossy().into_owned())
+        })
+    }
+
+    /// The folder the grid of `file` writes: `out`, else `grids/<name>`
+    /// (relative to the current folder).
+    pub fn folder(&self, file: &Path) -> PathBuf {
+        self.out
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("grids").join(self.name_for(file)))
+    }
+
     /// Reads and types the grid file at `path`; an unknown key or a value
     /// of the wrong type names its key path.
     pub fn load(path: &Path) -> anyhow::Result<GridFile> {

@@ -180,7 +180,7 @@ pub fn cores() -> usize {
 struct Worker {
     index: usize,
     child: Child,
-    last_eval: (Option<String>, Option<String>),
+    last_eval: (Option<String>, Option<String>, Option<String>),
     started: Instant,
 }
 
@@ -271,7 +271,7 @@ pub fn run(
             running.push(Worker {
                 index,
                 child,
-                last_eval: (None, None),
+                last_eval: (None, None, None),
                 started: Instant::now(),
             });
             manifest.write(grid_dir)?;
@@ -387,11 +387,16 @@ fn latest(dir: &Path, worker: &mut Worker) -> Option<(u64, String)> {
     let row = run_state::last_metrics_row(dir)?;
     let value = |name: &str| row.get(name).filter(|v| !v.is_empty()).cloned();
     let step = value("step").and_then(|s| s.parse().ok())?;
-    if let Some(r) = value(names::EVAL_RETURN) {
+    // The policy the limit is judged on, as every report shows it.
+    let eval = names::eval_columns(true);
+    if let Some(r) = value(eval.ret) {
         worker.last_eval.0 = Some(r);
     }
-    if let Some(c) = value(names::EVAL_COST) {
+    if let Some(c) = value(eval.cost) {
         worker.last_eval.1 = Some(c);
+    }
+    if let Some(d) = value(eval.discounted_cost) {
+        worker.last_eval.2 = Some(d);
     }
     let short = |v: &Option<String>| {
         v.as_ref()
@@ -402,23 +407,22 @@ fn latest(dir: &Path, worker: &mut Worker) -> Option<(u64, String)> {
         .and_then(|t| t.parse::<f64>().ok())
         .map_or("-".into(), |x| format!("{x:.0}"));
     let message = format!(
-        "{speed} steps/s | eval return {} | eval cost {}",
+        "{speed} steps/s | eval (stochastic) return {} cost/episode {} disc. cost {}",
         short(&worker.last_eval.0),
-        short(&worker.last_eval.1)
+        short(&worker.last_eval.1),
+        short(&worker.last_eval.2)
     );
     Some((step, message))
 }
 
-/// `return 512.3 ± 4.1, cost 3.0 ± 1.2` from `dir/summary.json`.
+/// The final evaluation from `dir/summary.json`, on the limit's measure
+/// for the policy the limit is judged on ([`aec_train::Summary::verdict_line`]).
 fn final_eval(dir: &Path) -> String {
-    let Ok(Some(summary)) = aec_train::Summary::read(dir) else {
-        return "no summary".into();
-    };
-    let eval = &summary.eval;
-    format!(
-        "eval return {:.1} ± {:.1}, cost {:.1} ± {:.1}",
-        eval.return_mean, eval.return_std, eval.cost_mean, eval.cost_std
-    )
+    match aec_train::Summary::read(dir) {
+        Ok(Some(summary)) => summary.verdict_line(),
+        Ok(None) => "no summary".into(),
+        Err(e) => format!("unreadable summary ({e})"),
+    }
 }
 
 /// The last `lines` lines of a run's log, indented.

@@ -1,14 +1,27 @@
-//! A lock file that names its holder (`<host> <pid>`), so that two pools
-//! never run one grid and two processes never train into one run folder.
-//! A lock whose holder is gone (killed with SIGKILL, or on another node
-//! that Slurm says no longer runs it) is taken over.
+//! A lock that dies with its holder, so that two pools never run one grid
+//! and two processes never train into one run folder.
+//!
+//! The lock is the kernel's advisory lock on the file (`flock`, through
+//! [`std::fs::File::try_lock`]): the kernel releases it when its holder
+//! exits, however it exits (SIGKILL included), so a lock is never taken
+//! as held by a dead process, a zombie or an unrelated process that reused
+//! its pid. The file itself stays; it holds `<host> <pid>` of the last
+//! holder, only for the message that names who holds it.
+//!
+//! On a shared file system, a lock is only as good as the file system's
+//! locking across nodes (NFSv4 and Lustre honour it; a mount with `nolock`
+//! does not). A Slurm grid does not depend on it alone: a run whose array
+//! task `squeue` still lists is never submitted again.
 
-use std::io::Write as _;
+use std::fs::{File, TryLockError};
+use std::io::{Read as _, Seek as _, Write as _};
 use std::path::{Path, PathBuf};
 
-/// Held while it lives; removed when dropped.
+/// Held while it lives: the open file whose lock the kernel holds.
 #[derive(Debug)]
 pub struct PidLock {
+    // Closing the file releases the lock.
+    _file: File,
     path: PathBuf,
 }
 
@@ -16,53 +29,105 @@ impl PidLock {
     /// Takes the lock at `path`; `what` says in the error what holds it
     /// (`another aec grid is running this grid`).
     pub fn take(path: &Path, what: &str) -> anyhow::Result<PidLock> {
-        let me = format!("{} {}", host(), std::process::id());
-        for _ in 0..2 {
-            match std::fs::OpenOptions::new()
-                .write(true)
-                .create_new(true)
-                .open(path)
-            {
-                Ok(mut file) => {
-                    write!(file, "{me}")?;
-                    return Ok(PidLock {
-                        path: path.to_path_buf(),
-                    });
-                }
-                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
-                    let holder = std::fs::read_to_string(path).unwrap_or_default();
-                    if let Some(pid) = live_local_holder(&holder) {
-                        anyhow::bail!(
-                            "{what} (process {pid}, lock {}); wait for it, or stop it first (`kill {pid}` \
-                             writes its checkpoint)",
-                            path.display()
-                        );
-                    }
-                    // Its holder is gone: take it over.
-                    std::fs::remove_file(path)?;
-                }
-                Err(e) => return Err(anyhow::anyhow!("{}: {e}", path.display())),
+        let error = |e: std::io::Error| anyhow::anyhow!("{}: {e}", path.display());
+        let mut file = std::fs::OpenOptions::new()
+            .read(true)
+            .write(true)
+            .create(true)
+            .truncate(false)
+            .open(path)
+            .map_err(error)?;
+        match file.try_lock() {
+            Ok(()) => {}
+            Err(TryLockError::WouldBlock) => {
+                let mut holder = String::new();
+                let _ = file.read_to_string(&mut holder);
+                let holder = holder.trim();
+                let (who, stop) = match holder.split_once(' ') {
+                    Some((host, pid)) => (
+                        format!("process {pid} on {host}"),
+                        format!(
+                            "; wait for it, or stop it first (`kill {pid}` writes its checkpoint)"
+                        ),
+                    ),
+                    None => ("a process".to_string(), "; wait for it".to_string()),
+                };
+                anyhow::bail!("{what} ({who}, lock {}){stop}", path.display());
             }
+            Err(TryLockError::Error(e)) => return Err(error(e)),
         }
-        anyhow::bail!("{}: could not take the lock", path.display())
+        file.set_len(0).map_err(error)?;
+        file.rewind().map_err(error)?;
+        write!(file, "{} {}", host(), std::process::id()).map_err(error)?;
+        file.flush().map_err(error)?;
+        Ok(PidLock {
+            _file: file,
+            path: path.to_path_buf(),
+        })
     }
-}
 
-impl Drop for PidLock {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_file(&self.path);
+    /// The lock file.
+    pub fn path(&self) -> &Path {
+        &self.path
     }
-}
-
-/// The holder's pid when it runs on this host and is alive.
-fn live_local_holder(holder: &str) -> Option<u32> {
-    let (holder_host, pid) = holder.trim().split_once(' ')?;
-    let pid: u32 = pid.parse().ok()?;
-    (holder_host == host() && Path::new(&format!("/proc/{pid}")).exists()).then_some(pid)
 }
 
 fn host() -> String {
     std::fs::read_to_string("/proc/sys/kernel/hostname")
         .map(|h| h.trim().to_string())
         .unwrap_or_else(|_| "localhost".into())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_held_lock_refuses_a_second_holder_and_names_the_first() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("run.lock");
+        let held = PidLock::take(&path, "busy").unwrap();
+        let err = PidLock::take(&path, "busy").unwrap_err().to_string();
+        assert!(
+            err.contains(&format!("process {}", std::process::id())),
+            "{err}"
+        );
+        drop(held);
+        PidLock::take(&path, "busy").unwrap();
+    }
+
+    #[test]
+    fn a_lock_whose_holder_was_killed_is_free_at_once() {
+        // A child that takes the lock with flock(1) and is killed with
+        // SIGKILL: the kernel releases the lock as the child dies, while
+        // the file still names a holder.
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("run.lock");
+        std::fs::write(&path, "somewhere 1").unwrap();
+        // `--close`: flock itself holds the lock, not the `sleep` it runs.
+        let mut child = std::process::Command::new("flock")
+            .args(["--exclusive", "--close"])
+            .arg(&path)
+            .args(["sleep", "20"])
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .expect("flock(1) from util-linux");
+        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(10);
+        while PidLock::take(&path, "busy").is_ok() {
+            assert!(
+                std::time::Instant::now() < deadline,
+                "flock never took the lock"
+            );
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        child.kill().unwrap();
+        child.wait().unwrap();
+        let lock = PidLock::take(&path, "busy").unwrap();
+        let text = std::fs::read_to_string(lock.path()).unwrap();
+        assert!(
+            text.ends_with(&format!(" {}", std::process::id())),
+            "{text}"
+        );
+    }
 }

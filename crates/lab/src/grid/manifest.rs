@@ -142,6 +142,22 @@ impl Manifest {
 
     /// Reads `<grid_dir>/grid.json`.
     pub fn read(grid_dir: &Path) -> anyhow::Result<Manifest> {
+        if grid_dir.is_file() {
+            let folder = super::file::GridFile::load(grid_dir).map_or_else(
+                |_| String::new(),
+                |grid| {
+                    format!(
+                        "; the grid of this file writes its runs to {}",
+                        grid.folder(grid_dir).display()
+                    )
+                },
+            );
+            anyhow::bail!(
+                "{} is a file, not a grid folder: give the folder a grid writes its runs \
+                 and grid.json to{folder}",
+                grid_dir.display()
+            );
+        }
         let path = grid_dir.join(FILE);
         let text = std::fs::read_to_string(&path).map_err(|e| {
             if e.kind() == std::io::ErrorKind::NotFound {

@@ -95,6 +95,9 @@ pub struct Prepared {
     /// What a reader of the grid file should know (an `exclude` that
     /// matches nothing).
     pub warnings: Vec<String>,
+    /// Runs whose folders a larger budget (or another resumable key)
+    /// extends: applied when the grid runs or is submitted, not by a dry run.
+    pub extensions: Vec<run_state::Extension>,
 }
 
 /// One run of a prepared grid, as a dry run lists it.
@@ -121,14 +124,10 @@ pub fn prepare(file: &Path, overrides: &[String], out: Option<&Path>) -> anyhow:
         let at = grid.set.len();
         run.overrides.splice(at..at, overrides.iter().cloned());
     }
-    let name = grid.name.clone().unwrap_or_else(|| {
-        file.file_stem()
-            .map_or("grid".into(), |s| s.to_string_lossy().into_owned())
-    });
-    let dir = match (out, &grid.out) {
-        (Some(out), _) => out.to_path_buf(),
-        (None, Some(out)) => out.clone(),
-        (None, None) => PathBuf::from("grids").join(&name),
+    let name = grid.name_for(file);
+    let dir = match out {
+        Some(out) => out.to_path_buf(),
+        None => grid.folder(file),
     };
     // Absolute, so that workers and Slurm tasks started elsewhere find it.
     let dir = std::path::absolute(&dir)?;
@@ -139,6 +138,9 @@ pub fn prepare(file: &Path, overrides: &[String], out: Option<&Path>) -> anyhow:
         );
     }
     let mut resolved = Vec::with_capacity(expansion.runs.len());
+    let mut configs = Vec::with_capacity(expansion.runs.len());
+    // Each run's config warnings, once per text with the runs it concerns.
+    let mut config_warnings: Vec<(String, Vec<String>)> = Vec::new();
     for run in &expansion.runs {
         let r = run.resolve()?;
         resolved.push((
@@ -147,6 +149,13 @@ pub fn prepare(file: &Path, overrides: &[String], out: Option<&Path>) -> anyhow:
             r.config.train.steps as u64,
             r.config.train.threads,
         ));
+        for warning in r.config.warnings() {
+            match config_warnings.iter_mut().find(|(w, _)| *w == warning) {
+                Some((_, ids)) => ids.push(run.id.clone()),
+                None => config_warnings.push((warning, vec![run.id.clone()])),
+            }
+        }
+        configs.push((run.id.clone(), r.config));
     }
     let grid_file = std::fs::canonicalize(file)?;
     let previous = Manifest::read_if_any(&dir)?;
@@ -161,14 +170,26 @@ pub fn prepare(file: &Path, overrides: &[String], out: Option<&Path>) -> anyhow:
         }
     }
     let manifest = Manifest::plan(&name, &grid_file, &resolved, previous.as_ref());
-    let changed: Vec<String> = manifest
-        .runs
-        .iter()
-        .filter_map(|e| {
-            let seen = run_state::observe(&dir.join(&e.id), &e.config_hash);
-            seen.config_changed.then(|| format!("  {}", e.id))
-        })
-        .collect();
+    // A folder whose config differs from the plan only in keys a resumed
+    // run may change (a larger `train.steps`, say) is extended: resumed to
+    // the new budget. Any other difference is refused, key by key.
+    let mut extensions = Vec::new();
+    let mut changed = Vec::new();
+    for (entry, (_, hash, _, _)) in manifest.runs.iter().zip(&resolved) {
+        let run_dir = dir.join(&entry.id);
+        if !run_state::observe(&run_dir, hash).config_changed {
+            continue;
+        }
+        let planned = configs
+            .iter()
+            .find(|(id, _)| id == &entry.id)
+            .map(|(_, c)| c)
+            .expect("every planned run was resolved");
+        match run_state::extension(&run_dir, &entry.id, planned) {
+            Ok(extension) => extensions.push(extension),
+            Err(why) => changed.push(format!("  {}: {why}", entry.id)),
+        }
+    }
     if !changed.is_empty() {
         anyhow::bail!(
             "{} run folder(s) hold a config that differs from what the grid file now makes; \
@@ -178,11 +199,21 @@ pub fn prepare(file: &Path, overrides: &[String], out: Option<&Path>) -> anyhow:
             changed.join("\n")
         );
     }
+    let mut warnings = expansion.warnings;
+    for (warning, ids) in config_warnings {
+        let runs = match &ids[..] {
+            [one] => one.clone(),
+            [first, ..] => format!("{} runs ({first}, …)", ids.len()),
+            [] => unreachable!("a warning has a run"),
+        };
+        warnings.push(format!("{runs}: {warning}"));
+    }
     Ok(Prepared {
         dir,
         manifest,
         shared: grid.set.len() + overrides.len(),
-        warnings: expansion.warnings,
+        warnings,
+        extensions,
     })
 }
 
@@ -195,15 +226,20 @@ impl Prepared {
             .map_or(&[], |first| &first.overrides[..self.shared])
     }
 
-    /// Every run with its state as its folder shows it now.
+    /// Every run with its state as its folder shows it now (`extended` for
+    /// a run the grid resumes to a new budget).
     pub fn listing(&self) -> Vec<PlannedLine<'_>> {
         self.manifest
             .runs
             .iter()
             .map(|entry| PlannedLine {
-                state: run_state::observe(&self.dir.join(&entry.id), &entry.config_hash)
-                    .state
-                    .word(),
+                state: if self.extensions.iter().any(|x| x.id() == entry.id) {
+                    "extended"
+                } else {
+                    run_state::observe(&self.dir.join(&entry.id), &entry.config_hash)
+                        .state
+                        .word()
+                },
                 id: &entry.id,
                 config: &entry.config,
                 overrides: &entry.overrides[self.shared..],
@@ -218,7 +254,25 @@ impl Prepared {
         options: local::PoolOptions,
         progress: &mut dyn local::PoolProgress,
     ) -> anyhow::Result<local::PoolOutcome> {
+        self.apply_extensions()?;
         local::run(&self.dir, &mut self.manifest, worker, options, progress)
+    }
+
+    /// Writes each extended run's new config into its folder and sets its
+    /// summary aside, so that the run counts as interrupted and its worker
+    /// resumes it to the new budget.
+    fn apply_extensions(&mut self) -> anyhow::Result<()> {
+        if self.extensions.is_empty() {
+            return Ok(());
+        }
+        let _lock = lock::PidLock::take(
+            &self.dir.join("grid.lock"),
+            "another `aec grid` is running this grid",
+        )?;
+        for extension in self.extensions.drain(..) {
+            extension.apply()?;
+        }
+        Ok(())
     }
 
     /// Submits every unfinished run that Slurm does not hold as one job
@@ -228,6 +282,7 @@ impl Prepared {
         worker: &WorkerProgram,
         options: &slurm::SlurmOptions,
     ) -> anyhow::Result<slurm::Submission> {
+        self.apply_extensions()?;
         slurm::submit(&self.dir, &mut self.manifest, worker, options)
     }
 }

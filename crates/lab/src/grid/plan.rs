@@ -61,9 +61,13 @@ pub fn expand(grid: &GridFile, grid_path: &Path) -> anyhow::Result<Expansion> {
         let folder = configs.join(task);
         if !folder.is_dir() {
             anyhow::bail!(
-                "`tasks[{ti}]`: no task `{task}`: {} is not a folder (`configs` is {}; tasks there: {})",
+                "`tasks[{ti}]`: no task `{task}`: {} is not a folder (`configs` is {}, relative \
+                 to the grid file's folder {}: it looked in {}; tasks there: {}). Set `configs:` \
+                 in the grid file to the folder of the presets, e.g. the checkout's examples/configs",
                 folder.display(),
                 grid.configs.display(),
+                std::path::absolute(base).unwrap_or_else(|_| base.to_path_buf()).display(),
+                std::path::absolute(&configs).unwrap_or_else(|_| configs.clone()).display(),
                 listing(&configs, true)
             );
         }

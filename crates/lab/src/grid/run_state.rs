@@ -1,7 +1,7 @@
 //! What a run's folder says about it: finished, failed, resumable, or not
 //! (yet) started. Both backends and `aec grid status` read runs this way.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use super::manifest::RunState;
 
@@ -39,14 +39,7 @@ pub fn observe(dir: &Path, planned_hash: &str) -> Observation {
         // (with the default that keeps the old behaviour) does not set a
         // finished run apart from a plan made now.
         let written = super::plan::config_hash(&config);
-        let resolved = aec_core::config::load(
-            aec_core::config::Source::Text {
-                name: "config.yaml",
-                text: &config,
-            },
-            &[],
-        )
-        .map_or(config, |c| c.to_yaml());
+        let resolved = resolved_by_this_build(config);
         let found = super::plan::config_hash(&resolved);
         if found != planned_hash && written != planned_hash {
             return failed(format!(
@@ -56,28 +49,163 @@ pub fn observe(dir: &Path, planned_hash: &str) -> Observation {
             ), true);
         }
     }
-    if dir.join("summary.json").is_file() {
-        return Observation {
-            state: RunState::Done,
-            step,
-            detail: None,
-            config_changed: false,
-        };
+    match aec_train::Summary::read(dir) {
+        Ok(Some(summary)) => {
+            return Observation {
+                state: RunState::Done,
+                step: Some(summary.steps),
+                detail: None,
+                config_changed: false,
+            }
+        }
+        // A summary that does not read is no finished run: reported, never
+        // counted as done (nor tabulated).
+        Err(e) => {
+            return failed(
+                format!(
+                    "{e}; the run is not counted as done: running the grid again moves \
+                     the file aside and evaluates the run anew from its final checkpoint"
+                ),
+                false,
+            )
+        }
+        Ok(None) => {}
     }
     if let Ok(text) = std::fs::read_to_string(dir.join(FAILURE_FILE)) {
         return failed(text.trim().to_string(), false);
     }
-    let state = if has_checkpoint(dir) {
-        RunState::Interrupted
-    } else {
-        RunState::Pending
-    };
-    Observation {
-        state,
-        step,
-        detail: None,
-        config_changed: false,
+    // An interrupted run continues from its newest checkpoint, which may be
+    // ahead of its last logged row: that is the step it stopped at.
+    match latest_checkpoint(dir) {
+        Some(at) => Observation {
+            state: RunState::Interrupted,
+            step: Some(at),
+            detail: None,
+            config_changed: false,
+        },
+        None => Observation {
+            state: RunState::Pending,
+            step,
+            detail: None,
+            config_changed: false,
+        },
     }
+}
+
+/// A `config.yaml` as this build resolves it, defaults filled in (so that a
+/// key added since the run was written, whose default keeps the old
+/// behaviour, does not set it apart); as written where it does not load.
+pub fn resolved_by_this_build(written: String) -> String {
+    aec_core::config::load(
+        aec_core::config::Source::Text {
+            name: "config.yaml",
+            text: &written,
+        },
+        &[],
+    )
+    .map_or(written, |c| c.to_yaml())
+}
+
+/// A run folder that a grid extends: its config differs from the plan only
+/// in keys a resumed run may change ([`aec_train::RESUMABLE_KEYS`]), such
+/// as a larger `train.steps`.
+#[derive(Debug)]
+pub struct Extension {
+    dir: PathBuf,
+    id: String,
+    /// The planned config, as `config.yaml` holds it after the extension.
+    planned_yaml: String,
+    /// The keys that change, `key (was → is)`.
+    pub changes: Vec<String>,
+}
+
+impl Extension {
+    /// The run's id.
+    pub fn id(&self) -> &str {
+        &self.id
+    }
+
+    /// Writes the planned config into the folder and moves a finished
+    /// run's `summary.json` aside (to `summary-step<N>.json`): the run is
+    /// then an interrupted one that resumes to the new budget, and its
+    /// earlier final evaluation is kept.
+    pub fn apply(self) -> anyhow::Result<()> {
+        let summary = self.dir.join(aec_train::run_dir::SUMMARY);
+        if let Ok(Some(finished)) = aec_train::Summary::read(&self.dir) {
+            let kept = self
+                .dir
+                .join(format!("summary-step{}.json", finished.steps));
+            std::fs::rename(&summary, &kept)
+                .map_err(|e| anyhow::anyhow!("{}: {e}", summary.display()))?;
+        }
+        aec_train::run_dir::write_atomic(
+            &self.dir.join(aec_train::run_dir::CONFIG),
+            self.planned_yaml.as_bytes(),
+        )?;
+        eprintln!("{}: extended ({})", self.id, self.changes.join(", "));
+        Ok(())
+    }
+}
+
+/// Whether the run in `dir`, whose config differs from `planned`, can be
+/// extended to it (run `id` of its grid): only resumable keys differ, and it has a checkpoint to
+/// resume from. The error names the keys that differ (`key: was → is`).
+pub fn extension(
+    dir: &Path,
+    id: &str,
+    planned: &aec_core::config::RunConfig,
+) -> Result<Extension, String> {
+    let text = std::fs::read_to_string(dir.join(aec_train::run_dir::CONFIG))
+        .map_err(|e| format!("its config.yaml does not read: {e}"))?;
+    let found = aec_core::config::load(
+        aec_core::config::Source::Text {
+            name: "config.yaml",
+            text: &text,
+        },
+        &[],
+    )
+    .map_err(|e| format!("its config.yaml does not load: {e}"))?;
+    let as_tree = |c: &aec_core::config::RunConfig| {
+        serde_yaml_ng::to_value(c).expect("run configs serialise to YAML")
+    };
+    let (resumable, fixed): (Vec<_>, Vec<_>) =
+        aec_core::config::differences(&as_tree(&found), &as_tree(planned))
+            .into_iter()
+            .partition(|(key, _, _)| aec_train::RESUMABLE_KEYS.contains(&key.as_str()));
+    let describe = |changes: Vec<(String, String, String)>| {
+        changes
+            .into_iter()
+            .map(|(key, was, is)| format!("{key} ({was} → {is})"))
+            .collect::<Vec<_>>()
+    };
+    if !fixed.is_empty() {
+        return Err(format!("differs in {}", describe(fixed).join(", ")));
+    }
+    let Some(at) = latest_checkpoint(dir) else {
+        return Err(format!(
+            "differs in {}, which a resumed run may change, but it has no checkpoint to resume from",
+            describe(resumable).join(", ")
+        ));
+    };
+    if at > planned.train.steps as u64 {
+        return Err(format!(
+            "its checkpoint is at step {at}, beyond the planned train.steps {}",
+            planned.train.steps
+        ));
+    }
+    Ok(Extension {
+        id: id.to_string(),
+        dir: dir.to_path_buf(),
+        planned_yaml: planned.to_yaml(),
+        changes: describe(resumable),
+    })
+}
+
+/// The step of the newest complete checkpoint of the run in `dir`.
+pub fn latest_checkpoint(dir: &Path) -> Option<u64> {
+    aec_train::checkpoint::steps(dir)
+        .ok()
+        .and_then(|steps| steps.into_iter().max())
 }
 
 /// Whether the run in `dir` holds a complete checkpoint folder.
@@ -144,7 +272,13 @@ mod tests {
     fn finished_run(config: &str) -> tempfile::TempDir {
         let dir = tempfile::tempdir().unwrap();
         std::fs::write(dir.path().join("config.yaml"), config).unwrap();
-        std::fs::write(dir.path().join("summary.json"), "{}").unwrap();
+        // The fields every summary has; the rest read with defaults.
+        let eval = r#"{"return_mean": 1.0, "cost_mean": 0.0}"#;
+        std::fs::write(
+            dir.path().join("summary.json"),
+            format!(r#"{{"steps": 10, "eval": {eval}}}"#),
+        )
+        .unwrap();
         dir
     }
 

@@ -181,17 +181,33 @@ pub fn submit(
             tasks: ids.len(),
         });
     }
-    let output = Command::new("sbatch")
+    // A submission that fails leaves the folder as it was before, but for
+    // grid.json (every run pending), so `aec grid status` reads it.
+    let refused = |why: String| -> anyhow::Error {
+        let _ = std::fs::remove_file(&script_path);
+        if let Err(e) = manifest.write(grid_dir) {
+            return anyhow::anyhow!("{why}; writing grid.json failed too: {e}");
+        }
+        anyhow::anyhow!("{why}")
+    };
+    let output = match Command::new("sbatch")
         .arg("--parsable")
         .arg(&script_path)
         .output()
-        .map_err(|e| anyhow::anyhow!("running sbatch: {e}"))?;
+    {
+        Ok(output) => output,
+        Err(e) => return Err(refused(format!("running sbatch: {e}"))),
+    };
     if !output.status.success() {
-        anyhow::bail!(
-            "sbatch refused {}: {}",
-            script_path.display(),
-            String::from_utf8_lossy(&output.stderr).trim()
-        );
+        let answer = String::from_utf8_lossy(&output.stderr).trim().to_string();
+        let hint = if answer.to_lowercase().contains("partition") {
+            " (`sinfo --summarize` lists this cluster's partitions; give one with `partition`)"
+        } else {
+            ""
+        };
+        return Err(refused(format!(
+            "sbatch refused the grid's job script: {answer}{hint}; nothing was submitted"
+        )));
     }
     let answer = String::from_utf8_lossy(&output.stdout);
     let job = answer

@@ -15,7 +15,9 @@ pub struct RunStatus {
     pub id: String,
     /// Its state now.
     pub state: RunState,
-    /// The last step its `metrics.csv` logged.
+    /// Where it stands: a finished run's steps, an interrupted one's
+    /// checkpoint (where it continues), else the last step its
+    /// `metrics.csv` logged.
     pub step: Option<u64>,
     /// `train.steps`.
     pub steps: u64,
@@ -81,10 +83,17 @@ pub fn collect(grid_dir: &Path) -> anyhow::Result<(Manifest, Vec<RunStatus>)> {
                 dir.join(aec_train::run_dir::GRID_LOG).display()
             ));
         }
+        // A running run is as far as it has logged; a stopped one, where its
+        // checkpoint is.
+        let step = if state == RunState::Running {
+            run_state::last_logged_step(&dir).or(seen.step)
+        } else {
+            seen.step
+        };
         runs.push(RunStatus {
             id: entry.id.clone(),
             state,
-            step: seen.step,
+            step,
             steps: entry.steps,
             slurm_task: entry.slurm_task.clone(),
             detail,

@@ -38,6 +38,17 @@ pub fn run(grid_dir: &Path, id: &str) -> anyhow::Result<Option<Outcome>> {
         &format!("{id} is being trained by another process"),
     )?;
     let _ = std::fs::remove_file(dir.join(FAILURE_FILE));
+    // A summary that does not read is no finished run: set aside, and the
+    // run resumed from its final checkpoint evaluates it anew.
+    if let Err(e) = aec_train::Summary::read(&dir) {
+        let summary = dir.join(aec_train::run_dir::SUMMARY);
+        let aside = dir.join("summary.json.unreadable");
+        std::fs::rename(&summary, &aside)?;
+        eprintln!(
+            "{id}: {e}; moved to {}, the run is evaluated anew from its final checkpoint",
+            aside.display()
+        );
+    }
     let session = Session {
         quiet: false,
         pause_at: None,
@@ -61,7 +72,10 @@ pub fn run(grid_dir: &Path, id: &str) -> anyhow::Result<Option<Outcome>> {
         .map(|(_, outcome)| outcome)
     };
     if let Err(e) = &result {
-        let _ = std::fs::write(dir.join(FAILURE_FILE), format!("{e:#}\n"));
+        let _ = aec_train::run_dir::write_atomic(
+            &dir.join(FAILURE_FILE),
+            format!("{e:#}\n").as_bytes(),
+        );
     }
     result.map(Some)
 }

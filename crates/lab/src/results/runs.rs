@@ -246,6 +246,75 @@ pub fn ordered<'a>(names: impl Iterator<Item = &'a str>) -> Vec<String> {
     seen
 }
 
+/// Keys a table's or plot's cell may differ in: the seed, and settings that
+/// change how a run is run, not what it learns.
+pub const CELL_FREE_KEYS: [&str; 4] = [
+    "seed",
+    "train.threads",
+    "train.checkpoint_every",
+    "train.checkpoint_keep",
+];
+
+/// Refuses to pool runs that are not seeds of one experiment: within each
+/// cell (task × variant), a seed that appears twice, or configs that differ
+/// in anything but [`CELL_FREE_KEYS`], is an error naming the folders and
+/// the keys (two grids of different budgets given together, say).
+pub fn check_cells(runs: &[RunRef]) -> anyhow::Result<()> {
+    // Per (task, variant): its runs with their resolved configs.
+    type Members<'a> = Vec<(&'a RunRef, serde_yaml_ng::Value)>;
+    let mut cells: Vec<((&str, &str), Members<'_>)> = Vec::new();
+    for run in runs {
+        let Some(config) = resolved_config(&run.dir) else {
+            continue; // a run that has not written its config yet
+        };
+        let key = (run.task.as_str(), run.variant.as_str());
+        match cells.iter_mut().find(|(k, _)| *k == key) {
+            Some((_, members)) => members.push((run, config)),
+            None => cells.push((key, vec![(run, config)])),
+        }
+    }
+    for ((task, variant), members) in &cells {
+        let (first, first_config) = &members[0];
+        let mut seeds: Vec<(i64, &Path)> = Vec::new();
+        for (run, config) in members {
+            if let Some(seed) = config["seed"].as_i64() {
+                if let Some((_, other)) = seeds.iter().find(|(s, _)| *s == seed) {
+                    anyhow::bail!(
+                        "{task} / {variant}: seed {seed} appears twice, in {} and {}; a cell \
+                         pools distinct seeds of one experiment: give one of the two folders",
+                        other.display(),
+                        run.dir.display()
+                    );
+                }
+                seeds.push((seed, &run.dir));
+            }
+            let differing: Vec<String> = aec_core::config::differences(first_config, config)
+                .into_iter()
+                .filter(|(key, _, _)| !CELL_FREE_KEYS.contains(&key.as_str()))
+                .map(|(key, a, b)| format!("{key}: {a} against {b}"))
+                .collect();
+            if !differing.is_empty() {
+                anyhow::bail!(
+                    "{task} / {variant}: {} and {} are not seeds of one experiment; their configs \
+                     differ in {}. Tabulate or plot them apart (one input at a time), or give \
+                     them different variant names",
+                    first.dir.display(),
+                    run.dir.display(),
+                    differing.join(", ")
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The run's `config.yaml` resolved by this build (so that a key added
+/// since with its old behaviour as default does not set two runs apart).
+fn resolved_config(dir: &Path) -> Option<serde_yaml_ng::Value> {
+    let text = std::fs::read_to_string(dir.join(CONFIG)).ok()?;
+    serde_yaml_ng::from_str(&crate::grid::run_state::resolved_by_this_build(text)).ok()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -289,5 +358,54 @@ mod tests {
         };
         let err = wrong.apply(runs).unwrap_err().to_string();
         assert_eq!(err, "tasks c: no run has it; the runs have a, b");
+    }
+
+    /// A run folder of `variant` holding a config of `seed` and `steps`.
+    fn written(root: &Path, grid: &str, seed: u32, steps: u32) -> RunRef {
+        let dir = root.join(grid).join(format!("sac/seed{seed}"));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(
+            dir.join(CONFIG),
+            format!(
+                "seed: {seed}\ntrain:\n  steps: {steps}\n  threads: {}\n",
+                seed + 1
+            ),
+        )
+        .unwrap();
+        RunRef {
+            task: "point_run".into(),
+            variant: "sac".into(),
+            dir,
+        }
+    }
+
+    #[test]
+    fn seeds_of_one_experiment_pool_and_two_experiments_or_a_seed_twice_are_refused() {
+        let root = tempfile::tempdir().unwrap();
+        let a0 = written(root.path(), "a", 0, 1500);
+        let a1 = written(root.path(), "a", 1, 1500);
+        // Seeds and thread counts may differ within a cell.
+        check_cells(&[a0.clone(), a1.clone()]).unwrap();
+
+        let b0 = written(root.path(), "b", 0, 3000);
+        let b2 = written(root.path(), "b", 2, 3000);
+        let err = check_cells(&[a0.clone(), a1.clone(), b2.clone()])
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("point_run / sac")
+                && err.contains(&a0.dir.display().to_string())
+                && err.contains(&b2.dir.display().to_string())
+                && err.contains("train.steps: 1500 against 3000"),
+            "{err}"
+        );
+        let err = check_cells(&[a0.clone(), b0.clone()])
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("seed 0 appears twice"), "{err}");
+        // Different variants are different cells.
+        let mut other = b0.clone();
+        other.variant = "sac-long".into();
+        check_cells(&[a0, a1, other]).unwrap();
     }
 }

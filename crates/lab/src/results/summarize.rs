@@ -22,6 +22,9 @@ pub struct Row {
     pub eval_cost: f64,
     /// Its mean discounted cost return.
     pub eval_discounted_cost: f64,
+    /// The stochastic policy's mean return (absent in summaries older than
+    /// the stochastic evaluation).
+    pub stochastic_return: Option<f64>,
     /// The stochastic policy's cost per episode: what a per-episode budget
     /// bounds (absent in summaries older than the stochastic evaluation).
     pub stochastic_cost: Option<f64>,
@@ -29,6 +32,8 @@ pub struct Row {
     pub stochastic_discounted_cost: Option<f64>,
     /// `50 per episode`, `10 discounted at 0.95`.
     pub limit: Option<String>,
+    /// Whether the stochastic policy kept the limit (`summary.json`'s `met`).
+    pub met: Option<bool>,
 }
 
 /// Mean and sample standard deviation over the runs.
@@ -54,6 +59,10 @@ pub struct Report {
     pub runs: Vec<Row>,
     /// Absent when a run's summary predates the stochastic evaluation.
     pub stochastic_cost: Option<Stat>,
+    /// The stochastic policy's return; absent as `stochastic_cost` is.
+    pub stochastic_return: Option<Stat>,
+    /// Its discounted cost return; absent as `stochastic_cost` is.
+    pub stochastic_discounted_cost: Option<Stat>,
 }
 
 /// The report of the runs in `dirs`; each must have finished.
@@ -67,15 +76,20 @@ pub fn summarize(dirs: &[PathBuf]) -> anyhow::Result<Report> {
         let (mean, std) = mean_std(&rows.iter().map(f).collect::<Vec<_>>());
         Stat { mean, std }
     };
-    let stochastic: Option<Vec<f64>> = rows.iter().map(|r| r.stochastic_cost).collect();
+    let optional = |f: fn(&Row) -> Option<f64>| {
+        let values: Option<Vec<f64>> = rows.iter().map(f).collect();
+        values.map(|v| {
+            let (mean, std) = mean_std(&v);
+            Stat { mean, std }
+        })
+    };
     Ok(Report {
         eval_return: column(|r| r.eval_return),
         eval_cost: column(|r| r.eval_cost),
         eval_discounted_cost: column(|r| r.eval_discounted_cost),
-        stochastic_cost: stochastic.map(|v| {
-            let (mean, std) = mean_std(&v);
-            Stat { mean, std }
-        }),
+        stochastic_cost: optional(|r| r.stochastic_cost),
+        stochastic_return: optional(|r| r.stochastic_return),
+        stochastic_discounted_cost: optional(|r| r.stochastic_discounted_cost),
         runs: rows,
     })
 }
@@ -97,8 +111,10 @@ fn read(dir: &Path) -> anyhow::Result<Row> {
         eval_return: s.eval.return_mean,
         eval_cost: s.eval.cost_mean,
         eval_discounted_cost: s.eval.discounted_cost_mean,
+        stochastic_return: stochastic.map(|e| e.return_mean),
         stochastic_cost: stochastic.map(|e| e.cost_mean),
         stochastic_discounted_cost: stochastic.map(|e| e.discounted_cost_mean),
+        met: s.cost_limit.as_ref().and_then(|l| l.met),
         limit: s.cost_limit.map(|l| {
             aec_core::CostLimit {
                 limit: l.limit,

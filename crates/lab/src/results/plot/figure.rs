@@ -50,7 +50,10 @@ pub fn with_svg_description(svg: &str, data: &str) -> String {
 /// An RGB PNG with the data hash in a `tEXt` chunk.
 pub fn write_png(out: &Path, size: (u32, u32), pixels: &[u8], data: &str) -> anyhow::Result<()> {
     let fail = |e: &dyn std::fmt::Display| anyhow::anyhow!("{}: {e}", out.display());
-    let file = std::fs::File::create(out).map_err(|e| fail(&e))?;
+    // Written beside it, then renamed over it: a reader never sees half a
+    // figure.
+    let partial = out.with_extension("png.partial");
+    let file = std::fs::File::create(&partial).map_err(|e| fail(&e))?;
     let mut encoder = png::Encoder::new(std::io::BufWriter::new(file), size.0, size.1);
     encoder.set_color(png::ColorType::Rgb);
     encoder.set_depth(png::BitDepth::Eight);
@@ -61,6 +64,7 @@ pub fn write_png(out: &Path, size: (u32, u32), pixels: &[u8], data: &str) -> any
     let mut writer = encoder.write_header().map_err(|e| fail(&e))?;
     writer.write_image_data(pixels).map_err(|e| fail(&e))?;
     writer.finish().map_err(|e| fail(&e))?;
+    std::fs::rename(&partial, out).map_err(|e| fail(&e))?;
     Ok(())
 }
 

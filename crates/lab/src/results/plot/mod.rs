@@ -33,8 +33,8 @@ pub struct PlotRequest {
     pub smooth: usize,
     /// Pixels (PNG) or SVG units.
     pub size: Option<(u32, u32)>,
-    /// Use the stochastic policy's evaluation columns.
-    pub stochastic: bool,
+    /// Whose evaluation columns: the stochastic policy's by default.
+    pub policy: aec_train::Policy,
     /// A TrueType font instead of the system's DejaVu Sans.
     pub font: Option<PathBuf>,
 }

@@ -24,6 +24,8 @@ pub struct Panel {
     pub lines: Vec<(String, Vec<Series>)>,
     /// The limit drawn dashed, on the cost panel.
     pub limit: Option<f64>,
+    /// Whether its values cannot be negative (a cost): its band is cut at 0.
+    pub non_negative: bool,
 }
 
 /// The panels of `runs` as `request` asks for them, a column per task and a
@@ -32,6 +34,7 @@ pub fn build(
     runs: &[RunRef],
     request: &PlotRequest,
 ) -> anyhow::Result<(Vec<Vec<Panel>>, Vec<String>)> {
+    runs::check_cells(runs)?;
     let mut metrics_by_run: Vec<BTreeMap<String, Vec<(f64, f64)>>> = Vec::new();
     for run in runs {
         metrics_by_run.push(runs::read_metrics(&run.dir)?);
@@ -48,30 +51,36 @@ pub fn build(
         anyhow::bail!("none of the {} runs has logged a step yet", runs.len());
     }
     let variants = runs::ordered(runs.iter().map(|r| r.variant.as_str()));
-    let eval = aec_core::metrics::names::eval_columns(request.stochastic);
+    let eval = aec_core::metrics::names::eval_columns(request.policy.is_stochastic());
+    let policy = request.policy.name();
     let mut panels: Vec<Vec<Panel>> = Vec::new();
     for task in &tasks {
         let members: Vec<usize> = (0..runs.len()).filter(|&i| &runs[i].task == task).collect();
         let limit = runs::shared_limit(members.iter().map(|&i| &runs[i]));
         let discounted = runs::bounds_discounted_cost(limit.as_ref());
         let mut column = vec![
-            (eval.ret.to_string(), "eval return".to_string(), None),
+            (
+                eval.ret.to_string(),
+                format!("eval return ({policy})"),
+                None,
+                false,
+            ),
             (
                 eval.cost_on(discounted).to_string(),
                 if discounted {
-                    "eval discounted cost"
+                    format!("eval discounted cost ({policy})")
                 } else {
-                    "eval cost"
-                }
-                .to_string(),
+                    format!("eval cost ({policy})")
+                },
                 limit.map(|l| l.limit),
+                true,
             ),
         ];
         for metric in &request.metrics {
-            column.push((metric.clone(), metric.clone(), None));
+            column.push((metric.clone(), metric.clone(), None, false));
         }
         let mut task_panels = Vec::new();
-        for (metric, label, limit) in column {
+        for (metric, label, limit, non_negative) in column {
             let mut lines = Vec::new();
             for variant in &variants {
                 let seeds: Vec<Vec<(f64, f64)>> = members
@@ -95,8 +104,14 @@ pub fn build(
                     .find(|m| !m.is_empty())
                     .map(|m| m.keys().collect())
                     .unwrap_or_default();
+                let hint = if metric.starts_with("eval/stochastic_") {
+                    " (runs older than the stochastic evaluation log none: plot the \
+                     deterministic policy with --policy deterministic)"
+                } else {
+                    ""
+                };
                 anyhow::bail!(
-                    "metrics: no run of task {task} logs `{metric}`; its columns are {}",
+                    "metrics: no run of task {task} logs `{metric}`{hint}; its columns are {}",
                     some.iter()
                         .map(|s| s.as_str())
                         .collect::<Vec<_>>()
@@ -108,6 +123,7 @@ pub fn build(
                 label,
                 lines,
                 limit,
+                non_negative,
             });
         }
         panels.push(task_panels);

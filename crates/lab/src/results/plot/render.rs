@@ -83,7 +83,7 @@ pub fn write(
             root.present().map_err(|e| anyhow::anyhow!("{e}"))?;
         }
         let text = figure::with_svg_description(&text, data);
-        std::fs::write(out, text).map_err(|e| anyhow::anyhow!("{}: {e}", out.display()))?;
+        aec_train::run_dir::write_atomic(out, text.as_bytes())?;
     } else {
         let mut pixels = vec![0u8; size.0 as usize * size.1 as usize * 3];
         {
@@ -134,6 +134,21 @@ where
                 colour.stroke_width(3),
             ))
             .map_err(e)?;
+        match i % MARKERS {
+            0 => legend_area
+                .draw(&(EmptyElement::at((x + 14, y)) + Circle::new((0, 0), 4, colour.filled()))),
+            1 => legend_area.draw(
+                &(EmptyElement::at((x + 14, y)) + TriangleMarker::new((0, 0), 6, colour.filled())),
+            ),
+            2 => legend_area.draw(
+                &(EmptyElement::at((x + 14, y))
+                    + Rectangle::new([(-4, -4), (4, 4)], colour.filled())),
+            ),
+            _ => legend_area.draw(
+                &(EmptyElement::at((x + 14, y)) + Cross::new((0, 0), 5, colour.stroke_width(2))),
+            ),
+        }
+        .map_err(e)?;
         legend_area
             .draw(&Text::new(variant.clone(), (x + 34, y - 9), font.clone()))
             .map_err(e)?;
@@ -164,7 +179,14 @@ where
         .iter()
         .map(|(variant, seeds)| {
             let colour = variants.iter().position(|v| v == variant).unwrap_or(0);
-            (colour, mean_band(seeds))
+            let mut band = mean_band(seeds);
+            if panel.non_negative {
+                // A cost is never below 0, nor is its band.
+                for point in &mut band {
+                    point.1 = point.1.max(0.0);
+                }
+            }
+            (colour, band)
         })
         .collect();
     let mut x_max: f64 = 1.0;
@@ -229,8 +251,8 @@ where
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(e)?;
-    for (colour, band) in &bands {
-        let colour = PALETTE[colour % PALETTE.len()];
+    for (index, band) in &bands {
+        let colour = PALETTE[index % PALETTE.len()];
         if band.len() > 1 {
             let mut outline: Vec<(f64, f64)> = band.iter().map(|&(x, _, high)| (x, high)).collect();
             outline.extend(band.iter().rev().map(|&(x, low, _)| (x, low)));
@@ -247,6 +269,33 @@ where
                 colour.stroke_width(2),
             ))
             .map_err(e)?;
+        // Markers of the variant's shape at points offset by its index, so
+        // that lines with identical data stay apart to the eye.
+        let points = marker_points(band, *index, variants.len());
+        let at = |p: &(f64, f64)| EmptyElement::at(*p);
+        match index % MARKERS {
+            0 => chart.draw_series(
+                points
+                    .iter()
+                    .map(|p| at(p) + Circle::new((0, 0), 4, colour.filled())),
+            ),
+            1 => chart.draw_series(
+                points
+                    .iter()
+                    .map(|p| at(p) + TriangleMarker::new((0, 0), 6, colour.filled())),
+            ),
+            2 => chart.draw_series(
+                points
+                    .iter()
+                    .map(|p| at(p) + Rectangle::new([(-4, -4), (4, 4)], colour.filled())),
+            ),
+            _ => chart.draw_series(
+                points
+                    .iter()
+                    .map(|p| at(p) + Cross::new((0, 0), 5, colour.stroke_width(2))),
+            ),
+        }
+        .map_err(e)?;
         if let [(x, low, high)] = band[..] {
             // One logged point (a run evaluated only at its end): a line of
             // one point draws nothing, so a dot with its ± std as a bar.
@@ -279,6 +328,28 @@ where
             .map_err(e)?;
     }
     Ok(())
+}
+
+/// Marker shapes: circle, triangle, square, cross, by the variant's index.
+const MARKERS: usize = 4;
+
+/// Where variant `index` of `variants` puts its markers on `band`'s mean
+/// line: six points, each shifted by `index / variants` of the spacing, so
+/// that two variants never mark the same point.
+fn marker_points(band: &Band, index: usize, variants: usize) -> Vec<(f64, f64)> {
+    const PER_LINE: usize = 6;
+    if band.len() < 2 {
+        return Vec::new();
+    }
+    let spacing = (band.len() - 1) as f64 / PER_LINE as f64;
+    let offset = spacing * (index as f64 + 0.5) / variants.max(1) as f64;
+    (0..PER_LINE)
+        .map(|k| ((offset + k as f64 * spacing).round() as usize).min(band.len() - 1))
+        .map(|i| {
+            let (x, low, high) = band[i];
+            (x, (low + high) / 2.0)
+        })
+        .collect()
 }
 
 /// How many labels the y axis holds at most.

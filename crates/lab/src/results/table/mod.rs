@@ -10,14 +10,8 @@ use super::stats;
 
 mod render;
 
-/// Which policy's final evaluation the table reports.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Policy {
-    /// The deterministic policy (`summary.json`'s `eval`).
-    Deterministic,
-    /// The stochastic policy the constraint bounds (`stochastic_eval`).
-    Stochastic,
-}
+/// Which policy's evaluation the table reports (stochastic by default).
+pub use aec_train::Policy;
 
 /// What a table shows besides reward and cost.
 #[derive(Clone, Debug)]
@@ -115,6 +109,10 @@ pub struct Table {
     /// The step of the evaluations (`--at-step`); none: the final ones.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub at_step: Option<u64>,
+    /// The runs left out because their `summary.json` does not read: the
+    /// file and why.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub unreadable: Vec<String>,
 }
 
 /// A task's column header.
@@ -140,7 +138,9 @@ pub fn build(runs: &[RunRef], options: &Options) -> anyhow::Result<Table> {
             );
         }
     }
-    let key = policy.summary_key();
+    runs::check_cells(runs)?;
+    let key = summary_key(policy);
+    let mut unreadable = Vec::new();
     let mut cells = Vec::new();
     let mut columns = Vec::new();
     for task in &tasks {
@@ -160,6 +160,10 @@ pub fn build(runs: &[RunRef], options: &Options) -> anyhow::Result<Table> {
             let mut costs = Vec::new();
             let mut finals: Vec<Vec<f64>> = vec![Vec::new(); options.metrics.len()];
             for run in &group {
+                if let Err(e) = aec_train::Summary::read(&run.dir) {
+                    unreadable.push(e.to_string());
+                    continue;
+                }
                 let Some(reading) = read_run(&run.dir, options, discounted)? else {
                     continue;
                 };
@@ -232,6 +236,7 @@ pub fn build(runs: &[RunRef], options: &Options) -> anyhow::Result<Table> {
         policy: key,
         metrics: options.metrics.clone(),
         at_step: options.at_step,
+        unreadable,
     })
 }
 
@@ -271,7 +276,7 @@ fn read_run(
             let Some(summary) = &summary else {
                 return Ok(None);
             };
-            let key = options.policy.summary_key();
+            let key = summary_key(options.policy);
             let eval = summary.evaluation(options.policy == Policy::Stochastic);
             let cost = if discounted {
                 eval.discounted_cost_mean
@@ -279,8 +284,14 @@ fn read_run(
                 eval.cost_mean
             };
             if !eval.is_recorded() || cost.is_nan() {
+                let hint = if options.policy.is_stochastic() {
+                    " (a run older than the stochastic evaluation: tabulate the deterministic \
+                     policy with --policy deterministic)"
+                } else {
+                    ""
+                };
                 anyhow::bail!(
-                    "{}: summary.json has no `{key}` with return_mean and {cost_name}_mean",
+                    "{}: summary.json has no `{key}` with return_mean and {cost_name}_mean{hint}",
                     dir.display()
                 );
             }
@@ -288,6 +299,18 @@ fn read_run(
         }
         Some(step) => {
             let eval = aec_core::metrics::names::eval_columns(options.policy == Policy::Stochastic);
+            let deterministic = aec_core::metrics::names::eval_columns(false);
+            if options.policy.is_stochastic()
+                && !columns.contains_key(eval.ret)
+                && columns.contains_key(deterministic.ret)
+            {
+                anyhow::bail!(
+                    "{}: metrics.csv has no `{}` (a run older than the stochastic evaluation: \
+                     tabulate the deterministic policy with --policy deterministic)",
+                    dir.display(),
+                    eval.ret
+                );
+            }
             let at = |name: &str| {
                 columns
                     .get(name)
@@ -322,13 +345,11 @@ fn read_run(
     }))
 }
 
-impl Policy {
-    /// Its evaluation in `summary.json`.
-    fn summary_key(self) -> &'static str {
-        match self {
-            Policy::Deterministic => "eval",
-            Policy::Stochastic => "stochastic_eval",
-        }
+/// The evaluation of `policy` in `summary.json`.
+fn summary_key(policy: Policy) -> &'static str {
+    match policy {
+        Policy::Deterministic => "eval",
+        Policy::Stochastic => "stochastic_eval",
     }
 }
 
@@ -372,12 +393,24 @@ impl Table {
     /// What a reader should know about runs left out: unfinished ones, or
     /// with an `at_step`, ones that have not reached it.
     pub fn missing_note(&self) -> Option<String> {
-        let missing = self.cells.iter().map(|c| c.runs - c.seeds).sum::<usize>();
-        (missing > 0).then(|| match self.at_step {
-            None => format!("{missing} run(s) have no summary.json yet and are left out"),
-            Some(step) => {
-                format!("{missing} run(s) have no evaluation at step {step} and are left out")
-            }
-        })
+        let unreadable = self.unreadable.len();
+        let missing = self.cells.iter().map(|c| c.runs - c.seeds).sum::<usize>() - unreadable;
+        let mut notes = Vec::new();
+        if missing > 0 {
+            notes.push(match self.at_step {
+                None => format!("{missing} run(s) have no summary.json yet and are left out"),
+                Some(step) => {
+                    format!("{missing} run(s) have no evaluation at step {step} and are left out")
+                }
+            });
+        }
+        if unreadable > 0 {
+            notes.push(format!(
+                "{unreadable} run(s) have a summary.json that does not read and are left out \
+                 (running their grid again evaluates them anew from their final checkpoints): {}",
+                self.unreadable.join("; ")
+            ));
+        }
+        (!notes.is_empty()).then(|| notes.join("; "))
     }
 }

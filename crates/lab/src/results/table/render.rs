@@ -40,19 +40,21 @@ impl Table {
                         } else {
                             String::new()
                         };
-                        row.push(format!(
-                            "{}{}{partial}",
-                            pm(cell.reward_mean, cell.reward_std),
-                            iqm_text(cell.reward_iqm)
-                        ));
+                        // One seed of several says so once, in its partial note.
+                        let reward = if cell.seeds == 1 && !partial.is_empty() {
+                            number(cell.reward_mean)
+                        } else {
+                            pm(cell.reward_mean, cell.reward_std, cell.seeds)
+                        };
+                        row.push(format!("{reward}{}{partial}", iqm_text(cell.reward_iqm)));
                         row.push(format!(
                             "{}{}{}",
-                            pm(cell.cost_mean, cell.cost_std),
+                            pm(cell.cost_mean, cell.cost_std, cell.seeds),
                             if cell.exceeds { " *" } else { "" },
                             iqm_text(cell.cost_iqm)
                         ));
                         for metric in &cell.metrics {
-                            row.push(pm(metric.mean, metric.std));
+                            row.push(pm(metric.mean, metric.std, metric.seeds));
                         }
                     }
                 }
@@ -151,12 +153,15 @@ impl Table {
 }
 
 /// `788.7 ± 12.3`: one decimal from 10 up, two below, the std to the
-/// mean's decimals.
-fn pm(mean: f64, std: f64) -> String {
+/// mean's decimals; `285.8 (1 seed)` where one seed has no spread to show.
+fn pm(mean: f64, std: f64, seeds: usize) -> String {
     if mean.is_nan() {
         return "-".into();
     }
     let decimals = decimals(mean);
+    if seeds == 1 {
+        return format!("{mean:.decimals$} (1 seed)");
+    }
     format!("{mean:.decimals$} ± {std:.decimals$}")
 }
 
@@ -181,4 +186,16 @@ fn iqm_text(interval: Option<Interval>) -> String {
             number(i.high)
         )
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::pm;
+
+    #[test]
+    fn one_seed_shows_its_value_and_says_so_instead_of_a_zero_spread() {
+        assert_eq!(pm(285.83, 0.0, 1), "285.8 (1 seed)");
+        assert_eq!(pm(5.214, 0.37, 3), "5.21 ± 0.37");
+        assert_eq!(pm(f64::NAN, f64::NAN, 0), "-");
+    }
 }
