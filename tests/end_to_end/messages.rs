@@ -88,6 +88,34 @@ fn warmup_covering_the_whole_run_is_warned_about() {
 }
 
 #[test]
+fn an_aec_run_whose_probe_reads_the_bias_too_rarely_is_warned_about() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |extra: &[&str]| {
+        let out = aec(dir.path())
+            .args(["train", &preset("aecsac")])
+            .args(TINY)
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", stderr(&out));
+        stderr(&out)
+    };
+    // 60 steps, 30 of warm-up, a probe every 750: no reading at all.
+    let text = run(&["--out", "a"]);
+    assert!(
+        text.contains(
+            "warning: `agent.cost_critic.probe_every` (750): AEC's controller of K gets 0 reading(s)"
+        ),
+        "{text}"
+    );
+    // Every 1: 30 readings; and K held fixed needs none.
+    let text = run(&["--out", "b", "--set", "agent.cost_critic.probe_every=1"]);
+    assert!(!text.contains("controller of K"), "{text}");
+    let text = run(&["--out", "c", "--set", "agent.cost_critic.reducer.k_fixed=0"]);
+    assert!(!text.contains("controller of K"), "{text}");
+}
+
+#[test]
 fn a_k_init_beyond_the_ensemble_is_refused_with_its_key() {
     let dir = tempfile::tempdir().unwrap();
     let out = aec(dir.path())

@@ -127,8 +127,42 @@ impl RunConfig {
         if self.train.precision == Precision::Bf16 {
             found.extend(crate::precision::CpuBf16Support::this_machine().slow_bf16_warning());
         }
+        found.extend(self.few_readings_for_k());
         found
     }
+
+    /// AEC's controller of K acts on the probe's readings of the cost
+    /// critics' bias, one per `probe_every` steps after the warm-up: with
+    /// fewer than [`RunConfig::K_READINGS`] of them it can hardly move K
+    /// (every preset gives at least that many). Read from the config's
+    /// YAML, since the reducer is a plugin: an `aec` reducer without
+    /// `k_fixed`, in the agent's `cost_critic`.
+    fn few_readings_for_k(&self) -> Option<String> {
+        let tree = serde_yaml_ng::to_value(self).ok()?;
+        let cost = &tree["agent"]["cost_critic"];
+        let reducer = &cost["reducer"];
+        if reducer["type"].as_str() != Some("aec") || !reducer["k_fixed"].is_null() {
+            return None;
+        }
+        let every = cost["probe_every"].as_u64().filter(|&e| e > 0)?;
+        let after_warm_up = self.train.steps.saturating_sub(self.train.warmup_steps) as u64;
+        let readings = after_warm_up / every;
+        (readings < Self::K_READINGS).then(|| {
+            format!(
+                "`agent.cost_critic.probe_every` ({every}): AEC's controller of K gets {readings} \
+                 reading(s) of the cost critics' bias after the warm-up (`train.steps` {} − \
+                 `train.warmup_steps` {}), too few to move K (the presets give at least {}); \
+                 lower probe_every or raise train.steps",
+                self.train.steps,
+                self.train.warmup_steps,
+                Self::K_READINGS
+            )
+        })
+    }
+
+    /// The probe readings after warm-up below which a run is warned that
+    /// its controller of K has too few to act on.
+    pub const K_READINGS: u64 = 20;
 
     /// The resolved config as YAML, defaults filled in: enough to reproduce
     /// the run.
