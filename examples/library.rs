@@ -1,7 +1,7 @@
 //! The toolkit as a library: AECSAC built in Rust, from typed configs, with
 //! no YAML, then trained.
 //!
-//! `cargo run --release -p aec-examples --example library -- [--steps N] [--out DIR]`
+//! `cargo run -p aec-examples --example library -- [--steps N] [--out DIR]`
 //!
 //! Ctrl-C writes a checkpoint and stops; `aec resume DIR` continues.
 

@@ -1,6 +1,6 @@
 //! Train SAC on `point_run` from its preset YAML, from Rust.
 //!
-//! `cargo run --release -p aec-examples --example quickstart -- [--steps N] [--out DIR]`
+//! `cargo run -p aec-examples --example quickstart -- [--steps N] [--out DIR]`
 //!
 //! Ctrl-C writes a checkpoint and stops; `aec resume DIR` continues.
 

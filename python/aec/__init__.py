@@ -7,8 +7,9 @@ name does, with the same run folders, metric names and messages::
 
     import aec
     summary = aec.train("examples/configs/point_run/sac.yaml",
-                        overrides={"train.steps": 2000})
-    print(summary["eval"]["return"])
+                        overrides={"train.steps": 3000, "train.warmup_steps": 1000})
+    # The stochastic policy, on which the limit is judged (`eval`: its mode).
+    print(summary["stochastic_eval"]["return_mean"], summary["cost_limit"]["met"])
     metrics = aec.read_metrics(summary["run_dir"])  # a DataFrame with pandas
 
 Errors are raised as :mod:`aec.errors` exceptions with the command's text.

@@ -24,7 +24,7 @@ def resume_run(
     callback: Optional[Callable[[int, Dict[str, float]], Any]],
     quiet: bool,
 ) -> Tuple[str, str]: ...
-def evaluate_run(run_dir: str, episodes: Optional[int], checkpoint: Optional[int], stochastic: bool) -> str: ...
+def evaluate_run(run_dir: str, episodes: Optional[int], checkpoint: Optional[int], policy: str) -> str: ...
 def plugin_listing() -> str: ...
 def theory_report(n: int, m: int, tau: float, gamma: float, mode: str, samples: int, seed: int) -> str: ...
 def resolve_config(config: ConfigArg, overrides: List[str]) -> str: ...
@@ -45,7 +45,7 @@ def table_json(
     inputs: List[str],
     tasks: List[str],
     variants: List[str],
-    stochastic: bool,
+    policy: str,
     iqm: bool,
     metrics: List[str],
     at_step: Optional[int],
@@ -58,6 +58,6 @@ def plot_figure(
     metrics: List[str],
     smooth: int,
     size: Optional[Tuple[int, int]],
-    stochastic: bool,
+    policy: str,
     font: Optional[str],
 ) -> str: ...

@@ -3,8 +3,8 @@
 :func:`trainable` turns a config into a Tune trainable whose trials are
 ``aec`` runs: Tune's ``param_space`` holds dotted config keys, which become
 overrides, and every evaluation of a run is one Tune result, with the
-metrics by their ``metrics.csv`` names (``eval/return``,
-``eval/stochastic_cost``, ...) and ``step``::
+metrics by their ``metrics.csv`` names (``eval/stochastic_return``,
+``eval/stochastic_discounted_cost``, ...) and ``step``::
 
     from ray import tune
     import aec.tune
@@ -13,7 +13,7 @@ metrics by their ``metrics.csv`` names (``eval/return``,
         aec.tune.trainable("examples/configs/point_run/aecsac.yaml",
                            overrides={"train.steps": 20_000}),
         param_space={"agent.cost_critic.multiplier.kp": tune.loguniform(0.01, 1.0)},
-        tune_config=tune.TuneConfig(metric="eval/return", mode="max",
+        tune_config=tune.TuneConfig(metric="eval/stochastic_return", mode="max",
                                     scheduler=tune.schedulers.ASHAScheduler()),
     )
     best = tuner.fit().get_best_result()

@@ -4,8 +4,9 @@ step. From the repository root, after scripts/setup:
 
     .venv/bin/python python/bench/binding_overhead.py [--rounds 5] [--aec target/debug/aec]
 
-Compare only builds of one profile: the wheel of `scripts/setup` is release
-(`--python-profile dev` makes a dev one, as scripts/test does).
+Compare only builds of one profile: the wheel of `scripts/setup` is a dev
+build, as every build here (`--python-profile release` makes a release one,
+to compare with a `cargo build --release` CLI).
 """
 
 from __future__ import annotations

@@ -18,8 +18,13 @@ overrides = {
 }
 
 def report(step, metrics):
-    """Called after every evaluation, with the metrics.csv names."""
-    print(f"step {step}: return {metrics['eval/return']:.1f}, cost {metrics['eval/discounted_cost']:.2f}")
+    """Called after every evaluation, with the metrics.csv names: the
+    stochastic policy's, the one the limit (discounted, on point_run) is
+    judged on."""
+    print(
+        f"step {step}: stochastic policy return {metrics['eval/stochastic_return']:.1f}, "
+        f"disc. cost {metrics['eval/stochastic_discounted_cost']:.2f} / {metrics['constraint/limit']:g}"
+    )
 
 
 seen = []
@@ -35,8 +40,13 @@ stopped = aec.train("examples/configs/point_run/saclag.yaml", overrides, callbac
 print("stopped at step", stopped["stopped_at_step"], "in", stopped["run_dir"])
 
 summary = aec.resume(stopped["run_dir"], callback=report, quiet=True)
-print("final return", summary["eval"]["return_mean"], "cost limit met:", summary["cost_limit"]["met"])
+limit = summary["cost_limit"]
+print(
+    "final return", summary["stochastic_eval"]["return_mean"], "(stochastic policy), disc. cost",
+    limit["measured"], "/", limit["limit"], "met:", limit["met"],
+)
 
 metrics = aec.read_metrics(summary["run_dir"])  # a pandas DataFrame
-evaluated = metrics.dropna(subset=["eval/return"])
-print(evaluated[["step", "eval/return", "eval/discounted_cost", "constraint/beta"]].to_string(index=False))
+evaluated = metrics.dropna(subset=["eval/stochastic_return"])
+columns = ["step", "eval/stochastic_return", "eval/stochastic_discounted_cost", "constraint/beta"]
+print(evaluated[columns].to_string(index=False))

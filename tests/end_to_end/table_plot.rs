@@ -428,3 +428,66 @@ fn at_a_step_the_table_reads_each_runs_evaluation_there_unfinished_runs_included
         "{said}"
     );
 }
+
+#[test]
+fn two_experiments_given_together_are_refused_never_pooled() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (a, b) = (tmp.path().join("a"), tmp.path().join("b"));
+    fixture(&a);
+    fixture(&b);
+    let refused = |args: &[&str]| {
+        let out = aec().args(args).arg(&a).arg(&b).output().unwrap();
+        assert!(!out.status.success(), "{args:?}: {}", text(&out));
+        text(&out)
+    };
+    // The same seeds twice.
+    let said = refused(&["table"]);
+    assert!(said.contains("seed 0 appears twice"), "{said}");
+    // Other seeds, but another budget: not seeds of one experiment.
+    for config in glob_configs(&b) {
+        let text = std::fs::read_to_string(&config).unwrap();
+        let seed: u64 = text
+            .lines()
+            .find_map(|l| l.strip_prefix("seed: "))
+            .unwrap()
+            .parse()
+            .unwrap();
+        let text = text.replace(&format!("seed: {seed}"), &format!("seed: {}", seed + 10));
+        std::fs::write(&config, format!("{text}train:\n  steps: 3000\n")).unwrap();
+    }
+    for verb in ["table", "plot"] {
+        let said = refused(&[verb, "--policy", "deterministic"]);
+        assert!(
+            said.contains("are not seeds of one experiment")
+                && said.contains("train.steps")
+                && said.contains(&a.display().to_string())
+                && said.contains(&b.display().to_string()),
+            "{verb}: {said}"
+        );
+    }
+    // Each alone is one experiment.
+    assert!(aec()
+        .arg("table")
+        .arg(&b)
+        .output()
+        .unwrap()
+        .status
+        .success());
+}
+
+/// Every `config.yaml` under `root`.
+fn glob_configs(root: &Path) -> Vec<std::path::PathBuf> {
+    let mut found = Vec::new();
+    let mut stack = vec![root.to_path_buf()];
+    while let Some(dir) = stack.pop() {
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                stack.push(path);
+            } else if path.file_name().is_some_and(|n| n == "config.yaml") {
+                found.push(path);
+            }
+        }
+    }
+    found
+}

@@ -87,6 +87,10 @@ const CLI_TO_PYTHON: &[(&str, &str)] = &[
         "with --policy deterministic",
         "with `policy=\"deterministic\"`",
     ),
+    (
+        "`aec grid GRID.yaml` writes one",
+        "`aec.grid(\"GRID.yaml\")` writes one",
+    ),
 ];
 
 /// `text` with the CLI's flags and commands named as the Python package's

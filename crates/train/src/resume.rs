@@ -61,10 +61,11 @@ pub fn resume(options: &TrainOptions, overrides: &[String]) -> Result<Outcome> {
         }
     }
     let step = saved.trainer.cursor.step;
-    // A checkpoint at the last step without a summary is a run stopped
-    // between its final checkpoint and its final evaluation (or whose
-    // summary was removed): resuming evaluates it and writes the summary.
-    let finished = dir.join(run_dir::SUMMARY).exists();
+    // A checkpoint at the last step without a summary that reads is a run
+    // stopped between its final checkpoint and its final evaluation (or
+    // whose summary was removed or cut short): resuming evaluates it and
+    // writes the summary.
+    let finished = matches!(crate::Summary::read(dir), Ok(Some(_)));
     if step > config.train.steps as u64 || (step == config.train.steps as u64 && finished) {
         return Err(Error::Resume(format!(
             "the checkpoint is at step {step} and train.steps is {}: nothing is left to run; \

@@ -96,7 +96,11 @@ pub fn existing(dir: &Path) -> Result<PathBuf> {
 /// Writes `contents` to `path` atomically: a temporary file in the same
 /// folder, flushed to disk, then renamed over `path`.
 pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
-    let tmp = path.with_extension("tmp");
+    // `<name>.tmp`, the whole name kept: `table.md` and `table.svg` written
+    // at once never share a temporary file.
+    let mut name = path.file_name().unwrap_or_default().to_os_string();
+    name.push(".tmp");
+    let tmp = path.with_file_name(name);
     let mut file = std::fs::File::create(&tmp).map_err(|e| Error::io(&tmp, e))?;
     file.write_all(contents).map_err(|e| Error::io(&tmp, e))?;
     file.sync_all().map_err(|e| Error::io(&tmp, e))?;
@@ -116,7 +120,7 @@ mod tests {
         assert_eq!(std::fs::read(run.join("summary.json")).unwrap(), b"{}");
         let err = create(&run).unwrap_err().to_string();
         assert!(err.contains("already holds files"), "{err}");
-        assert!(!run.join("summary.tmp").exists());
+        assert!(!run.join("summary.json.tmp").exists());
     }
 
     #[test]

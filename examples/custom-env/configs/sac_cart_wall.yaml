@@ -1,6 +1,6 @@
 # SAC with a constraint head on the example crate's `cart_wall` task: run
 # right as fast as the wall allows. Train it with the crate's binary:
-#   cargo run --release -p my-aec-envs --bin my-aec-env -- train examples/custom-env/configs/sac_cart_wall.yaml
+#   cargo run -p my-aec-envs --bin my-aec-env -- train examples/custom-env/configs/sac_cart_wall.yaml
 seed: 0
 env:
   type: cart_wall

@@ -67,9 +67,12 @@ pub fn export(grid_dir: &Path, to: &Path, rows: Rows) -> anyhow::Result<Exported
         }
         let dest = to.join(&entry.id);
         std::fs::create_dir_all(&dest)?;
+        // Each file whole or not at all, as the run wrote it.
         let mut copy = |name: &str| -> anyhow::Result<()> {
-            done.bytes += std::fs::copy(from.join(name), dest.join(name))
+            let bytes = std::fs::read(from.join(name))
                 .map_err(|e| anyhow::anyhow!("{}: {e}", from.join(name).display()))?;
+            aec_train::run_dir::write_atomic(&dest.join(name), &bytes)?;
+            done.bytes += bytes.len() as u64;
             Ok(())
         };
         copy("config.yaml")?;

@@ -130,6 +130,15 @@ impl Extension {
     /// then an interrupted one that resumes to the new budget, and its
     /// earlier final evaluation is kept.
     pub fn apply(self) -> anyhow::Result<()> {
+        // Never under a process that still trains the run (a Slurm task, a
+        // worker a killed pool left): it would end at the old budget.
+        let _lock = super::lock::PidLock::take(
+            &self.dir.join(aec_train::run_dir::GRID_LOCK),
+            &format!(
+                "{} is being trained by another process; it is extended once it stops",
+                self.id
+            ),
+        )?;
         let summary = self.dir.join(aec_train::run_dir::SUMMARY);
         if let Ok(Some(finished)) = aec_train::Summary::read(&self.dir) {
             let kept = self

@@ -217,7 +217,11 @@ pub fn submit(
         .unwrap_or_default()
         .to_string();
     if job.is_empty() || !job.chars().all(|c| c.is_ascii_digit()) {
-        anyhow::bail!("sbatch answered `{}`, not a job id", answer.trim());
+        return Err(refused(format!(
+            "sbatch answered `{}`, not a job id; whether a job was queued is unknown \
+             (`squeue --me` shows it)",
+            answer.trim()
+        )));
     }
     for (index, &i) in todo.iter().enumerate() {
         let entry = &mut manifest.runs[i];

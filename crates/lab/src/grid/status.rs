@@ -62,11 +62,7 @@ pub fn collect(grid_dir: &Path) -> anyhow::Result<(Manifest, Vec<RunStatus>)> {
                 .and_then(|t| live.as_ref()?.get(t))
             {
                 state = *live_state;
-            } else if entry.state == RunState::Running
-                && entry
-                    .pid
-                    .is_some_and(|pid| Path::new(&format!("/proc/{pid}")).exists())
-            {
+            } else if entry.state == RunState::Running && entry.pid.is_some_and(is_live_worker) {
                 state = RunState::Running;
             } else if let Some(end) = entry.slurm_task.as_ref().and_then(|t| ended.get(t)) {
                 if end != "COMPLETED" {
@@ -102,6 +98,22 @@ pub fn collect(grid_dir: &Path) -> anyhow::Result<(Manifest, Vec<RunStatus>)> {
     Ok((manifest, runs))
 }
 
+/// Whether `pid` is a live `aec grid exec` worker: not gone, not a zombie
+/// waiting to be reaped, and not another program that took the pid since.
+/// Read from `/proc` only: probing the run's lock could make a worker that
+/// starts at that moment find it taken.
+fn is_live_worker(pid: u32) -> bool {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).unwrap_or_default();
+    // `pid (comm) state …`: the state follows the last `)`.
+    let zombie = stat
+        .rsplit_once(')')
+        .is_some_and(|(_, rest)| rest.trim_start().starts_with('Z'));
+    let command = std::fs::read(format!("/proc/{pid}/cmdline")).unwrap_or_default();
+    let words: Vec<&[u8]> = command.split(|&b| b == 0).collect();
+    let worker = words.windows(2).any(|w| w[0] == b"grid" && w[1] == b"exec");
+    !stat.is_empty() && !zombie && worker
+}
+
 /// Counts in a fixed order: done, running, queued, interrupted, pending,
 /// failed.
 pub fn tally(runs: &[RunStatus]) -> Vec<(RunState, usize)> {
@@ -126,4 +138,38 @@ pub fn json(manifest: &Manifest, grid_dir: &Path, runs: &[RunStatus]) -> serde_j
         "counts": tally(runs).iter().map(|(s, n)| (s.word(), *n)).collect::<std::collections::BTreeMap<_, _>>(),
         "runs": runs,
     })
+}
+
+#[cfg(test)]
+mod worker_tests {
+    use super::is_live_worker;
+
+    #[test]
+    fn only_a_live_grid_exec_process_counts_as_a_running_worker() {
+        // A process whose arguments read `grid exec`, as a worker's do.
+        // (`; true`: so that the shell stays, rather than exec'ing sleep.)
+        let mut child = std::process::Command::new("sh")
+            .args(["-c", "sleep 20; true", "grid", "exec"])
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        // Between fork and exec the child is still a copy of this test.
+        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(10);
+        while !is_live_worker(child.id()) {
+            assert!(
+                std::time::Instant::now() < deadline,
+                "never seen as a worker"
+            );
+            std::thread::sleep(std::time::Duration::from_millis(10));
+        }
+        // This test's own process is no worker.
+        assert!(!is_live_worker(std::process::id()));
+        child.kill().unwrap();
+        // Killed but not yet reaped: a zombie, no worker.
+        std::thread::sleep(std::time::Duration::from_millis(100));
+        assert!(!is_live_worker(child.id()));
+        child.wait().unwrap();
+        assert!(!is_live_worker(child.id()));
+    }
 }

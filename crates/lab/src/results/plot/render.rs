@@ -9,7 +9,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::figure;
-use super::panels::{mean_band, Band, Panel};
+use super::panels::{mean_band, Band, Panel, Series};
 
 /// Where fonts are looked for, in order: Debian's and Fedora's DejaVu, Arch's,
 /// Liberation. `scripts/setup` installs Debian's `fonts-dejavu-core`.
@@ -174,25 +174,31 @@ where
     DB::ErrorType: 'static,
 {
     let e = |err: DrawingAreaErrorKind<DB::ErrorType>| anyhow::anyhow!("drawing: {err}");
-    let bands: Vec<(usize, Band)> = panel
+    // Per variant: its colour's index, its band, and its mean line, taken
+    // before the band is cut at 0 so that the line stays at the mean.
+    let bands: Vec<(usize, Band, Series)> = panel
         .lines
         .iter()
         .map(|(variant, seeds)| {
             let colour = variants.iter().position(|v| v == variant).unwrap_or(0);
             let mut band = mean_band(seeds);
+            let means = band
+                .iter()
+                .map(|&(x, low, high)| (x, (low + high) / 2.0))
+                .collect();
             if panel.non_negative {
                 // A cost is never below 0, nor is its band.
                 for point in &mut band {
                     point.1 = point.1.max(0.0);
                 }
             }
-            (colour, band)
+            (colour, band, means)
         })
         .collect();
     let mut x_max: f64 = 1.0;
     let mut y_min = f64::INFINITY;
     let mut y_max = f64::NEG_INFINITY;
-    for (_, band) in &bands {
+    for (_, band, _) in &bands {
         for &(x, low, high) in band {
             x_max = x_max.max(x);
             y_min = y_min.min(low);
@@ -251,7 +257,7 @@ where
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(e)?;
-    for (index, band) in &bands {
+    for (index, band, means) in &bands {
         let colour = PALETTE[index % PALETTE.len()];
         if band.len() > 1 {
             let mut outline: Vec<(f64, f64)> = band.iter().map(|&(x, _, high)| (x, high)).collect();
@@ -265,13 +271,13 @@ where
         }
         chart
             .draw_series(LineSeries::new(
-                band.iter().map(|&(x, low, high)| (x, (low + high) / 2.0)),
+                means.iter().copied(),
                 colour.stroke_width(2),
             ))
             .map_err(e)?;
         // Markers of the variant's shape at points offset by its index, so
         // that lines with identical data stay apart to the eye.
-        let points = marker_points(band, *index, variants.len());
+        let points = marker_points(means, *index, variants.len());
         let at = |p: &(f64, f64)| EmptyElement::at(*p);
         match index % MARKERS {
             0 => chart.draw_series(
@@ -296,7 +302,8 @@ where
             ),
         }
         .map_err(e)?;
-        if let [(x, low, high)] = band[..] {
+        if let ([(x, low, high)], [(_, mean)]) = (&band[..], &means[..]) {
+            let (x, low, high, mean) = (*x, *low, *high, *mean);
             // One logged point (a run evaluated only at its end): a line of
             // one point draws nothing, so a dot with its ± std as a bar.
             chart
@@ -306,7 +313,7 @@ where
                 )])
                 .map_err(e)?;
             chart
-                .draw_series([Circle::new((x, (low + high) / 2.0), 4, colour.filled())])
+                .draw_series([Circle::new((x, mean), 4, colour.filled())])
                 .map_err(e)?;
         }
     }
@@ -333,22 +340,19 @@ where
 /// Marker shapes: circle, triangle, square, cross, by the variant's index.
 const MARKERS: usize = 4;
 
-/// Where variant `index` of `variants` puts its markers on `band`'s mean
-/// line: six points, each shifted by `index / variants` of the spacing, so
+/// Where variant `index` of `variants` puts its markers on its mean line
+/// `means`: six points, each shifted by `index / variants` of the spacing, so
 /// that two variants never mark the same point.
-fn marker_points(band: &Band, index: usize, variants: usize) -> Vec<(f64, f64)> {
+fn marker_points(means: &[(f64, f64)], index: usize, variants: usize) -> Vec<(f64, f64)> {
     const PER_LINE: usize = 6;
-    if band.len() < 2 {
+    if means.len() < 2 {
         return Vec::new();
     }
-    let spacing = (band.len() - 1) as f64 / PER_LINE as f64;
+    let spacing = (means.len() - 1) as f64 / PER_LINE as f64;
     let offset = spacing * (index as f64 + 0.5) / variants.max(1) as f64;
     (0..PER_LINE)
-        .map(|k| ((offset + k as f64 * spacing).round() as usize).min(band.len() - 1))
-        .map(|i| {
-            let (x, low, high) = band[i];
-            (x, (low + high) / 2.0)
-        })
+        .map(|k| ((offset + k as f64 * spacing).round() as usize).min(means.len() - 1))
+        .map(|i| means[i])
         .collect()
 }
 

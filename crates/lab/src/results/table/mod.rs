@@ -407,7 +407,8 @@ impl Table {
         if unreadable > 0 {
             notes.push(format!(
                 "{unreadable} run(s) have a summary.json that does not read and are left out \
-                 (running their grid again evaluates them anew from their final checkpoints): {}",
+                 (`aec resume RUN_DIR`, or running a grid run's grid again, evaluates the run anew \
+                 from its final checkpoint): {}",
                 self.unreadable.join("; ")
             ));
         }
