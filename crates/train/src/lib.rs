@@ -45,7 +45,7 @@ pub use cursor::Cursor;
 pub use evaluation::{evaluate_policy, EvalPair, EvalPlan, EvalPolicy, Evaluation};
 pub use interrupt::stop_on_signals;
 pub use options::{EvaluationObserver, Outcome, ProfileSink, TrainOptions, Verdict};
-pub use resume::{resume, RESUMABLE_KEYS};
+pub use resume::{resumable_split, resume, Change, RESUMABLE_KEYS};
 pub use summary::{EvalSummary, LimitSummary, Policy, Summary, SummaryError};
 
 /// Trains the agent of `config` on its task in a new run directory.

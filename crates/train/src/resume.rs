@@ -127,16 +127,26 @@ fn precision_note(saved: &RunConfig, config: &RunConfig) -> Option<String> {
     })
 }
 
+/// One key at which two configs differ: its path, and its YAML before and
+/// after.
+pub type Change = (String, String, String);
+
+/// Every key at which `config` differs from `saved`, split into those a
+/// resumed run may change ([`RESUMABLE_KEYS`]) and the rest, in key order:
+/// what `aec resume` checks, and what a grid checks before it extends a
+/// finished run to a new budget.
+pub fn resumable_split(saved: &RunConfig, config: &RunConfig) -> (Vec<Change>, Vec<Change>) {
+    let tree = |c: &RunConfig| serde_yaml_ng::to_value(c).expect("run configs serialise to YAML");
+    config::differences(&tree(saved), &tree(config))
+        .into_iter()
+        .partition(|(key, _, _)| RESUMABLE_KEYS.contains(&key.as_str()))
+}
+
 /// Refuses a config that differs from the checkpoint's outside
 /// [`RESUMABLE_KEYS`], naming every such key; returns a line for each
 /// resumable key that changed.
 fn check_resumable(saved: &RunConfig, config: &RunConfig) -> Result<Vec<String>> {
-    let saved = serde_yaml_ng::to_value(saved).expect("run configs serialise to YAML");
-    let now: serde_yaml_ng::Value =
-        serde_yaml_ng::to_value(config).expect("run configs serialise to YAML");
-    let (allowed, changed): (Vec<_>, Vec<_>) = config::differences(&saved, &now)
-        .into_iter()
-        .partition(|(key, _, _)| RESUMABLE_KEYS.contains(&key.as_str()));
+    let (allowed, changed) = resumable_split(saved, config);
     let describe = |(key, was, is): (String, String, String)| format!("`{key}` ({was} → {is})");
     if changed.is_empty() {
         return Ok(allowed

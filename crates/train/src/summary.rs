@@ -267,10 +267,7 @@ impl LimitSummary {
     /// episode for a per-episode budget, its mean discounted cost return
     /// for a discounted limit.
     pub fn measured(&self, eval: &EvalSummary) -> f64 {
-        match self.kind {
-            aec_core::LimitKind::PerEpisode => eval.cost_mean,
-            aec_core::LimitKind::Discounted => eval.discounted_cost_mean,
-        }
+        eval.cost_on(self.kind == aec_core::LimitKind::Discounted)
     }
 
     /// Records whether `eval`, an evaluation of `policy`, kept the limit.
@@ -292,6 +289,16 @@ impl EvalSummary {
             cost_std: f64::NAN,
             discounted_cost_mean: f64::NAN,
             episodes: 0,
+        }
+    }
+
+    /// Its mean cost on a limit's measure: the discounted cost return for a
+    /// discounted limit, else the cost per episode.
+    pub fn cost_on(&self, discounted: bool) -> f64 {
+        if discounted {
+            self.discounted_cost_mean
+        } else {
+            self.cost_mean
         }
     }
 

@@ -155,7 +155,7 @@ pub fn prepare(file: &Path, overrides: &[String], out: Option<&Path>) -> anyhow:
                 None => config_warnings.push((warning, vec![run.id.clone()])),
             }
         }
-        configs.push((run.id.clone(), r.config));
+        configs.push(r.config);
     }
     let grid_file = std::fs::canonicalize(file)?;
     let previous = Manifest::read_if_any(&dir)?;
@@ -175,16 +175,12 @@ pub fn prepare(file: &Path, overrides: &[String], out: Option<&Path>) -> anyhow:
     // the new budget. Any other difference is refused, key by key.
     let mut extensions = Vec::new();
     let mut changed = Vec::new();
-    for (entry, (_, hash, _, _)) in manifest.runs.iter().zip(&resolved) {
+    // The manifest lists the runs in the order they were resolved.
+    for (entry, planned) in manifest.runs.iter().zip(&configs) {
         let run_dir = dir.join(&entry.id);
-        if !run_state::observe(&run_dir, hash).config_changed {
+        if !run_state::observe(&run_dir, &entry.config_hash).config_changed {
             continue;
         }
-        let planned = configs
-            .iter()
-            .find(|(id, _)| id == &entry.id)
-            .map(|(_, c)| c)
-            .expect("every planned run was resolved");
         match run_state::extension(&run_dir, &entry.id, planned) {
             Ok(extension) => extensions.push(extension),
             Err(why) => changed.push(format!("  {}: {why}", entry.id)),

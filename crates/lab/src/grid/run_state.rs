@@ -96,14 +96,18 @@ pub fn observe(dir: &Path, planned_hash: &str) -> Observation {
 /// key added since the run was written, whose default keeps the old
 /// behaviour, does not set it apart); as written where it does not load.
 pub fn resolved_by_this_build(written: String) -> String {
+    load_written(&written).map_or(written, |c| c.to_yaml())
+}
+
+/// A run folder's `config.yaml` text, loaded by this build.
+fn load_written(text: &str) -> aec_core::Result<aec_core::config::RunConfig> {
     aec_core::config::load(
         aec_core::config::Source::Text {
             name: "config.yaml",
-            text: &written,
+            text,
         },
         &[],
     )
-    .map_or(written, |c| c.to_yaml())
 }
 
 /// A run folder that a grid extends: its config differs from the plan only
@@ -166,22 +170,9 @@ pub fn extension(
 ) -> Result<Extension, String> {
     let text = std::fs::read_to_string(dir.join(aec_train::run_dir::CONFIG))
         .map_err(|e| format!("its config.yaml does not read: {e}"))?;
-    let found = aec_core::config::load(
-        aec_core::config::Source::Text {
-            name: "config.yaml",
-            text: &text,
-        },
-        &[],
-    )
-    .map_err(|e| format!("its config.yaml does not load: {e}"))?;
-    let as_tree = |c: &aec_core::config::RunConfig| {
-        serde_yaml_ng::to_value(c).expect("run configs serialise to YAML")
-    };
-    let (resumable, fixed): (Vec<_>, Vec<_>) =
-        aec_core::config::differences(&as_tree(&found), &as_tree(planned))
-            .into_iter()
-            .partition(|(key, _, _)| aec_train::RESUMABLE_KEYS.contains(&key.as_str()));
-    let describe = |changes: Vec<(String, String, String)>| {
+    let found = load_written(&text).map_err(|e| format!("its config.yaml does not load: {e}"))?;
+    let (resumable, fixed) = aec_train::resumable_split(&found, planned);
+    let describe = |changes: Vec<aec_train::Change>| {
         changes
             .into_iter()
             .map(|(key, was, is)| format!("{key} ({was} → {is})"))

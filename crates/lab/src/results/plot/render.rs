@@ -134,21 +134,9 @@ where
                 colour.stroke_width(3),
             ))
             .map_err(e)?;
-        match i % MARKERS {
-            0 => legend_area
-                .draw(&(EmptyElement::at((x + 14, y)) + Circle::new((0, 0), 4, colour.filled()))),
-            1 => legend_area.draw(
-                &(EmptyElement::at((x + 14, y)) + TriangleMarker::new((0, 0), 6, colour.filled())),
-            ),
-            2 => legend_area.draw(
-                &(EmptyElement::at((x + 14, y))
-                    + Rectangle::new([(-4, -4), (4, 4)], colour.filled())),
-            ),
-            _ => legend_area.draw(
-                &(EmptyElement::at((x + 14, y)) + Cross::new((0, 0), 5, colour.stroke_width(2))),
-            ),
-        }
-        .map_err(e)?;
+        legend_area
+            .draw(&marker((x + 14, y), i, colour))
+            .map_err(e)?;
         legend_area
             .draw(&Text::new(variant.clone(), (x + 34, y - 9), font.clone()))
             .map_err(e)?;
@@ -277,31 +265,12 @@ where
             .map_err(e)?;
         // Markers of the variant's shape at points offset by its index, so
         // that lines with identical data stay apart to the eye.
-        let points = marker_points(means, *index, variants.len());
-        let at = |p: &(f64, f64)| EmptyElement::at(*p);
-        match index % MARKERS {
-            0 => chart.draw_series(
-                points
-                    .iter()
-                    .map(|p| at(p) + Circle::new((0, 0), 4, colour.filled())),
-            ),
-            1 => chart.draw_series(
-                points
-                    .iter()
-                    .map(|p| at(p) + TriangleMarker::new((0, 0), 6, colour.filled())),
-            ),
-            2 => chart.draw_series(
-                points
-                    .iter()
-                    .map(|p| at(p) + Rectangle::new([(-4, -4), (4, 4)], colour.filled())),
-            ),
-            _ => chart.draw_series(
-                points
-                    .iter()
-                    .map(|p| at(p) + Cross::new((0, 0), 5, colour.stroke_width(2))),
-            ),
+        for at in marker_points(means, *index, variants.len()) {
+            chart
+                .plotting_area()
+                .draw(&marker(at, *index, colour))
+                .map_err(e)?;
         }
-        .map_err(e)?;
         if let ([(x, low, high)], [(_, mean)]) = (&band[..], &means[..]) {
             let (x, low, high, mean) = (*x, *low, *high, *mean);
             // One logged point (a run evaluated only at its end): a line of
@@ -339,6 +308,22 @@ where
 
 /// Marker shapes: circle, triangle, square, cross, by the variant's index.
 const MARKERS: usize = 4;
+
+/// The marker of variant `index` at `at` (chart or pixel coordinates), in
+/// `colour`: one shape for the legend and the lines alike.
+fn marker<'a, DB: DrawingBackend + 'a, C: Clone + 'a>(
+    at: C,
+    index: usize,
+    colour: RGBColor,
+) -> DynElement<'a, DB, C> {
+    let anchor = EmptyElement::at(at);
+    match index % MARKERS {
+        0 => (anchor + Circle::new((0, 0), 4, colour.filled())).into_dyn(),
+        1 => (anchor + TriangleMarker::new((0, 0), 6, colour.filled())).into_dyn(),
+        2 => (anchor + Rectangle::new([(-4, -4), (4, 4)], colour.filled())).into_dyn(),
+        _ => (anchor + Cross::new((0, 0), 5, colour.stroke_width(2))).into_dyn(),
+    }
+}
 
 /// Where variant `index` of `variants` puts its markers on its mean line
 /// `means`: six points, each shifted by `index / variants` of the spacing, so

@@ -160,11 +160,15 @@ pub fn build(runs: &[RunRef], options: &Options) -> anyhow::Result<Table> {
             let mut costs = Vec::new();
             let mut finals: Vec<Vec<f64>> = vec![Vec::new(); options.metrics.len()];
             for run in &group {
-                if let Err(e) = aec_train::Summary::read(&run.dir) {
-                    unreadable.push(e.to_string());
-                    continue;
-                }
-                let Some(reading) = read_run(&run.dir, options, discounted)? else {
+                let summary = match aec_train::Summary::read(&run.dir) {
+                    Ok(summary) => summary,
+                    Err(e) => {
+                        unreadable.push(e.to_string());
+                        continue;
+                    }
+                };
+                let Some(reading) = read_run(&run.dir, summary.as_ref(), options, discounted)?
+                else {
                     continue;
                 };
                 rewards.push(reading.reward);
@@ -249,12 +253,13 @@ struct Reading {
     metrics: Vec<Option<f64>>,
 }
 
-/// The run in `dir`: its final evaluation from `summary.json` (`None`
-/// before it finished), or with `--at-step` its evaluation at that step
-/// from `metrics.csv` (`None` before it got there), and its `--metric`
-/// values: the last logged, at or before that step.
+/// The run in `dir`, whose `summary.json` is `summary` (`None` before it
+/// finished): its final evaluation from it, or with `--at-step` its
+/// evaluation at that step from `metrics.csv` (`None` before it got there),
+/// and its `--metric` values: the last logged, at or before that step.
 fn read_run(
     dir: &std::path::Path,
+    summary: Option<&aec_train::Summary>,
     options: &Options,
     discounted: bool,
 ) -> anyhow::Result<Option<Reading>> {
@@ -263,7 +268,6 @@ fn read_run(
     } else {
         "cost"
     };
-    let summary = runs::read_summary(dir);
     let needs_columns =
         options.at_step.is_some() || options.metrics.iter().any(|m| !is_summary_field(m));
     let columns = if needs_columns {
@@ -273,16 +277,12 @@ fn read_run(
     };
     let (reward, cost) = match options.at_step {
         None => {
-            let Some(summary) = &summary else {
+            let Some(summary) = summary else {
                 return Ok(None);
             };
             let key = summary_key(options.policy);
             let eval = summary.evaluation(options.policy == Policy::Stochastic);
-            let cost = if discounted {
-                eval.discounted_cost_mean
-            } else {
-                eval.cost_mean
-            };
+            let cost = eval.cost_on(discounted);
             if !eval.is_recorded() || cost.is_nan() {
                 let hint = if options.policy.is_stochastic() {
                     " (a run older than the stochastic evaluation: tabulate the deterministic \
@@ -329,7 +329,7 @@ fn read_run(
         .iter()
         .map(|name| {
             if is_summary_field(name) {
-                summary.as_ref().and_then(|s| s.number(name))
+                summary.and_then(|s| s.number(name))
             } else {
                 columns
                     .get(name)
