@@ -1,6 +1,7 @@
 //! The runtime shared by the ensemble critic plugins (`mlp`, `quantile`):
 //! N MLP critics on `[s, a]` with `atoms` outputs each, their frozen target
-//! copies, and one Adam over all members.
+//! copies, one Adam over all members, and optionally a fixed random prior
+//! network per member.
 
 use aec_core::{CriticEnsemble, PluginState, Precision, Result, Stateful};
 use tch::{nn, Device, Tensor};
@@ -24,6 +25,12 @@ pub struct EnsembleCriticShape {
     pub lr: f64,
     /// The hidden layers' matmuls, online and target networks alike.
     pub precision: Precision,
+    /// β of a randomised prior per member (Osband, Aslanides and Cassirer,
+    /// 2018): member i computes `Q_i = f_i + β p_i`, where `p_i` is an
+    /// untrained network of the same shape, drawn once and never updated.
+    /// Where the data do not pin the members down, their priors keep them
+    /// apart. 0: no prior.
+    pub prior_scale: f64,
 }
 
 /// Online networks, target networks, and Adam.
@@ -37,11 +44,28 @@ pub struct EnsembleCritic {
     target_params: Vec<Tensor>,
     atoms: usize,
     adam: Adam,
+    prior: Option<Prior>,
+}
+
+/// The fixed random prior networks `p_i` and their weight β.
+#[derive(Debug)]
+struct Prior {
+    store: nn::VarStore,
+    network: EnsembleMlp,
+    scale: f64,
+}
+
+impl Prior {
+    /// `β p(x)`: `[N, B, atoms]`, with no gradient to the prior's weights.
+    fn scaled(&self, x: &Tensor) -> Tensor {
+        self.network.forward_detached(x) * self.scale
+    }
 }
 
 impl EnsembleCritic {
-    /// Builds the networks (from libtorch's seeded generator) and copies the
-    /// online weights into the targets.
+    /// Builds the networks (from libtorch's seeded generator), copies the
+    /// online weights into the targets, and then draws the priors (so that
+    /// without one every other network's weights stay as they were).
     pub fn new(shape: &EnsembleCriticShape) -> Self {
         let build = |store: &nn::VarStore| {
             EnsembleMlp::new(
@@ -73,6 +97,16 @@ impl EnsembleCritic {
             online_params.iter().map(Tensor::shallow_clone).collect(),
             AdamConfig::with_lr(shape.lr),
         );
+        let prior = (shape.prior_scale > 0.0).then(|| {
+            let mut store = nn::VarStore::new(Device::Cpu);
+            let network = build(&store);
+            store.freeze();
+            Prior {
+                store,
+                network,
+                scale: shape.prior_scale,
+            }
+        });
         EnsembleCritic {
             online_store,
             target_store,
@@ -82,6 +116,15 @@ impl EnsembleCritic {
             target_params,
             atoms: shape.atoms,
             adam,
+            prior,
+        }
+    }
+
+    /// `network(x) + β p(x)`, or `network(x)` without a prior.
+    fn with_prior(&self, x: &Tensor, network: Tensor) -> Tensor {
+        match &self.prior {
+            Some(prior) => network + prior.scaled(x),
+            None => network,
         }
     }
 }
@@ -101,15 +144,19 @@ impl CriticEnsemble for EnsembleCritic {
     }
 
     fn forward(&self, obs: &Tensor, act: &Tensor) -> Tensor {
-        self.online.forward(&joint_input(obs, act))
+        let x = joint_input(obs, act);
+        self.with_prior(&x, self.online.forward(&x))
     }
 
     fn forward_input_grad(&self, obs: &Tensor, act: &Tensor) -> Tensor {
-        self.online.forward_detached(&joint_input(obs, act))
+        let x = joint_input(obs, act);
+        self.with_prior(&x, self.online.forward_detached(&x))
     }
 
+    /// The target networks plus the same fixed priors.
     fn forward_target(&self, obs: &Tensor, act: &Tensor) -> Tensor {
-        tch::no_grad(|| self.target.forward(&joint_input(obs, act)))
+        let x = joint_input(obs, act);
+        tch::no_grad(|| self.with_prior(&x, self.target.forward(&x)))
     }
 
     fn optimize(&mut self, loss: &Tensor) {
@@ -127,12 +174,18 @@ impl Stateful for EnsembleCritic {
         state.with_part("adam", self.adam.state()?);
         save_store(&mut state, "online", &self.online_store);
         save_store(&mut state, "target", &self.target_store);
+        if let Some(prior) = &self.prior {
+            save_store(&mut state, "prior", &prior.store);
+        }
         Ok(state)
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
         load_store(state, "online", &self.online_store)?;
         load_store(state, "target", &self.target_store)?;
+        if let Some(prior) = &self.prior {
+            load_store(state, "prior", &prior.store)?;
+        }
         self.adam.load_state(&state.part("adam")?)
     }
 }
@@ -150,6 +203,7 @@ mod tests {
             atoms,
             lr,
             precision: Precision::Fp32,
+            prior_scale: 0.0,
         }
     }
 
@@ -198,6 +252,81 @@ mod tests {
             .max()
             .double_value(&[]);
         assert!(lag > 1e-4, "targets moved as fast as the online networks");
+    }
+
+    #[test]
+    fn a_prior_adds_beta_times_a_fixed_network_to_online_and_target_alike() {
+        tch::set_num_threads(1);
+        tch::manual_seed(3);
+        let beta = 2.5;
+        let mut ensemble = EnsembleCritic::new(&EnsembleCriticShape {
+            prior_scale: beta,
+            ..shape(3, &[8], 2, 1e-2)
+        });
+        let (obs, act) = inputs(6);
+        let x = joint_input(&obs, &act);
+        // Computed apart: the prior's own network on the same input.
+        let prior = |e: &EnsembleCritic| e.prior.as_ref().unwrap().network.forward(&x).detach();
+        let prior_before = prior(&ensemble);
+        let gap = |a: Tensor, b: Tensor| (a - b).abs().max().double_value(&[]);
+        let q = ensemble.forward(&obs, &act);
+        assert!(gap(q, ensemble.online.forward(&x) + &prior_before * beta) < 1e-6);
+        for _ in 0..20 {
+            let l = ensemble.forward(&obs, &act).square().mean(Kind::Float);
+            ensemble.optimize(&l);
+        }
+        // Training moved the online networks, never the prior, and the
+        // targets (not updated, tau 0) still add the same prior.
+        assert_eq!(gap(prior(&ensemble), prior_before.shallow_clone()), 0.0);
+        let target = ensemble.forward_target(&obs, &act);
+        assert!(
+            gap(
+                target,
+                ensemble.target.forward(&x).detach() + &prior_before * beta
+            ) < 1e-6
+        );
+        // The priors differ by member: without training, they spread the
+        // members apart.
+        let by_member = prior_before.std_dim([0i64].as_slice(), false, false);
+        assert!(by_member.min().double_value(&[]) > 0.0);
+        // A resumed ensemble gets the same prior back.
+        let saved = ensemble.state().unwrap().deep_copy();
+        tch::manual_seed(99);
+        let mut restored = EnsembleCritic::new(&EnsembleCriticShape {
+            prior_scale: beta,
+            ..shape(3, &[8], 2, 1e-2)
+        });
+        restored.load_state(&saved).unwrap();
+        assert_eq!(
+            gap(restored.forward(&obs, &act), ensemble.forward(&obs, &act)),
+            0.0
+        );
+    }
+
+    #[test]
+    fn without_a_prior_the_state_holds_no_prior_and_init_is_unchanged() {
+        tch::set_num_threads(1);
+        tch::manual_seed(4);
+        let plain = EnsembleCritic::new(&shape(2, &[8], 1, 1e-2));
+        tch::manual_seed(4);
+        let with_prior = EnsembleCritic::new(&EnsembleCriticShape {
+            prior_scale: 1.0,
+            ..shape(2, &[8], 1, 1e-2)
+        });
+        let (obs, act) = inputs(4);
+        let x = joint_input(&obs, &act);
+        let gap = (plain.online.forward(&x) - with_prior.online.forward(&x))
+            .abs()
+            .max()
+            .double_value(&[]);
+        assert_eq!(gap, 0.0, "the prior is drawn after the critics");
+        let has_prior = |e: &EnsembleCritic| {
+            let state = e.state().unwrap();
+            let found = state.tensors().iter().any(|(k, _)| k.starts_with("prior."));
+            found
+        };
+        assert!(!has_prior(&plain));
+        assert!(has_prior(&with_prior));
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! The `mlp` critic ensemble: N scalar critics `Q_i(s, a)`, each an MLP on
-//! `[s, a]`, evaluated together by [`aec_nn::EnsembleMlp`], with optional
-//! bootstrap masks that let each member learn from its own rows.
+//! `[s, a]`, evaluated together by [`aec_nn::EnsembleMlp`], with two
+//! optional ways to make the members disagree: bootstrap masks that let each
+//! member learn from its own rows, and a fixed random prior per member.
 
 use aec_core::plugin::BuildContext;
 use aec_core::rng::{self, Rng, Stream};
@@ -27,6 +28,10 @@ pub struct MlpEnsembleConfig {
     /// Bootstrapped DQN). 1, the default: every member learns from every
     /// row, and no mask is drawn.
     pub bootstrap: f64,
+    /// β of a randomised prior per member: member i is `f_i + β p_i`, with
+    /// `p_i` a fixed random network of the same shape (Osband et al.,
+    /// 2018). 0, the default: no prior.
+    pub prior_scale: f64,
 }
 
 impl Default for MlpEnsembleConfig {
@@ -36,6 +41,7 @@ impl Default for MlpEnsembleConfig {
             hidden: vec![256, 256],
             lr: 3e-4,
             bootstrap: 1.0,
+            prior_scale: 0.0,
         }
     }
 }
@@ -50,13 +56,14 @@ impl MlpEnsembleConfig {
             atoms: 1,
             lr: self.lr,
             precision: spec.precision,
+            prior_scale: self.prior_scale,
         }
     }
 }
 
 aec_core::plugin! {
     name: "mlp",
-    summary: "N scalar MLP critics Q_i(s, a) evaluated as one batched matmul per layer; optional bootstrap masks.",
+    summary: "N scalar MLP critics Q_i(s, a) evaluated as one batched matmul per layer; optional bootstrap masks and randomised priors.",
     impl CriticEnsembleConfig for MlpEnsembleConfig {
         fn build(&self, _ctx: &BuildContext, spec: &CriticSpec) -> Result<Box<dyn CriticEnsemble>> {
             Ok(Box::new(MlpEnsemble::new(self, spec)))
@@ -68,7 +75,8 @@ aec_core::plugin! {
             check::layer_widths(path, "hidden", &self.hidden)?;
             check::positive(path, "lr", self.lr)?;
             check::positive(path, "bootstrap", self.bootstrap)?;
-            check::closed(path, "bootstrap", self.bootstrap, 0.0, 1.0)
+            check::closed(path, "bootstrap", self.bootstrap, 0.0, 1.0)?;
+            check::non_negative(path, "prior_scale", self.prior_scale)
         }
     }
 }
@@ -159,6 +167,7 @@ impl Stateful for MlpEnsemble {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use aec_core::PluginConfig;
     use tch::{Device, Kind};
 
     fn spec() -> CriticSpec {
@@ -176,6 +185,7 @@ mod tests {
             hidden: vec![8, 8],
             lr: 1e-3,
             bootstrap,
+            prior_scale: 0.0,
         }
     }
 
@@ -210,5 +220,37 @@ mod tests {
         b.load_state(&a.state().unwrap()).unwrap();
         let (next_a, next_b) = (a.loss_weights(50).unwrap(), b.loss_weights(50).unwrap());
         assert!(next_a.equal(&next_b));
+    }
+
+    #[test]
+    fn a_prior_spreads_the_members_at_init_and_is_checked() {
+        tch::set_num_threads(1);
+        let spread = |prior_scale: f64| {
+            tch::manual_seed(5);
+            let ensemble = MlpEnsemble::new(
+                &MlpEnsembleConfig {
+                    prior_scale,
+                    ..config(6, 1.0)
+                },
+                &spec(),
+            );
+            let obs = Tensor::randn([64, 3], (Kind::Float, Device::Cpu));
+            let act = Tensor::randn([64, 2], (Kind::Float, Device::Cpu));
+            let q = ensemble.forward(&obs, &act);
+            q.std_dim([0i64].as_slice(), false, false)
+                .mean(Kind::Float)
+                .double_value(&[])
+        };
+        // Independent priors add variance: the members' spread grows with β.
+        let (none, some, more) = (spread(0.0), spread(3.0), spread(10.0));
+        assert!(none < some && some < more, "{none} {some} {more}");
+        let err = MlpEnsembleConfig {
+            prior_scale: -1.0,
+            ..config(2, 1.0)
+        }
+        .validate("c")
+        .unwrap_err()
+        .to_string();
+        assert!(err.contains("prior_scale"), "{err}");
     }
 }

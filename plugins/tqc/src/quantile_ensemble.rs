@@ -24,6 +24,10 @@ pub struct QuantileEnsembleConfig {
     pub hidden: Vec<usize>,
     /// Adam learning rate of the critics.
     pub lr: f64,
+    /// β of a randomised prior per network: each network's quantiles are
+    /// its own plus β times those of a fixed random network of the same
+    /// shape (Osband et al., 2018). 0, the default: no prior.
+    pub prior_scale: f64,
 }
 
 impl Default for QuantileEnsembleConfig {
@@ -33,6 +37,7 @@ impl Default for QuantileEnsembleConfig {
             quantiles: 25,
             hidden: vec![512, 512, 512],
             lr: 3e-4,
+            prior_scale: 0.0,
         }
     }
 }
@@ -48,6 +53,7 @@ impl QuantileEnsembleConfig {
             atoms: self.quantiles,
             lr: self.lr,
             precision: spec.precision,
+            prior_scale: self.prior_scale,
         }
     }
 }
@@ -65,7 +71,8 @@ aec_core::plugin! {
             check::at_least(path, "members", self.members, 1)?;
             check::at_least(path, "quantiles", self.quantiles, 1)?;
             check::layer_widths(path, "hidden", &self.hidden)?;
-            check::positive(path, "lr", self.lr)
+            check::positive(path, "lr", self.lr)?;
+            check::non_negative(path, "prior_scale", self.prior_scale)
         }
     }
 }
@@ -85,6 +92,7 @@ mod tests {
             quantiles: 7,
             hidden: vec![16],
             lr: 1e-3,
+            ..Default::default()
         };
         let spec = CriticSpec {
             obs_dim: 4,
@@ -114,6 +122,7 @@ mod tests {
             quantiles: 5,
             hidden: vec![32],
             lr: 1e-2,
+            ..Default::default()
         };
         let spec = CriticSpec {
             obs_dim: 1,

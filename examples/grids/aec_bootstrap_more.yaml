@@ -1,0 +1,13 @@
+# Seeds 3 and 4 of examples/grids/aec_bootstrap.yaml (AECSAC whose cost
+# critics each learn from their own half of every batch), for five seeds
+# with its seeds 0 to 2. 3 × 2 = 6 runs, about 7 minutes on two cores.
+#   aec grid examples/grids/aec_bootstrap_more.yaml
+#   aec table grids/aec_bootstrap grids/aec_bootstrap_more --metric cost_critic/reachable_correction
+configs: ../configs
+tasks: [point_run, point_circle, point_goal]
+algorithms: [aecsac]
+seeds: [3, 4]
+set:
+  train.threads: 1
+axes:
+  agent.cost_critic.ensemble.bootstrap: [0.5]
