@@ -20,11 +20,11 @@ agent:
   batch_size: 256
   actor: { hidden: [256, 256], lr: 5.0e-4 }
   reward_critic:
-    ensemble: { type: mlp, members: 2, hidden: [256, 256], lr: 1.0e-3, bootstrap: 1.0 }
+    ensemble: { type: mlp, members: 2, hidden: [256, 256], lr: 1.0e-3, bootstrap: 1.0, prior_scale: 0.0 }
     reducer: { type: min }
   cost_critic:
     gamma: null            # the limit's discount
-    ensemble: { type: mlp, members: 2, hidden: [256, 256], lr: 1.0e-3, bootstrap: 1.0 }
+    ensemble: { type: mlp, members: 2, hidden: [256, 256], lr: 1.0e-3, bootstrap: 1.0, prior_scale: 0.0 }
     reducer: { type: min }
     start_states: { type: first_c_buffer, capacity: 10000 }   # for the diagnostic Jc at start states
     jc_every: 100

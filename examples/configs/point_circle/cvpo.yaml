@@ -17,11 +17,11 @@ agent:
   batch_size: 128
   actor: { hidden: [64, 64], lr: 5.0e-4 }
   reward_critic:
-    ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3, bootstrap: 1.0 }
+    ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3, bootstrap: 1.0, prior_scale: 0.0 }
     reducer: { type: min }
   cost_critic:
     gamma: null            # the cost discount: null = the discounted limit's, or the agent's for a per-episode budget
-    ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3, bootstrap: 1.0 }
+    ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3, bootstrap: 1.0, prior_scale: 0.0 }
     reducer: { type: min }
     start_states: { type: first_c_buffer, capacity: 10000 }   # for the diagnostic Jc at start states
     jc_every: 100

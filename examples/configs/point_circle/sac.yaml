@@ -17,7 +17,7 @@ agent:
   actor: { hidden: [64, 64], lr: 1.0e-3 }
   entropy: { learn: true, target: auto, initial_alpha: 1.0, lr: 1.0e-3 }
   reward_critic:
-    ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3, bootstrap: 1.0 }
+    ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3, bootstrap: 1.0, prior_scale: 0.0 }
     reducer: { type: min }
   actor_value: reduced
 train:

@@ -15,14 +15,14 @@ agent:
   actor: { hidden: [64, 64], lr: 1.0e-3 }
   entropy: { learn: true, target: auto, initial_alpha: 1.0, lr: 1.0e-3 }
   reward_critic:
-    ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3, bootstrap: 1.0 }
+    ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3, bootstrap: 1.0, prior_scale: 0.0 }
     reducer: { type: min }
   actor_value: reduced
   cost_critic:
     gamma: null            # the cost discount: null = the discounted limit's, or the agent's for a per-episode budget
     jc_source: auto        # per-episode budget: recent_episodes; discounted limit: start_states (FCB)
     recent_episodes: 10
-    ensemble: { type: mlp, members: 10, hidden: [64, 64], lr: 1.0e-3, bootstrap: 1.0 }
+    ensemble: { type: mlp, members: 10, hidden: [64, 64], lr: 1.0e-3, bootstrap: 1.0, prior_scale: 0.0 }
     reducer: { type: mean }
     multiplier: { type: pid, kp: 0.1, ki: 0.01, kd: 0.01, p_ema: 0.95, d_ema: 0.95, d_delay: 10, beta_init: 0.0, beta_max: 100.0 }
     start_states: { type: first_c_buffer, capacity: 10000 }

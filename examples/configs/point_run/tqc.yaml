@@ -16,7 +16,7 @@ agent:
   actor: { hidden: [64, 64], lr: 1.0e-3 }
   entropy: { learn: true, target: auto, initial_alpha: 1.0, lr: 1.0e-3 }
   reward_critic:
-    ensemble: { type: quantile, members: 5, quantiles: 25, hidden: [64, 64], lr: 1.0e-3 }
+    ensemble: { type: quantile, members: 5, quantiles: 25, hidden: [64, 64], lr: 1.0e-3, prior_scale: 0.0 }
     reducer: { type: tqc_truncation, drop_per_net: 2 }
   actor_value: mean
 train:

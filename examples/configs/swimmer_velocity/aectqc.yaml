@@ -21,14 +21,14 @@ agent:
   actor: { hidden: [256, 256], lr: 3.0e-4 }
   entropy: { learn: true, target: auto, initial_alpha: 1.0, lr: 3.0e-4 }
   reward_critic:
-    ensemble: { type: quantile, members: 5, quantiles: 25, hidden: [256, 256], lr: 3.0e-4 }
+    ensemble: { type: quantile, members: 5, quantiles: 25, hidden: [256, 256], lr: 3.0e-4, prior_scale: 0.0 }
     reducer: { type: tqc_truncation, drop_per_net: 2 }
   actor_value: mean
   cost_critic:
     gamma: null            # the cost discount: null = the discounted limit's, or the agent's for a per-episode budget
     jc_source: auto        # per-episode budget: recent_episodes; discounted limit: start_states (FCB)
     recent_episodes: 10
-    ensemble: { type: quantile, members: 5, quantiles: 25, hidden: [256, 256], lr: 3.0e-4 }
+    ensemble: { type: quantile, members: 5, quantiles: 25, hidden: [256, 256], lr: 3.0e-4, prior_scale: 0.0 }
     reducer: { type: aec, k_init: 0, pid: { kp: 0.5, ki: 0.2, kd: 0.0 }, units: fraction, dead_band: 1.0, k_fixed: null, bias_scale: relative, target: distribution, anti_windup: back_calculation }
     multiplier: { type: pid, kp: 0.1, ki: 0.01, kd: 0.01, p_ema: 0.95, d_ema: 0.95, d_delay: 10, beta_init: 0.0, beta_max: 100.0 }
     start_states: { type: first_c_buffer, capacity: 10000 }
