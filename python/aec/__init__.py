@@ -187,6 +187,67 @@ def evaluate(
     return json.loads(_aec.evaluate_run(os.fspath(run_dir), episodes, checkpoint, policy))
 
 
+def export(
+    run_dir: PathLike,
+    onnx: Optional[PathLike] = None,
+    torchscript: Optional[PathLike] = None,
+    *,
+    to: Optional[PathLike] = None,
+    checkpoint: Optional[int] = None,
+    gaussian: bool = False,
+) -> Dict[str, Any]:
+    """Exports a checkpoint's policy, as ``aec export`` does.
+
+    The deterministic actor takes ``obs`` (``[batch, obs_dim]``, float32) and
+    returns ``action`` (``[batch, act_dim]``, in the env's bounds); with
+    ``gaussian=True`` also the stochastic head's ``mean`` and ``log_std``.
+    A TorchScript module returns ``action``, or the three stacked as
+    ``[3, batch, act_dim]`` (``action, mean, log_std = module(obs)``).
+
+    Args:
+        run_dir: the run folder.
+        onnx: write an ONNX model (opset 13) here.
+        torchscript: write a TorchScript module here (``torch.jit.load``).
+        to: write here in the format the extension names (``.onnx``, ``.pt``, ``.ts``).
+        checkpoint: the checkpoint of this step (default: the newest that verifies).
+        gaussian: also output the stochastic head.
+
+    Returns:
+        What was written: ``checkpoint``, ``step``, ``files``, ``inputs``,
+        ``outputs`` (names and shapes) and the action bounds.
+    """
+    files = []
+    if onnx is not None:
+        files.append(("onnx", os.fspath(onnx)))
+    if torchscript is not None:
+        files.append(("torchscript", os.fspath(torchscript)))
+    if to is not None:
+        files.append(("auto", os.fspath(to)))
+    if not files:
+        raise ConfigError("nothing to export: give onnx=, torchscript= or to=")
+    return json.loads(_aec.export_policy(os.fspath(run_dir), files, checkpoint, gaussian))
+
+
+def policy_actions(
+    run_dir: PathLike, observations: Sequence[Sequence[float]], *, checkpoint: Optional[int] = None
+) -> List[List[float]]:
+    """The deterministic actions of a checkpoint's agent for ``observations``
+    (rows of the run's observation width), computed by the toolkit itself:
+    what an exported policy is checked against."""
+    rows = [[float(x) for x in row] for row in observations]
+    return _aec.policy_numbers(os.fspath(run_dir), checkpoint, rows, None)
+
+
+def policy_observations(
+    run_dir: PathLike, n: int = 1000, *, checkpoint: Optional[int] = None
+) -> List[List[float]]:
+    """``n`` observations that a checkpoint's deterministic policy visits on
+    the run's evaluation env (episodes from its evaluation seed on)."""
+    if n < 1:
+        raise ConfigError(f"n = {n} is out of range: expected at least 1")
+    return _aec.policy_numbers(os.fspath(run_dir), checkpoint, None, n)
+
+
 def plugins() -> List[Dict[str, Any]]:
     """Every registered plugin, as ``aec plugins --json`` lists it: ``role``,
     ``name``, ``summary`` and ``default_yaml``."""
@@ -399,11 +460,14 @@ __all__ = [
     "RunError",
     "default_config",
     "evaluate",
+    "export",
     "find_aec_binary",
     "grid",
     "grid_status",
     "plot",
     "plugins",
+    "policy_actions",
+    "policy_observations",
     "read_metrics",
     "resolve",
     "resume",

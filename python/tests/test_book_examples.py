@@ -11,6 +11,7 @@ import sys
 from conftest import ROOT
 
 CHAPTER = ROOT / "book/src/python.md"
+DEPLOYING = ROOT / "book/src/deploying.md"
 EXAMPLES = ROOT / "python/examples"
 
 
@@ -41,6 +42,20 @@ def test_every_python_block_of_the_chapter_is_an_example_that_runs_here():
         assert match, f"a Python block that no test runs:\n{block}"
         included.append(match.group(1))
     assert set(included) == {"train_and_read.py", "tune_search.py", "grid_table_plot.py"}
+
+
+def test_the_deploying_chapters_python_is_the_example_that_runs_here(tmp_path):
+    blocks = re.findall(r"```python\n(.*?)```", DEPLOYING.read_text(), flags=re.S)
+    assert blocks == [
+        "{{#include ../../python/examples/deploy_policy.py:export}}\n",
+        "{{#include ../../python/examples/deploy_policy.py:deploy}}\n",
+    ]
+    out = run_example("deploy_policy.py", tmp_path, AEC_EXAMPLE_STEPS="600")
+    assert re.search(r"^obs \['batch', \d+\]$", out, flags=re.M), out
+    checks = [line for line in out.splitlines() if "against the toolkit" in line]
+    assert len(checks) == 2, out
+    for line in checks:
+        assert float(line.rsplit(" ", 1)[1]) < 1e-5, out
 
 
 def test_train_and_read_stops_resumes_and_prints_the_evaluations(tmp_path):

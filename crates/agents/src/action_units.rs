@@ -32,6 +32,23 @@ impl ActionUnits {
         })
     }
 
+    /// The policy graph of an actor whose trunk is `layers` (its input the
+    /// observation, its first A outputs the pre-tanh action) in this space.
+    pub fn policy_graph(
+        &self,
+        layers: Vec<aec_core::DenseLayer>,
+        gaussian: Option<aec_core::GaussianHead>,
+    ) -> aec_core::PolicyGraph {
+        aec_core::PolicyGraph {
+            obs_dim: layers.first().map_or(0, |l| l.inputs),
+            act_dim: self.dim(),
+            layers,
+            action_low: self.space.low.clone(),
+            action_high: self.space.high.clone(),
+            gaussian,
+        }
+    }
+
     /// The action width A.
     pub fn dim(&self) -> usize {
         self.space.dim()

@@ -52,6 +52,9 @@ enum Command {
     Resume(commands::train::ResumeArgs),
     /// Evaluate the policy of a run's checkpoint (the newest by default); prints JSON.
     Eval(commands::train::EvalArgs),
+    /// Export a run's policy (the newest checkpoint by default) to ONNX or
+    /// TorchScript; prints its inputs and outputs as JSON.
+    Export(commands::export::ExportArgs),
     /// List every registered plugin by role, with summary and default config.
     Plugins(commands::plugins::PluginsArgs),
     /// The final evaluation of several runs (e.g. seeds), with mean ± std.
@@ -96,6 +99,7 @@ where
             Command::Train(args) => commands::train::train(args),
             Command::Resume(args) => commands::train::resume(args),
             Command::Eval(args) => commands::train::eval(args),
+            Command::Export(args) => commands::export::export(args),
             Command::Plugins(args) => commands::plugins::run(args),
             Command::Summarize(args) => commands::summarize::run(args),
             Command::Grid(args) => commands::grid::run(args),

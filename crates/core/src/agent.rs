@@ -195,4 +195,10 @@ pub trait Agent: Stateful + Send + Debug {
     fn extra_metric_names(&self) -> Vec<String> {
         Vec::new()
     }
+
+    /// The actor as plain numbers, for `aec export`: `None` for an agent
+    /// whose policy has no such form.
+    fn policy_graph(&self) -> Option<crate::PolicyGraph> {
+        None
+    }
 }

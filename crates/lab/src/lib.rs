@@ -10,6 +10,7 @@
 //! | [`run`] | the run façade: config sources, train, resume, evaluate, the outcome |
 //! | [`grid`] | grid files, plans, manifests, run states, the local pool, Slurm, status, export, the worker |
 //! | [`results`] | runs found in folders, summaries, tables, statistics, plots |
+//! | [`policy_export`] | a checkpoint's policy exported to ONNX and TorchScript, and its actions |
 //! | [`plugins`] | the registered plugins as `aec plugins` lists them |
 //! | [`theory`] | the checked set-up of Theorem 1's Monte-Carlo check |
 //!
@@ -21,6 +22,7 @@
 
 pub mod grid;
 pub mod plugins;
+pub mod policy_export;
 pub mod results;
 pub mod run;
 pub mod theory;

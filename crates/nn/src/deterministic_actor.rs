@@ -24,6 +24,11 @@ impl DeterministicActor {
         self
     }
 
+    /// The trunk's layers as plain numbers (`μ = tanh(out)`).
+    pub fn dense_layers(&self) -> Vec<aec_core::DenseLayer> {
+        self.trunk.dense_layers()
+    }
+
     /// `μ(s)`: `[batch, obs_dim]` → `[batch, act_dim]`.
     pub fn forward(&self, obs: &Tensor) -> Tensor {
         self.trunk.forward(obs).tanh()

@@ -89,6 +89,19 @@ impl GaussianActor {
         (policy.mean + policy.std * noise).clamp(-1.0, 1.0)
     }
 
+    /// The trunk's layers as plain numbers, and the head: the mean is
+    /// `tanh(out[:, :A])`, a sample `mean + std ε` is clamped.
+    pub fn policy_parts(&self) -> (Vec<aec_core::DenseLayer>, aec_core::GaussianHead) {
+        (
+            self.trunk.dense_layers(),
+            aec_core::GaussianHead {
+                log_std_min: LOG_STD_MIN,
+                log_std_max: LOG_STD_MAX,
+                squashed_sample: false,
+            },
+        )
+    }
+
     /// The deterministic action, the mean: `[batch, act_dim]`.
     pub fn mode(&self, obs: &Tensor) -> Tensor {
         self.distribution(obs).mean

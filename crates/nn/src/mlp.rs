@@ -68,6 +68,30 @@ impl Mlp {
     pub fn layers(&self) -> &[nn::Linear] {
         &self.layers
     }
+
+    /// The layers' fp32 weights and biases as plain numbers, first to last.
+    pub fn dense_layers(&self) -> Vec<aec_core::DenseLayer> {
+        let numbers = |t: &Tensor| -> Vec<f32> {
+            Vec::<f32>::try_from(t.detach().to_kind(tch::Kind::Float).contiguous().view([-1]))
+                .expect("f32 parameters")
+        };
+        self.layers
+            .iter()
+            .map(|layer| {
+                let size = layer.ws.size();
+                aec_core::DenseLayer {
+                    inputs: size[1] as usize,
+                    outputs: size[0] as usize,
+                    weight: numbers(&layer.ws),
+                    bias: layer
+                        .bs
+                        .as_ref()
+                        .map(numbers)
+                        .unwrap_or_else(|| vec![0.0; size[0] as usize]),
+                }
+            })
+            .collect()
+    }
 }
 
 #[cfg(test)]

@@ -42,6 +42,19 @@ impl SquashedGaussianActor {
         self
     }
 
+    /// The trunk's layers as plain numbers, and the head: the mean is
+    /// `out[:, :A]`, a sample is `tanh(mean + std ε)`.
+    pub fn policy_parts(&self) -> (Vec<aec_core::DenseLayer>, aec_core::GaussianHead) {
+        (
+            self.trunk.dense_layers(),
+            aec_core::GaussianHead {
+                log_std_min: LOG_STD_MIN,
+                log_std_max: LOG_STD_MAX,
+                squashed_sample: true,
+            },
+        )
+    }
+
     /// `obs: [batch, obs_dim]` → `(mean, log_std)`, each `[batch, act_dim]`.
     pub fn distribution(&self, obs: &Tensor) -> (Tensor, Tensor) {
         let out = self.trunk.forward(obs);

@@ -8,6 +8,7 @@
 //! | [`session`] | a run on a thread of its own, the GIL released; Ctrl-C and the callback |
 //! | [`errors`] | an error chain as the `aec.errors` exception it belongs to |
 //! | [`experiments`] | grids, their status, tables and plots |
+//! | [`policy`] | a run's policy exported, and its actions |
 //!
 //! The Python package does the conversions that are easier there (dicts to
 //! YAML text, JSON text to dicts, paths) and carries the docstrings and type
@@ -17,6 +18,7 @@
 
 mod errors;
 mod experiments;
+mod policy;
 mod session;
 
 use std::path::PathBuf;
@@ -202,6 +204,8 @@ fn _aec(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(train_run, m)?)?;
     m.add_function(wrap_pyfunction!(resume_run, m)?)?;
     m.add_function(wrap_pyfunction!(evaluate_run, m)?)?;
+    m.add_function(wrap_pyfunction!(policy::export_policy, m)?)?;
+    m.add_function(wrap_pyfunction!(policy::policy_numbers, m)?)?;
     m.add_function(wrap_pyfunction!(plugin_listing, m)?)?;
     m.add_function(wrap_pyfunction!(theory_report, m)?)?;
     m.add_function(wrap_pyfunction!(default_config, m)?)?;

@@ -47,20 +47,11 @@ pub fn evaluate_checkpoint(run_dir: &Path, request: EvalRequest) -> Result<Check
             expected: "at least 1".into(),
         });
     }
-    let config_path = run_dir::existing(run_dir)?;
-    let config = config::load(Source::File(&config_path), &[])?;
-    let saved = match request.checkpoint {
-        Some(step) => checkpoint::load_step(run_dir, step)?,
-        None => {
-            let (saved, skipped) = checkpoint::load_newest(run_dir)?;
-            for line in &skipped {
-                eprintln!("warning: {line}; trying the one before");
-            }
-            saved
-        }
-    };
-    let mut run = Run::build(config, run_dir)?;
-    run.agent.load_state(&saved.agent)?;
+    let RestoredPolicy {
+        checkpoint,
+        step,
+        mut run,
+    } = RestoredPolicy::load(run_dir, request.checkpoint)?;
     let plan = EvalPlan {
         episodes: request.episodes.unwrap_or(run.eval_plan.episodes),
         ..run.eval_plan
@@ -77,9 +68,111 @@ pub fn evaluate_checkpoint(run_dir: &Path, request: EvalRequest) -> Result<Check
     };
     let e = evaluate_policy(run.agent.as_mut(), run.eval_env.as_mut(), &plan, mode)?;
     Ok(CheckpointEvaluation {
-        checkpoint: saved.path,
-        step: saved.trainer.cursor.step,
+        checkpoint,
+        step,
         policy,
         eval: EvalSummary::from(&e),
     })
+}
+
+/// A run's agent restored from one of its checkpoints, with the run's
+/// evaluation env: what `aec export` exports and checks against.
+pub struct RestoredPolicy {
+    /// The checkpoint restored.
+    pub checkpoint: PathBuf,
+    /// Its step.
+    pub step: u64,
+    run: Run,
+}
+
+impl std::fmt::Debug for RestoredPolicy {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("RestoredPolicy")
+            .field("checkpoint", &self.checkpoint)
+            .field("step", &self.step)
+            .finish_non_exhaustive()
+    }
+}
+
+impl RestoredPolicy {
+    /// The agent of `run_dir` at the checkpoint of step `checkpoint`, or at
+    /// its newest that verifies.
+    pub fn load(run_dir: &Path, checkpoint: Option<u64>) -> Result<Self> {
+        let config_path = run_dir::existing(run_dir)?;
+        let config = config::load(Source::File(&config_path), &[])?;
+        let saved = match checkpoint {
+            Some(step) => checkpoint::load_step(run_dir, step)?,
+            None => {
+                let (saved, skipped) = checkpoint::load_newest(run_dir)?;
+                for line in &skipped {
+                    eprintln!("warning: {line}; trying the one before");
+                }
+                saved
+            }
+        };
+        let mut run = Run::build(config, run_dir)?;
+        run.agent.load_state(&saved.agent)?;
+        Ok(RestoredPolicy {
+            checkpoint: saved.path,
+            step: saved.trainer.cursor.step,
+            run,
+        })
+    }
+
+    /// The observation width.
+    pub fn obs_dim(&self) -> usize {
+        self.run.spec.observation_space.dim()
+    }
+
+    /// The agent's policy as plain numbers.
+    pub fn graph(&self) -> Result<aec_core::PolicyGraph> {
+        self.run
+            .agent
+            .policy_graph()
+            .ok_or_else(|| Error::State("this run's agent has no exportable policy".into()))
+    }
+
+    /// The deterministic actions of `obs` (`[rows · obs_dim]`, row-major),
+    /// from the agent itself, `[rows · act_dim]`.
+    pub fn actions(&mut self, obs: &[f32]) -> Result<Vec<f32>> {
+        let width = self.obs_dim();
+        if obs.is_empty() || !obs.len().is_multiple_of(width) {
+            return Err(Error::Env(format!(
+                "{} numbers are not rows of the observation width {width}",
+                obs.len()
+            )));
+        }
+        Ok(obs
+            .chunks(width)
+            .flat_map(|row| self.run.agent.act(row, aec_core::ActMode::Deterministic))
+            .collect())
+    }
+
+    /// `rows` observations the deterministic policy visits on the run's
+    /// evaluation env, episodes reset from the run's evaluation seed on,
+    /// `[rows · obs_dim]`.
+    pub fn observations(&mut self, rows: usize) -> Result<Vec<f32>> {
+        let mut out = Vec::with_capacity(rows * self.obs_dim());
+        let mut episode = 0u64;
+        while out.len() < rows * self.obs_dim() {
+            let mut obs = self
+                .run
+                .eval_env
+                .reset(Some(self.run.eval_plan.seed + episode))?;
+            episode += 1;
+            for _ in 0..self.run.eval_plan.max_steps {
+                if out.len() >= rows * self.obs_dim() {
+                    break;
+                }
+                out.extend_from_slice(&obs);
+                let action = self.run.agent.act(&obs, aec_core::ActMode::Deterministic);
+                let step = self.run.eval_env.step(&action)?;
+                if step.terminated || step.truncated {
+                    break;
+                }
+                obs = step.obs;
+            }
+        }
+        Ok(out)
+    }
 }

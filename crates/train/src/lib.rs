@@ -10,7 +10,7 @@
 //! | `run_loop` | the loop: steps, updates, probes, evaluations, rows, checkpoints |
 //! | [`resume`](mod@resume) | continuing from a checkpoint, and what may change |
 //! | [`evaluation`] | deterministic and stochastic evaluation, and the plan every evaluation follows |
-//! | [`checkpoint_eval`] | `aec eval`: a checkpoint's policy evaluated |
+//! | [`checkpoint_eval`] | `aec eval`: a checkpoint's policy evaluated; a checkpoint's policy restored for `aec export` |
 //! | [`probe`] | the Monte-Carlo bias probe that feeds AEC (eq. 7) |
 //! | [`cursor`] | where the loop stands, saved in every checkpoint |
 //! | [`interrupt`] | Ctrl-C and SIGTERM as a clean stop with a checkpoint |
@@ -40,7 +40,7 @@ use aec_core::config::{self, RunConfig};
 use aec_core::Result;
 use rand::Rng as _;
 
-pub use checkpoint_eval::{evaluate_checkpoint, CheckpointEvaluation, EvalRequest};
+pub use checkpoint_eval::{evaluate_checkpoint, CheckpointEvaluation, EvalRequest, RestoredPolicy};
 pub use cursor::Cursor;
 pub use evaluation::{evaluate_policy, EvalPair, EvalPlan, EvalPolicy, Evaluation};
 pub use interrupt::stop_on_signals;

@@ -229,6 +229,11 @@ impl Agent for Cvpo {
         all.extend(metric_names::ALL.iter().map(|n| n.to_string()));
         all
     }
+
+    fn policy_graph(&self) -> Option<aec_core::PolicyGraph> {
+        let (layers, head) = self.actor.policy_parts();
+        Some(self.core.units.policy_graph(layers, Some(head)))
+    }
 }
 
 impl Stateful for Cvpo {

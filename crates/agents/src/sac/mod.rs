@@ -165,6 +165,11 @@ impl Agent for Sac {
     }
 
     crate::agent_core::forward_to_agent_core!();
+
+    fn policy_graph(&self) -> Option<aec_core::PolicyGraph> {
+        let (layers, head) = self.actor.policy_parts();
+        Some(self.core.units.policy_graph(layers, Some(head)))
+    }
 }
 
 impl Stateful for Sac {

@@ -159,6 +159,14 @@ impl Agent for Td3 {
     }
 
     crate::agent_core::forward_to_agent_core!();
+
+    fn policy_graph(&self) -> Option<aec_core::PolicyGraph> {
+        Some(
+            self.core
+                .units
+                .policy_graph(self.actor.dense_layers(), None),
+        )
+    }
 }
 
 impl Stateful for Td3 {

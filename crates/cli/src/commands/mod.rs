@@ -2,6 +2,7 @@
 //! calls `aec-lab` or `aec-perf` and prints the result.
 
 pub mod bench;
+pub mod export;
 pub mod grid;
 pub mod plot;
 pub mod plugins;
