@@ -214,7 +214,8 @@ def export(
 
     Returns:
         What was written: ``checkpoint``, ``step``, ``files``, ``inputs``,
-        ``outputs`` (names and shapes) and the action bounds.
+        ``outputs`` (names and shapes), the action bounds and ``warnings``
+        (a bf16 run's export computes in fp32).
     """
     files = []
     if onnx is not None:
@@ -223,8 +224,6 @@ def export(
         files.append(("torchscript", os.fspath(torchscript)))
     if to is not None:
         files.append(("auto", os.fspath(to)))
-    if not files:
-        raise ConfigError("nothing to export: give onnx=, torchscript= or to=")
     return json.loads(_aec.export_policy(os.fspath(run_dir), files, checkpoint, gaussian))
 
 

@@ -58,6 +58,12 @@ def test_bad_exports_are_refused_with_what_is_wrong(tmp_path):
         aec.export(run)
     with pytest.raises(aec.ConfigError, match="observation has 1 numbers"):
         aec.policy_actions(run, [[0.5]])
+    with pytest.raises(aec.ConfigError, match="observations"):
+        aec.policy_actions(run, [])
+    td3 = tmp_path / "td3"
+    aec.train(ROOT / "examples/configs/point_run/td3lag.yaml", overrides=TINY, out=td3, quiet=True)
+    with pytest.raises(aec.ConfigError, match="deterministic"):
+        aec.export(td3, onnx=tmp_path / "td3.onnx", gaussian=True)
     shutil.rmtree(run / "checkpoints")
-    with pytest.raises(aec.AecError, match="checkpoint"):
+    with pytest.raises(aec.RunError, match="checkpoint"):
         aec.export(run, onnx=tmp_path / "policy.onnx")

@@ -197,7 +197,9 @@ pub trait Agent: Stateful + Send + Debug {
     }
 
     /// The actor as plain numbers, for `aec export`: `None` for an agent
-    /// whose policy has no such form.
+    /// whose policy has no such form. Its [`crate::PolicyGraph::actions`]
+    /// must equal [`Agent::act`]'s deterministic actions; the weights are
+    /// the fp32 ones, also for an agent that computes in bf16.
     fn policy_graph(&self) -> Option<crate::PolicyGraph> {
         None
     }

@@ -28,7 +28,7 @@ pub struct DenseLayer {
 }
 
 /// The Gaussian of a stochastic actor, read from `out[:, A:2A]`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct GaussianHead {
     /// `log_std = min + (max − min) · (tanh(out[:, A:2A]) + 1) / 2`.
     pub log_std_min: f64,
@@ -38,6 +38,15 @@ pub struct GaussianHead {
     /// squashed, `tanh(mean + std ε)`. `false` (CVPO): the mean is already
     /// `tanh(out[:, :A])`, and a sample `mean + std ε` is clamped to (−1, 1).
     pub squashed_sample: bool,
+}
+
+impl GaussianHead {
+    /// `(a, b)` with `log_std = a · tanh(out[:, A:2A]) + b`: the map
+    /// above as one multiply and one add.
+    pub fn log_std_affine(&self) -> (f64, f64) {
+        let half = (self.log_std_max - self.log_std_min) / 2.0;
+        (half, self.log_std_min + half)
+    }
 }
 
 /// A deterministic actor and, for a stochastic one, its Gaussian head.
@@ -58,44 +67,89 @@ pub struct PolicyGraph {
 }
 
 impl PolicyGraph {
+    /// `(scale, offset)`, each `[A]`: `scale = (high − low)/2`,
+    /// `offset = (high + low)/2`.
+    pub fn scale_offset(&self) -> (Vec<f32>, Vec<f32>) {
+        let bounds = self.action_low.iter().zip(&self.action_high);
+        bounds
+            .map(|(lo, hi)| ((hi - lo) / 2.0, (hi + lo) / 2.0))
+            .unzip()
+    }
+
+    /// The trunk's output `out` for one observation, in f64.
+    fn trunk(&self, row: &[f32]) -> Vec<f64> {
+        let mut h: Vec<f64> = row.iter().map(|&x| f64::from(x)).collect();
+        for (i, layer) in self.layers.iter().enumerate() {
+            let last = i + 1 == self.layers.len();
+            h = (0..layer.outputs)
+                .map(|o| {
+                    let w = &layer.weight[o * layer.inputs..(o + 1) * layer.inputs];
+                    let y = f64::from(layer.bias[o])
+                        + w.iter()
+                            .zip(&h)
+                            .map(|(&w, x)| f64::from(w) * x)
+                            .sum::<f64>();
+                    if last {
+                        y
+                    } else {
+                        y.max(0.0)
+                    }
+                })
+                .collect();
+        }
+        h
+    }
+
     /// The deterministic action of every row of `obs` (`[B · obs_dim]`,
-    /// row-major), computed here in f64 from the numbers alone: the
-    /// reference that exported graphs are checked against.
+    /// row-major; a partial last row is ignored), computed in f64 from the
+    /// numbers alone: the reference that agents and exported graphs are
+    /// checked against. The action is clamped to the bounds.
     pub fn actions(&self, obs: &[f32]) -> Vec<f32> {
-        let rows = obs.len() / self.obs_dim;
-        let mut actions = Vec::with_capacity(rows * self.act_dim);
-        for row in obs.chunks(self.obs_dim) {
-            let mut h: Vec<f64> = row.iter().map(|&x| f64::from(x)).collect();
-            for (i, layer) in self.layers.iter().enumerate() {
-                let last = i + 1 == self.layers.len();
-                h = (0..layer.outputs)
-                    .map(|o| {
-                        let w = &layer.weight[o * layer.inputs..(o + 1) * layer.inputs];
-                        let y = f64::from(layer.bias[o])
-                            + w.iter()
-                                .zip(&h)
-                                .map(|(&w, x)| f64::from(w) * x)
-                                .sum::<f64>();
-                        if last {
-                            y
-                        } else {
-                            y.max(0.0)
-                        }
-                    })
-                    .collect();
-            }
+        let mut actions = Vec::with_capacity(obs.len() / self.obs_dim.max(1) * self.act_dim);
+        for row in obs.chunks_exact(self.obs_dim.max(1)) {
+            let out = self.trunk(row);
             let bounds = self.action_low.iter().zip(&self.action_high);
-            for (out, (&low, &high)) in h.iter().zip(bounds) {
+            for (out, (&low, &high)) in out.iter().zip(bounds) {
                 let unit = out.tanh().clamp(-1.0, 1.0);
                 let (low, high) = (f64::from(low), f64::from(high));
-                actions.push(((high + low) / 2.0 + (high - low) / 2.0 * unit) as f32);
+                let action = (high + low) / 2.0 + (high - low) / 2.0 * unit;
+                actions.push(action.clamp(low, high) as f32);
             }
         }
         actions
     }
 
+    /// The Gaussian head's `(mean, log_std)` for every row of `obs`, each
+    /// `[B · A]`, in f64 from the numbers alone; `None` without a head.
+    pub fn gaussian(&self, obs: &[f32]) -> Option<(Vec<f32>, Vec<f32>)> {
+        let head = self.gaussian?;
+        let (a, b) = head.log_std_affine();
+        let (mut mean, mut log_std) = (Vec::new(), Vec::new());
+        for row in obs.chunks_exact(self.obs_dim.max(1)) {
+            let out = self.trunk(row);
+            for k in 0..self.act_dim {
+                let m = if head.squashed_sample {
+                    out[k]
+                } else {
+                    out[k].tanh()
+                };
+                mean.push(m as f32);
+                log_std.push((a * out[self.act_dim + k].tanh() + b) as f32);
+            }
+        }
+        Some((mean, log_std))
+    }
+
     /// Checks that the layers chain from `obs_dim` to enough outputs.
     pub fn check(&self) -> crate::Result<()> {
+        if self.layers.is_empty() || self.obs_dim == 0 || self.act_dim == 0 {
+            return Err(crate::Error::State(format!(
+                "policy: {} layers for {} observations and {} actions",
+                self.layers.len(),
+                self.obs_dim,
+                self.act_dim
+            )));
+        }
         let mut width = self.obs_dim;
         for (i, layer) in self.layers.iter().enumerate() {
             if layer.inputs != width

@@ -5,9 +5,9 @@
 //! The graph (opset 13), for a trunk of L layers:
 //!
 //! ```text
-//! obs ─Gemm─Relu─ … ─Gemm→ out ─Slice[:, :A]─Tanh─Clip(−1, 1)─Mul(scale)─Add(offset)→ action
+//! obs ─Gemm─Relu─ … ─Gemm→ out ─Slice[:, :A]─Tanh─Clip(−1, 1)─Mul(scale)─Add(offset)─Max(low)─Min(high)→ action
 //!                          out ─Slice[:, :A] → mean (squashed head) / unit (tanh'd-mean head)
-//!                          out ─Slice[:, A:2A]─Tanh─Add(1)─Mul((max−min)/2)─Add(min) → log_std
+//!                          out ─Slice[:, A:2A]─Tanh─Mul(a)─Add(b) → log_std
 //! ```
 
 use std::path::Path;
@@ -295,22 +295,16 @@ pub fn model(graph: &PolicyGraph, heads: Heads, doc: &str) -> Result<ModelProto>
         b.floats("clip_high", &[], &[1.0]),
     );
     let clipped = b.node("Clip", &[&unit, &low, &high], "unit_clipped", &[]);
-    let half_range: Vec<f32> = graph
-        .action_low
-        .iter()
-        .zip(&graph.action_high)
-        .map(|(lo, hi)| (hi - lo) / 2.0)
-        .collect();
-    let middle: Vec<f32> = graph
-        .action_low
-        .iter()
-        .zip(&graph.action_high)
-        .map(|(lo, hi)| (hi + lo) / 2.0)
-        .collect();
+    let (half_range, middle) = graph.scale_offset();
     let scale = b.floats("action_scale", &[a as i64], &half_range);
     let offset = b.floats("action_offset", &[a as i64], &middle);
     let scaled = b.node("Mul", &[&clipped, &scale], "action_scaled", &[]);
-    b.node("Add", &[&scaled, &offset], "action", &[]);
+    let shifted = b.node("Add", &[&scaled, &offset], "action_unbounded", &[]);
+    // f32 rounding of offset + scale · u can pass a bound by one ulp.
+    let low = b.floats("action_low", &[a as i64], &graph.action_low);
+    let high = b.floats("action_high", &[a as i64], &graph.action_high);
+    let above = b.node("Max", &[&shifted, &low], "action_above_low", &[]);
+    b.node("Min", &[&above, &high], "action", &[]);
     if heads.gaussian {
         let head = graph.gaussian.as_ref().expect("checked above");
         if head.squashed_sample {
@@ -320,16 +314,11 @@ pub fn model(graph: &PolicyGraph, heads: Heads, doc: &str) -> Result<ModelProto>
         }
         let raw = b.columns(&h, a, 2 * a, "log_std_raw");
         let raw = b.node("Tanh", &[&raw], "log_std_tanh", &[]);
-        let one = b.floats("one", &[], &[1.0]);
-        let half = b.floats(
-            "log_std_half_range",
-            &[],
-            &[((head.log_std_max - head.log_std_min) / 2.0) as f32],
-        );
-        let min = b.floats("log_std_min", &[], &[head.log_std_min as f32]);
-        let shifted = b.node("Add", &[&raw, &one], "log_std_shifted", &[]);
-        let spread = b.node("Mul", &[&shifted, &half], "log_std_spread", &[]);
-        b.node("Add", &[&spread, &min], "log_std", &[]);
+        let (slope, intercept) = head.log_std_affine();
+        let slope = b.floats("log_std_slope", &[], &[slope as f32]);
+        let intercept = b.floats("log_std_intercept", &[], &[intercept as f32]);
+        let spread = b.node("Mul", &[&raw, &slope], "log_std_spread", &[]);
+        b.node("Add", &[&spread, &intercept], "log_std", &[]);
     }
     let outputs = crate::output_names(heads)
         .into_iter()

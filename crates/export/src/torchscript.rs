@@ -25,13 +25,16 @@ struct Constants {
     /// `(high + low)/2` and `(high − low)/2`, `[1, A]`.
     offset: Tensor,
     scale: Tensor,
+    /// The bounds, `[1, A]`.
+    low: Tensor,
+    high: Tensor,
 }
 
 impl Constants {
     fn of(graph: &PolicyGraph) -> Self {
         let a = graph.act_dim as i64;
-        let low = Tensor::from_slice(&graph.action_low).view([1, a]);
-        let high = Tensor::from_slice(&graph.action_high).view([1, a]);
+        let row = |values: &[f32]| Tensor::from_slice(values).view([1, a]);
+        let (scale, offset) = graph.scale_offset();
         Constants {
             layers: graph
                 .layers
@@ -43,8 +46,10 @@ impl Constants {
                     )
                 })
                 .collect(),
-            offset: (&high + &low) / 2.0,
-            scale: (&high - &low) / 2.0,
+            offset: row(&offset),
+            scale: row(&scale),
+            low: row(&graph.action_low),
+            high: row(&graph.action_high),
         }
     }
 }
@@ -62,13 +67,15 @@ fn forward(graph: &PolicyGraph, constants: &Constants, heads: Heads, obs: &Tenso
     }
     let pre = h.narrow(1, 0, a);
     let unit = pre.tanh();
-    let action = &constants.offset + unit.clamp(-1.0, 1.0) * &constants.scale;
+    // f32 rounding of offset + scale · u can pass a bound by one ulp.
+    let action = (&constants.offset + unit.clamp(-1.0, 1.0) * &constants.scale)
+        .maximum(&constants.low)
+        .minimum(&constants.high);
     let mut outputs = vec![action];
     if let (true, Some(head)) = (heads.gaussian, graph.gaussian.as_ref()) {
         let mean = if head.squashed_sample { pre } else { unit };
-        let raw = h.narrow(1, a, a).tanh();
-        let log_std =
-            (raw + 1.0) * ((head.log_std_max - head.log_std_min) / 2.0) + head.log_std_min;
+        let (slope, intercept) = head.log_std_affine();
+        let log_std = h.narrow(1, a, a).tanh() * slope + intercept;
         outputs.extend([mean, log_std]);
     }
     outputs
@@ -114,8 +121,19 @@ mod tests {
         let stacked = module.forward_ts(&[matrix(&obs, rows, 3)]).unwrap();
         assert_eq!(stacked.size(), [3, rows as i64, 2]);
         let action = stacked.get(0);
-        let log_std = stacked.get(2);
-        assert!(log_std.min().double_value(&[]) >= -5.0 && log_std.max().double_value(&[]) <= 2.0);
+        let (mean, log_std) = graph.gaussian(&obs).unwrap();
+        for (k, expected) in [(1, mean), (2, log_std)] {
+            let got = Vec::<f32>::try_from(stacked.get(k).view([-1])).unwrap();
+            let worst = got
+                .iter()
+                .zip(&expected)
+                .map(|(g, e)| (g - e).abs())
+                .fold(0.0f32, f32::max);
+            assert!(
+                worst < 1e-5,
+                "output {k} differs from the graph's by {worst}"
+            );
+        }
         let got = Vec::<f32>::try_from(action.view([-1])).unwrap();
         let expected = graph.actions(&obs);
         let worst = got

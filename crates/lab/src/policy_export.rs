@@ -80,6 +80,10 @@ pub struct ExportReport {
     pub action_low: Vec<f32>,
     /// The upper bounds.
     pub action_high: Vec<f32>,
+    /// What the user should know: a bf16 run's actor is exported with its
+    /// fp32 weights, so its actions differ from the toolkit's by bf16's
+    /// rounding.
+    pub warnings: Vec<String>,
 }
 
 /// Exports the policy of a checkpoint of `run_dir`.
@@ -90,6 +94,11 @@ pub fn export_policy(run_dir: &Path, request: &ExportRequest) -> Result<ExportRe
     let restored = RestoredPolicy::load(run_dir, request.checkpoint)
         .with_context(|| format!("loading run {}", run_dir.display()))?;
     let graph = restored.graph()?;
+    if request.gaussian && graph.gaussian.is_none() {
+        bail!(
+            "this run's policy is deterministic (a TD3 actor has no Gaussian head): export it without the Gaussian head"
+        );
+    }
     let heads = Heads {
         gaussian: request.gaussian,
     };
@@ -129,6 +138,7 @@ pub fn export_policy(run_dir: &Path, request: &ExportRequest) -> Result<ExportRe
             .collect(),
         action_low: graph.action_low,
         action_high: graph.action_high,
+        warnings: restored.warnings(),
     })
 }
 

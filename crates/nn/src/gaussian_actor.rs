@@ -206,4 +206,34 @@ mod tests {
         assert!(std.min().double_value(&[]) >= LOG_STD_MIN.exp() * 0.999);
         assert!(std.max().double_value(&[]) <= LOG_STD_MAX.exp() * 1.001);
     }
+
+    #[test]
+    fn the_policy_graphs_gaussian_is_the_actors_distribution() {
+        tch::set_num_threads(1);
+        tch::manual_seed(6);
+        let vs = nn::VarStore::new(Device::Cpu);
+        let actor = GaussianActor::new(&vs.root(), 3, &[8], 2);
+        let obs = Tensor::randn([6, 3], (Kind::Float, Device::Cpu)) * 2.0;
+        let (layers, head) = actor.policy_parts();
+        let graph = aec_core::PolicyGraph {
+            obs_dim: 3,
+            act_dim: 2,
+            layers,
+            action_low: vec![-1.0; 2],
+            action_high: vec![1.0; 2],
+            gaussian: Some(head),
+        };
+        let flat = Vec::<f32>::try_from(obs.view([-1])).unwrap();
+        let (mean, log_std) = graph.gaussian(&flat).unwrap();
+        let policy = tch::no_grad(|| actor.distribution(&obs));
+        for (ours, theirs) in [(mean, policy.mean), (log_std, policy.std.log())] {
+            let theirs = Vec::<f32>::try_from(theirs.reshape([-1])).unwrap();
+            let worst = ours
+                .iter()
+                .zip(&theirs)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0f32, f32::max);
+            assert!(worst < 1e-5, "differs by {worst}");
+        }
+    }
 }

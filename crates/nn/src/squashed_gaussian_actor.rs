@@ -163,4 +163,41 @@ mod tests {
             .double_value(&[]);
         assert_eq!(diff, 0.0);
     }
+    #[test]
+    fn the_policy_graphs_gaussian_is_the_actors_distribution() {
+        tch::set_num_threads(1);
+        tch::manual_seed(5);
+        let vs = tch::nn::VarStore::new(tch::Device::Cpu);
+        let actor = SquashedGaussianActor::new(&vs.root(), 3, &[8, 8], 2);
+        let obs = Tensor::randn([6, 3], (Kind::Float, tch::Device::Cpu)) * 2.0;
+        let (layers, head) = actor.policy_parts();
+        let graph = aec_core::PolicyGraph {
+            obs_dim: 3,
+            act_dim: 2,
+            layers,
+            action_low: vec![-1.0; 2],
+            action_high: vec![1.0; 2],
+            gaussian: Some(head),
+        };
+        let flat = Vec::<f32>::try_from(obs.view([-1])).unwrap();
+        let (mean, log_std) = graph.gaussian(&flat).unwrap();
+        let (m, s) = tch::no_grad(|| actor.distribution(&obs));
+        for (ours, theirs) in [(mean, m), (log_std, s)] {
+            let theirs = Vec::<f32>::try_from(theirs.reshape([-1])).unwrap();
+            let worst = ours
+                .iter()
+                .zip(&theirs)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0f32, f32::max);
+            assert!(worst < 1e-5, "differs by {worst}");
+        }
+        let action = Vec::<f32>::try_from(tch::no_grad(|| actor.mode(&obs)).view([-1])).unwrap();
+        let by_graph = graph.actions(&flat);
+        let worst = action
+            .iter()
+            .zip(&by_graph)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0f32, f32::max);
+        assert!(worst < 1e-5, "mode differs by {worst}");
+    }
 }

@@ -119,6 +119,17 @@ impl RestoredPolicy {
         })
     }
 
+    /// What an export of this policy should say: a bf16 run computes its
+    /// actor's hidden layers in bf16, an export in fp32.
+    pub fn warnings(&self) -> Vec<String> {
+        match self.run.config.train.precision {
+            aec_core::Precision::Bf16 => vec![
+                "this run trained in bf16: the export computes in fp32 on the same weights, so its actions differ from the toolkit's by bf16's rounding (about 1e-2)".into(),
+            ],
+            aec_core::Precision::Fp32 => Vec::new(),
+        }
+    }
+
     /// The observation width.
     pub fn obs_dim(&self) -> usize {
         self.run.spec.observation_space.dim()
@@ -137,10 +148,11 @@ impl RestoredPolicy {
     pub fn actions(&mut self, obs: &[f32]) -> Result<Vec<f32>> {
         let width = self.obs_dim();
         if obs.is_empty() || !obs.len().is_multiple_of(width) {
-            return Err(Error::Env(format!(
-                "{} numbers are not rows of the observation width {width}",
-                obs.len()
-            )));
+            return Err(Error::OutOfRange {
+                key: "observations".into(),
+                value: format!("{} numbers", obs.len()),
+                expected: format!("one or more rows of this run's observation width {width}"),
+            });
         }
         Ok(obs
             .chunks(width)

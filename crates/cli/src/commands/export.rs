@@ -34,9 +34,6 @@ pub fn export(args: ExportArgs) -> anyhow::Result<()> {
     for path in args.to {
         files.push((Format::of_path(&path)?, path));
     }
-    if files.is_empty() {
-        anyhow::bail!("nothing to export: give --onnx FILE, --torchscript FILE or --to FILE");
-    }
     let report = policy_export::export_policy(
         &args.run_dir,
         &ExportRequest {
@@ -45,6 +42,9 @@ pub fn export(args: ExportArgs) -> anyhow::Result<()> {
             gaussian: args.gaussian,
         },
     )?;
+    for warning in &report.warnings {
+        eprintln!("warning: {warning}");
+    }
     out!("{}", serde_json::to_string_pretty(&report)?);
     Ok(())
 }
