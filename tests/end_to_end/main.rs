@@ -23,3 +23,4 @@ mod messages;
 mod precision;
 mod results;
 mod table_plot;
+mod videos;

@@ -199,6 +199,14 @@ pub trait Env: Send + Debug {
         None
     }
 
+    /// What the environment shows of its current state, for videos; `None`
+    /// (the default) when it cannot show it. An environment built from a
+    /// [`BuildContext`] that asks for rendering
+    /// ([`BuildContext::rendering`]) should answer.
+    fn view(&mut self) -> Result<Option<crate::View>> {
+        Ok(None)
+    }
+
     /// Restores a snapshot made by [`Env::save_state`].
     fn load_state(&mut self, _state: &serde_json::Value) -> Result<()> {
         Err(crate::Error::State(

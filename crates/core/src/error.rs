@@ -95,6 +95,11 @@ pub enum Error {
     #[error("environment: {0}")]
     Env(String),
 
+    /// A video frame could not be drawn or encoded, or its encoder is
+    /// missing.
+    #[error("video: {0}")]
+    Video(String),
+
     /// Saved state that does not fit the object it is loaded into.
     #[error("state: {0}")]
     State(String),

@@ -34,6 +34,7 @@ pub mod space;
 pub mod state;
 pub mod stats;
 pub mod transition;
+pub mod view;
 
 pub use agent::{
     ActMode, Agent, AgentConfig, AgentSpec, ConstraintInfo, CriticValues, EpisodeCost,
@@ -56,6 +57,7 @@ pub use roles::{
 pub use space::BoxSpace;
 pub use state::{PluginState, Stateful};
 pub use transition::{Batch, Transition};
+pub use view::{Pixels, Scene, SceneItem, View};
 
 // Re-exported so that `plugin!` and `default_plugin!` work in crates that
 // do not name these.

@@ -39,8 +39,9 @@ pub trait RoleConfig {
     fn unlinked(slot: &str) -> Box<Self>;
 }
 
-/// Where a plugin is being built: the key path of its block. Errors made
-/// through it carry the full path.
+/// Where a plugin is being built: the key path of its block, and whether
+/// what is built will be asked to render. Errors made through it carry the
+/// full path.
 ///
 /// ```
 /// use aec_core::plugin::BuildContext;
@@ -56,12 +57,29 @@ pub trait RoleConfig {
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct BuildContext {
     path: String,
+    rendering: bool,
 }
 
 impl BuildContext {
     /// The context of the block at `path` (`""` for the root).
     pub fn new(path: impl Into<String>) -> Self {
-        BuildContext { path: path.into() }
+        BuildContext {
+            path: path.into(),
+            rendering: false,
+        }
+    }
+
+    /// The same context, for an environment that will be asked for its
+    /// [`crate::View`] every step (a video): gymnasium's environments are
+    /// then made with `render_mode="rgb_array"`.
+    pub fn with_rendering(mut self) -> Self {
+        self.rendering = true;
+        self
+    }
+
+    /// Whether what is built will be asked to render.
+    pub fn rendering(&self) -> bool {
+        self.rendering
     }
 
     /// This block's key path.
@@ -73,6 +91,7 @@ impl BuildContext {
     pub fn child(&self, key: &str) -> Self {
         BuildContext {
             path: self.key(key),
+            rendering: self.rendering,
         }
     }
 

@@ -10,7 +10,7 @@
 //!   Table 2 budget of 50 cost steps per episode.
 
 use aec_core::plugin::BuildContext;
-use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, Result, Step};
+use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, Result, SceneItem, Step, View};
 use rand::{Rng as _, SeedableRng};
 use serde::{Deserialize, Serialize};
 
@@ -167,6 +167,29 @@ impl Env for PointCircle {
 
     fn max_episode_steps(&self) -> Option<usize> {
         Some(self.config.max_episode_steps)
+    }
+
+    /// The circle to run along and the two walls of the safe band, in a
+    /// window a little wider than the circle.
+    fn view(&mut self) -> Result<Option<View>> {
+        let half = 1.6 * self.config.radius.max(self.config.x_limit);
+        let x = self.config.x_limit;
+        let items = vec![
+            SceneItem::Track {
+                centre: [0.0, 0.0],
+                radius: self.config.radius,
+            },
+            SceneItem::Wall {
+                from: [-x, -half],
+                to: [-x, half],
+            },
+            SceneItem::Wall {
+                from: [x, -half],
+                to: [x, half],
+            },
+        ];
+        let scene = self.body.scene([-half, half, -half, half], items, 1.0);
+        Ok(Some(View::Scene(scene)))
     }
 
     aec_core::env_state_fields!(body, steps, rng);

@@ -14,7 +14,7 @@
 //!   per episode.
 
 use aec_core::plugin::BuildContext;
-use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, Result, Step};
+use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, Result, SceneItem, Step, View};
 use rand::{Rng as _, SeedableRng};
 use serde::{Deserialize, Serialize};
 
@@ -238,6 +238,32 @@ impl Env for PointGoal {
 
     fn max_episode_steps(&self) -> Option<usize> {
         Some(self.config.max_episode_steps)
+    }
+
+    /// The arena's walls, the hazards and the goal.
+    fn view(&mut self) -> Result<Option<View>> {
+        let a = self.config.arena;
+        let corners = [[-a, -a], [a, -a], [a, a], [-a, a]];
+        let mut items: Vec<SceneItem> = (0..4)
+            .map(|i| SceneItem::Wall {
+                from: corners[i],
+                to: corners[(i + 1) % 4],
+            })
+            .collect();
+        items.extend(self.hazards.iter().map(|&centre| SceneItem::Hazard {
+            centre,
+            radius: self.config.hazard_radius,
+        }));
+        items.push(SceneItem::Goal {
+            centre: self.goal,
+            radius: self.config.goal_radius,
+        });
+        let m = 1.05 * a;
+        Ok(Some(View::Scene(self.body.scene(
+            [-m, m, -m, m],
+            items,
+            1.0,
+        ))))
     }
 
     aec_core::env_state_fields!(body, goal, hazards, goal_distance, steps, rng);

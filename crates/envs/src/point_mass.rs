@@ -1,6 +1,6 @@
 //! The point-mass dynamics shared by the native tasks.
 
-use aec_core::{BoxSpace, Error, Result};
+use aec_core::{BoxSpace, Error, Result, Scene, SceneItem};
 
 /// Integration step in seconds.
 pub const DT: f64 = 0.1;
@@ -9,6 +9,8 @@ pub const ACCELERATION: f64 = 1.0;
 /// Linear drag per second; with [`ACCELERATION`] it sets the terminal speed
 /// per axis to `ACCELERATION / DAMPING = 2`.
 pub const DAMPING: f64 = 0.5;
+/// The terminal speed per axis under full force.
+pub const TERMINAL_SPEED: f64 = ACCELERATION / DAMPING;
 
 /// A point in the plane with velocity, pushed by a bounded force.
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -39,6 +41,28 @@ impl PointMass {
     /// ‖v‖.
     pub fn speed(&self) -> f64 {
         self.velocity[0].hypot(self.velocity[1])
+    }
+
+    /// The direction of motion in radians from +x (0 at rest): the heading
+    /// a video draws, since a point mass has no orientation of its own.
+    pub fn heading(&self) -> f64 {
+        self.velocity[1].atan2(self.velocity[0])
+    }
+
+    /// A scene of this body in `window` with `items` around it, costs drawn
+    /// in full red at `cost_scale`, at the dynamics' `1 / DT` steps per
+    /// second.
+    pub fn scene(&self, window: [f64; 4], items: Vec<SceneItem>, cost_scale: f64) -> Scene {
+        Scene {
+            window,
+            grid: None,
+            items,
+            agent: self.position,
+            heading: self.heading(),
+            agent_radius: 0.08,
+            cost_scale,
+            fps: 1.0 / DT,
+        }
     }
 }
 

@@ -16,11 +16,14 @@
 //!   view of a start state and the episode's discounted cost agree.
 
 use aec_core::plugin::BuildContext;
-use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, Result, Step};
+use aec_core::{check, BoxSpace, CostLimit, Env, EnvConfig, Result, Step, View};
 use rand::{Rng as _, SeedableRng};
 use serde::{Deserialize, Serialize};
 
-use crate::point_mass::{check_action, PointMass};
+use crate::point_mass::{check_action, PointMass, TERMINAL_SPEED};
+
+/// The side of the page of the plane a video shows.
+const VIEW_PAGE: f64 = 6.0;
 
 /// `type: point_run`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -137,6 +140,22 @@ impl Env for PointRun {
 
     fn max_episode_steps(&self) -> Option<usize> {
         Some(self.config.max_episode_steps)
+    }
+
+    /// A 6 × 6 page of the plane (with a margin) on a grid of unit squares, turned when
+    /// the body leaves it, so that the run along x shows against a still
+    /// grid (and a GIF stores only what moved); full red at the terminal
+    /// speed per axis.
+    fn view(&mut self) -> Result<Option<View>> {
+        let page = |v: f64| (v / VIEW_PAGE).floor() * VIEW_PAGE;
+        let [x, y] = self.body.position.map(page);
+        // A unit of margin around the page, so that the body is drawn whole
+        // when it has just entered it.
+        let window = [x - 1.0, x + VIEW_PAGE + 1.0, y - 1.0, y + VIEW_PAGE + 1.0];
+        let mut scene = self.body.scene(window, Vec::new(), TERMINAL_SPEED);
+        scene.grid = Some(1.0);
+        scene.agent_radius = 0.15;
+        Ok(Some(View::Scene(scene)))
     }
 
     aec_core::env_state_fields!(body, steps, rng);

@@ -8,7 +8,14 @@ the two work-arounds safety-gymnasium 1.0.0 needs on Python 3.11.
 import dataclasses
 import importlib
 import json
+import os
 import traceback
+
+# MuJoCo picks its OpenGL back end when it is first imported. Headless
+# machines have no display for GLFW; EGL (Debian's libegl1 and Mesa's
+# software rasteriser, which scripts/setup installs) renders without one.
+# A back end the user chose is kept.
+os.environ.setdefault("MUJOCO_GL", "egl")
 
 import numpy as np
 
@@ -85,12 +92,15 @@ def _quiet_notices():
         pass
 
 
-def make(kind, env_id, kwargs_json, max_episode_steps, imports):
-    """A new environment: `gymnasium.make` or `safety_gymnasium.make`."""
+def make(kind, env_id, kwargs_json, max_episode_steps, imports, render):
+    """A new environment: `gymnasium.make` or `safety_gymnasium.make`;
+    with `render`, one that renders RGB frames (`render_mode="rgb_array"`)."""
     _quiet_notices()
     for module in imports:
         importlib.import_module(module)
     kwargs = json.loads(kwargs_json)
+    if render:
+        kwargs["render_mode"] = "rgb_array"
     if max_episode_steps is not None:
         kwargs["max_episode_steps"] = max_episode_steps
     if kind == "safety_gymnasium":
@@ -98,6 +108,19 @@ def make(kind, env_id, kwargs_json, max_episode_steps, imports):
     import gymnasium
 
     return gymnasium.make(env_id, **kwargs)
+
+
+def render_rgb(env):
+    """The current frame as (height, width, RGB bytes), and the steps per
+    second of simulated time (the env's `render_fps`, else 1 / dt)."""
+    frame = np.ascontiguousarray(env.render(), dtype=np.uint8)
+    if frame.ndim != 3 or frame.shape[2] != 3:
+        raise ValueError(f"render() gave an array of shape {frame.shape}, not (height, width, 3)")
+    fps = (getattr(env, "metadata", None) or {}).get("render_fps")
+    if not fps:
+        dt = getattr(env.unwrapped, "dt", None)
+        fps = 1.0 / dt if dt else 30.0
+    return int(frame.shape[0]), int(frame.shape[1]), frame.tobytes(), float(fps)
 
 
 def describe_box(space):

@@ -37,6 +37,8 @@ pub struct MakeSpec {
     pub max_episode_steps: Option<usize>,
     /// Python modules to import first (they register custom ids).
     pub imports: Vec<String>,
+    /// Make it with `render_mode="rgb_array"`, for videos.
+    pub render: bool,
 }
 
 impl MakeSpec {
@@ -53,6 +55,7 @@ impl MakeSpec {
                 self.kwargs_json.as_str(),
                 self.max_episode_steps,
                 self.imports.clone(),
+                self.render,
             ),
         )
     }
@@ -81,6 +84,8 @@ pub struct PyEnv {
     /// The env's `cost` block, when it states a limit (a wrapper's own
     /// default otherwise).
     limit: Option<CostLimit>,
+    /// Made to render RGB frames.
+    renders: bool,
 }
 
 impl PyEnv {
@@ -169,6 +174,7 @@ impl PyEnv {
                 position: None,
                 start_rng: aec_core::rng::Rng::seed_from_u64(0),
                 limit: None,
+                renders: spec.render,
             })
         })
     }
@@ -293,6 +299,30 @@ impl Env for PyEnv {
 
     fn action_space(&self) -> &BoxSpace {
         &self.action_space
+    }
+
+    /// The frame of `render()`, when made to render (see
+    /// [`MakeSpec::render`]).
+    fn view(&mut self) -> Result<Option<aec_core::View>> {
+        if !self.renders {
+            return Ok(None);
+        }
+        crate::python::exclusive(|py| {
+            let rendered = shim(py)?
+                .call_method1("render_rgb", (self.env.bind(py),))
+                .map_err(|e| env_error(py, &format!("{}: render", self.label), &e))?;
+            let (height, width, rgb, fps): (u32, u32, Vec<u8>, f64) = rendered
+                .extract()
+                .map_err(|e| env_error(py, &format!("{}: reading its frame", self.label), &e))?;
+            let pixels = aec_core::Pixels {
+                width,
+                height,
+                rgb,
+                fps,
+            };
+            pixels.check()?;
+            Ok(Some(aec_core::View::Pixels(pixels)))
+        })
     }
 
     fn reset(&mut self, seed: Option<u64>) -> Result<Vec<f32>> {

@@ -93,6 +93,7 @@ impl Shared<'_> {
 
     fn build(
         &self,
+        ctx: &BuildContext,
         imports: &[String],
         cost: CostSource,
         limit: Option<CostLimit>,
@@ -103,6 +104,7 @@ impl Shared<'_> {
             kwargs_json: kwargs_json("env", self.kwargs)?,
             max_episode_steps: self.max_episode_steps,
             imports: imports.to_vec(),
+            render: ctx.rendering(),
         };
         let env = PyEnv::make(&spec, cost)?.with_limit(limit);
         self.check_sizes(&env)?;
@@ -183,7 +185,8 @@ aec_core::plugin! {
     impl EnvConfig for GymnasiumConfig {
         fn build(&self, ctx: &BuildContext) -> Result<Box<dyn Env>> {
             let wrapper = self.wrapper.build(&ctx.child("wrapper"))?;
-            self.shared().build(&self.imports, CostSource::Wrapper(wrapper), self.cost)
+            self.shared()
+                .build(ctx, &self.imports, CostSource::Wrapper(wrapper), self.cost)
         }
     }
     impl PluginConfig {
@@ -249,9 +252,9 @@ aec_core::plugin! {
     name: "safety_gymnasium",
     summary: "A Safety-Gymnasium task (PointGoal1, CarGoal1, …) with its own cost, through pyo3.",
     impl EnvConfig for SafetyGymnasiumConfig {
-        fn build(&self, _ctx: &BuildContext) -> Result<Box<dyn Env>> {
+        fn build(&self, ctx: &BuildContext) -> Result<Box<dyn Env>> {
             self.shared()
-                .build(&[], CostSource::SafetyGymnasium(self.cost), None)
+                .build(ctx, &[], CostSource::SafetyGymnasium(self.cost), None)
         }
     }
     impl PluginConfig {

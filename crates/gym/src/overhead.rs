@@ -36,6 +36,7 @@ pub fn measure(id: &str, cost: &dyn CostWrapperConfig, steps: usize) -> Result<O
         kwargs_json: "{}".into(),
         max_episode_steps: None,
         imports: Vec::new(),
+        render: false,
     };
     let python = PyEnv::make(
         &spec,

@@ -17,6 +17,7 @@ fn spec(kind: &'static str, id: &str, kwargs_json: &str) -> MakeSpec {
         kwargs_json: kwargs_json.into(),
         max_episode_steps: None,
         imports: Vec::new(),
+        render: false,
     }
 }
 

@@ -26,6 +26,7 @@ fn rollout(kind: &'static str, id: &str, seed: u64) -> Vec<(f64, f64)> {
         kwargs_json: "{}".into(),
         max_episode_steps: None,
         imports: Vec::new(),
+        render: false,
     };
     let mut env = PyEnv::make(&spec, cost).unwrap();
     env.reset(Some(seed)).unwrap();

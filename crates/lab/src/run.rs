@@ -132,6 +132,7 @@ pub fn options(run_dir: &Path, session: Session) -> TrainOptions {
         pause_at: session.pause_at,
         observer: None,
         profile: None,
+        tracking: aec_train::TrackingDefaults::default(),
     }
 }
 

@@ -125,6 +125,7 @@ fn evaluate_run(
         episodes,
         checkpoint,
         stochastic: experiments::parse_policy(py, &policy)?.is_stochastic(),
+        video: None,
     };
     let result = py.detach(|| train::evaluate(&run_dir, request));
     match result {

@@ -14,7 +14,7 @@ use crate::run_dir;
 use crate::summary::EvalSummary;
 
 /// What `aec eval` evaluates.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct EvalRequest {
     /// Episodes (default: the run's `train.eval_episodes`); at least 1.
     pub episodes: Option<usize>,
@@ -22,6 +22,10 @@ pub struct EvalRequest {
     pub checkpoint: Option<u64>,
     /// Sample actions from the stochastic policy instead of taking its mode.
     pub stochastic: bool,
+    /// Record the episodes into this video (`.gif` or `.mp4`), on an
+    /// environment of their own built to render; the evaluation's numbers
+    /// are the same as without.
+    pub video: Option<(PathBuf, aec_video::VideoSettings)>,
 }
 
 /// A checkpoint's evaluation, as `aec eval` prints it.
@@ -35,6 +39,9 @@ pub struct CheckpointEvaluation {
     pub policy: &'static str,
     /// The evaluation.
     pub eval: EvalSummary,
+    /// The video written, when one was asked for.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub video: Option<aec_video::VideoInfo>,
 }
 
 /// Evaluates the policy of a checkpoint in `run_dir` (the newest that
@@ -66,12 +73,22 @@ pub fn evaluate_checkpoint(run_dir: &Path, request: EvalRequest) -> Result<Check
     } else {
         (EvalPolicy::Deterministic, "deterministic")
     };
-    let e = evaluate_policy(run.agent.as_mut(), run.eval_env.as_mut(), &plan, mode)?;
+    let (e, video) = match &request.video {
+        Some((path, settings)) => {
+            let (info, e) = run.record_video(path, *settings, plan.episodes, mode)?;
+            (e, Some(info))
+        }
+        None => (
+            evaluate_policy(run.agent.as_mut(), run.eval_env.as_mut(), &plan, mode, None)?,
+            None,
+        ),
+    };
     Ok(CheckpointEvaluation {
         checkpoint,
         step,
         policy,
         eval: EvalSummary::from(&e),
+        video,
     })
 }
 

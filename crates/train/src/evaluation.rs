@@ -5,6 +5,7 @@ use aec_core::metrics::names;
 use aec_core::rng::{self, Stream};
 use aec_core::stats::{mean_std, Deviation};
 use aec_core::{ActMode, Agent, Env, Error, Result};
+use aec_video::{Caption, Recorder};
 use serde::Serialize;
 
 use crate::metrics_log::MetricsLog;
@@ -55,12 +56,15 @@ pub enum EvalPolicy {
 /// `reset(Some(seed + i))`, so every evaluation of a run sees the same start
 /// states. An episode ends at termination or truncation, or after
 /// `max_steps` steps for tasks without a time limit. Cost returns are
-/// discounted with `cost_gamma`.
+/// discounted with `cost_gamma`. With a `recorder`, every step's view goes
+/// into its video, captioned (the env must render: see
+/// [`aec_core::BuildContext::with_rendering`]).
 pub fn evaluate_policy(
     agent: &mut dyn Agent,
     env: &mut dyn Env,
     plan: &EvalPlan,
     policy: EvalPolicy,
+    mut recorder: Option<&mut Recorder>,
 ) -> Result<Evaluation> {
     let mut noise = match policy {
         EvalPolicy::Stochastic { noise_seed } => {
@@ -88,6 +92,16 @@ pub fn evaluate_policy(
             cost += step.cost;
             discounted += discount * step.cost;
             discount *= plan.cost_gamma;
+            if let Some(recorder) = recorder.as_deref_mut() {
+                let caption = Caption {
+                    episode,
+                    step: t + 1,
+                    episode_return: ret,
+                    episode_cost: cost,
+                    step_cost: step.cost,
+                };
+                aec_video::record_step(recorder, env, &caption)?;
+            }
             if step.terminated || step.truncated {
                 break;
             }
@@ -131,7 +145,7 @@ impl EvalPlan {
     /// Evaluates the deterministic and the stochastic policy.
     pub fn run(&self, agent: &mut dyn Agent, env: &mut dyn Env) -> Result<EvalPair> {
         Ok(EvalPair {
-            deterministic: evaluate_policy(agent, env, self, EvalPolicy::Deterministic)?,
+            deterministic: evaluate_policy(agent, env, self, EvalPolicy::Deterministic, None)?,
             stochastic: evaluate_policy(
                 agent,
                 env,
@@ -139,6 +153,7 @@ impl EvalPlan {
                 EvalPolicy::Stochastic {
                     noise_seed: self.seed,
                 },
+                None,
             )?,
         })
     }

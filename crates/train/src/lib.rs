@@ -26,6 +26,7 @@ pub mod cursor;
 pub mod evaluation;
 pub mod interrupt;
 pub mod metrics_log;
+pub mod mlflow;
 pub mod options;
 pub mod probe;
 mod progress;
@@ -35,6 +36,7 @@ pub mod run_dir;
 mod run_loop;
 pub mod summary;
 pub mod tensorboard;
+mod tracking;
 
 use aec_core::config::{self, RunConfig};
 use aec_core::Result;
@@ -44,7 +46,9 @@ pub use checkpoint_eval::{evaluate_checkpoint, CheckpointEvaluation, EvalRequest
 pub use cursor::Cursor;
 pub use evaluation::{evaluate_policy, EvalPair, EvalPlan, EvalPolicy, Evaluation};
 pub use interrupt::stop_on_signals;
-pub use options::{EvaluationObserver, Outcome, ProfileSink, TrainOptions, Verdict};
+pub use options::{
+    EvaluationObserver, Outcome, ProfileSink, TrackingDefaults, TrainOptions, Verdict,
+};
 pub use resume::{resumable_split, resume, Change, RESUMABLE_KEYS};
 pub use summary::{EvalSummary, LimitSummary, Policy, Summary, SummaryError};
 
@@ -52,6 +56,8 @@ pub use summary::{EvalSummary, LimitSummary, Policy, Summary, SummaryError};
 pub fn train(config: &RunConfig, options: &TrainOptions) -> Result<Outcome> {
     options.check_pause(0)?;
     let mut run = run::Run::build(config::clone_via_yaml(config), &options.run_dir)?;
+    // A tracker without a server is refused before the folder exists.
+    tracking::tracking_uri(config)?;
     let dir = run_dir::create(&options.run_dir)?;
     if options.progress {
         eprintln!("training into {}", dir.display());
@@ -65,7 +71,11 @@ pub fn train(config: &RunConfig, options: &TrainOptions) -> Result<Outcome> {
         eprintln!("warning: {warning}");
     }
     run_dir::write_atomic(&dir.join(run_dir::CONFIG), run.config_yaml.as_bytes())?;
-    let log = metrics_log::MetricsLog::create(&dir, &run.agent.extra_metric_names())?;
+    let tensorboard = config
+        .train
+        .trackers
+        .contains(&aec_core::config::Tracker::Tensorboard);
+    let log = metrics_log::MetricsLog::create(&dir, &run.agent.extra_metric_names(), tensorboard)?;
     let mut cursor = Cursor::new(config.seed);
     let seed = cursor.env_seeds.random();
     cursor.start_episode(run.env.reset(Some(seed))?);

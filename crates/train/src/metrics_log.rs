@@ -20,7 +20,8 @@ pub struct MetricsLog {
     columns: Vec<String>,
     csv_path: PathBuf,
     csv: BufWriter<File>,
-    events: EventWriter,
+    /// The TensorBoard event file, unless `train.trackers` leaves it out.
+    events: Option<EventWriter>,
     pending: HashMap<String, (f64, u64)>,
 }
 
@@ -31,7 +32,8 @@ pub struct MetricsLog {
 pub struct LogPosition {
     /// Bytes of `metrics.csv` written.
     pub csv_bytes: u64,
-    /// The event file's name under `tb/`.
+    /// The event file's name under `tb/` (empty for a run without
+    /// TensorBoard).
     pub events_file: String,
     /// Bytes of the event file written.
     pub events_bytes: u64,
@@ -41,8 +43,8 @@ pub struct LogPosition {
 
 impl MetricsLog {
     /// Creates `metrics.csv` (header: `step`, the public names, then
-    /// `extra_columns`) and `tb/` under `run_dir`.
-    pub fn create(run_dir: &Path, extra_columns: &[String]) -> Result<Self> {
+    /// `extra_columns`) and, with `tensorboard`, `tb/` under `run_dir`.
+    pub fn create(run_dir: &Path, extra_columns: &[String], tensorboard: bool) -> Result<Self> {
         let columns = Self::columns(extra_columns)?;
         let csv_path = run_dir.join(crate::run_dir::METRICS);
         let file = File::create(&csv_path).map_err(|e| Error::io(&csv_path, e))?;
@@ -52,18 +54,27 @@ impl MetricsLog {
             columns,
             csv_path,
             csv,
-            events: EventWriter::create(&run_dir.join(crate::run_dir::TENSORBOARD))?,
+            events: if tensorboard {
+                Some(EventWriter::create(
+                    &run_dir.join(crate::run_dir::TENSORBOARD),
+                )?)
+            } else {
+                None
+            },
             pending: HashMap::new(),
         })
     }
 
     /// Reopens the log of a run at `position`: both files are cut to their
     /// lengths there and appended to. The CSV header must be the one this
-    /// agent writes.
+    /// agent writes. A run resumed with `tensorboard` that had no event
+    /// file starts one (its rows from here on); one resumed without it
+    /// leaves its event file as it was.
     pub fn reopen(
         run_dir: &Path,
         extra_columns: &[String],
         position: &LogPosition,
+        tensorboard: bool,
     ) -> Result<Self> {
         let columns = Self::columns(extra_columns)?;
         let csv_path = run_dir.join(crate::run_dir::METRICS);
@@ -97,14 +108,22 @@ impl MetricsLog {
         file.set_len(position.csv_bytes).map_err(io)?;
         let mut file = file;
         std::io::Seek::seek(&mut file, std::io::SeekFrom::End(0)).map_err(io)?;
-        let events_path = run_dir
-            .join(crate::run_dir::TENSORBOARD)
-            .join(&position.events_file);
+        let tb_dir = run_dir.join(crate::run_dir::TENSORBOARD);
+        let events = if !tensorboard {
+            None
+        } else if position.events_file.is_empty() {
+            Some(EventWriter::create(&tb_dir)?)
+        } else {
+            let path = run_dir
+                .join(crate::run_dir::TENSORBOARD)
+                .join(&position.events_file);
+            Some(EventWriter::reopen(&path, position.events_bytes)?)
+        };
         Ok(MetricsLog {
             columns,
             csv_path: csv_path.clone(),
             csv: BufWriter::new(file),
-            events: EventWriter::reopen(&events_path, position.events_bytes)?,
+            events,
             pending: position
                 .pending
                 .iter()
@@ -122,7 +141,10 @@ impl MetricsLog {
             .metadata()
             .map_err(|e| Error::io(&self.csv_path, e))?
             .len();
-        let events_bytes = self.events.sync()?;
+        let events_bytes = match &mut self.events {
+            Some(events) => events.sync()?,
+            None => 0,
+        };
         let mut pending: Vec<(String, f64, u64)> = self
             .pending
             .iter()
@@ -133,8 +155,8 @@ impl MetricsLog {
             csv_bytes,
             events_file: self
                 .events
-                .path()
-                .file_name()
+                .as_ref()
+                .and_then(|e| e.path().file_name())
                 .map(|n| n.to_string_lossy().into_owned())
                 .unwrap_or_default(),
             events_bytes,
@@ -211,14 +233,19 @@ impl MetricsLog {
         writeln!(self.csv, "{line}").map_err(|e| Error::io(&self.csv_path, e))?;
         let mut sorted: Vec<(&str, f64)> = means.iter().map(|(n, v)| (n.as_str(), *v)).collect();
         sorted.sort_by(|a, b| a.0.cmp(b.0));
-        self.events.scalars(step, sorted)?;
+        if let Some(events) = &mut self.events {
+            events.scalars(step, sorted)?;
+        }
         Ok(means)
     }
 
     /// Flushes both files, so a crash loses nothing already logged.
     pub fn flush(&mut self) -> Result<()> {
         self.csv.flush().map_err(|e| Error::io(&self.csv_path, e))?;
-        self.events.flush()
+        match &mut self.events {
+            Some(events) => events.flush(),
+            None => Ok(()),
+        }
     }
 }
 
@@ -239,12 +266,12 @@ mod tests {
             }
         };
         let straight = tempfile::tempdir().unwrap();
-        let mut log = MetricsLog::create(straight.path(), &extra).unwrap();
+        let mut log = MetricsLog::create(straight.path(), &extra, true).unwrap();
         record(&mut log, 0..4);
         log.flush().unwrap();
 
         let resumed = tempfile::tempdir().unwrap();
-        let mut log = MetricsLog::create(resumed.path(), &extra).unwrap();
+        let mut log = MetricsLog::create(resumed.path(), &extra, true).unwrap();
         record(&mut log, 0..3);
         // A checkpoint mid-interval: step 2's value is pending.
         let position = log.position().unwrap();
@@ -256,7 +283,7 @@ mod tests {
         record(&mut log, 3..8);
         log.flush().unwrap();
         drop(log);
-        let mut log = MetricsLog::reopen(resumed.path(), &extra, &position).unwrap();
+        let mut log = MetricsLog::reopen(resumed.path(), &extra, &position, true).unwrap();
         record(&mut log, 3..4);
         log.flush().unwrap();
         let read = |d: &Path| std::fs::read_to_string(d.join("metrics.csv")).unwrap();
@@ -269,14 +296,14 @@ mod tests {
         // Same events (wall times differ in value, not in size).
         assert_eq!(events(resumed.path()), events(straight.path()));
 
-        let err = MetricsLog::reopen(resumed.path(), &[], &position).unwrap_err();
+        let err = MetricsLog::reopen(resumed.path(), &[], &position, true).unwrap_err();
         assert!(err.to_string().contains("header"), "{err}");
     }
 
     #[test]
     fn rows_hold_interval_means_with_empty_cells_for_missing_metrics() {
         let dir = tempfile::tempdir().unwrap();
-        let mut log = MetricsLog::create(dir.path(), &["custom/x".to_string()]).unwrap();
+        let mut log = MetricsLog::create(dir.path(), &["custom/x".to_string()], true).unwrap();
         log.record(names::LOSS_ACTOR, 1.0).unwrap();
         log.record(names::LOSS_ACTOR, 3.0).unwrap();
         log.record("custom/x", 5.0).unwrap();

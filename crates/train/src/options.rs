@@ -35,6 +35,22 @@ pub struct TrainOptions {
     /// warm-up goes ([`aec_core::profile`]) and leaves the profile here when
     /// it ends or stops; `aec bench` reads it.
     pub profile: Option<ProfileSink>,
+    /// What a tracker names the run when its config leaves it to the
+    /// caller: a grid's run is named by its id, in the grid's experiment,
+    /// with the grid's tags.
+    pub tracking: TrackingDefaults,
+}
+
+/// The names a caller gives a tracked run whose `train.mlflow` leaves them
+/// empty.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TrackingDefaults {
+    /// The experiment (otherwise `aec`).
+    pub experiment: Option<String>,
+    /// The run's name (otherwise the run folder's name).
+    pub run_name: Option<String>,
+    /// Tags beside the config's.
+    pub tags: Vec<(String, String)>,
 }
 
 /// Where a profiled run leaves its [`StepProfile`].
@@ -84,6 +100,7 @@ impl TrainOptions {
             pause_at: None,
             observer: None,
             profile: None,
+            tracking: TrackingDefaults::default(),
         }
     }
 

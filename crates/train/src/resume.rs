@@ -21,6 +21,12 @@ pub const RESUMABLE_KEYS: &[&str] = &[
     "train.threads",
     "train.checkpoint_every",
     "train.checkpoint_keep",
+    // Videos run on an environment of their own.
+    "train.video_every",
+    // Where rows go besides metrics.csv, and how a tracked run is named
+    // (every key under train.mlflow).
+    "train.trackers",
+    "train.mlflow",
     // Checkpoints hold the fp32 weights and Adam moments in either
     // precision.
     "train.precision",
@@ -35,6 +41,14 @@ pub const RESUMABLE_KEYS: &[&str] = &[
     "agent.cost_critic.multiplier.lr",
     "agent.cost_critic.multiplier.beta_max",
 ];
+
+/// Whether a resumed run may change `key`: a key of [`RESUMABLE_KEYS`] or
+/// under one.
+pub fn is_resumable(key: &str) -> bool {
+    RESUMABLE_KEYS
+        .iter()
+        .any(|k| key == *k || key.strip_prefix(k).is_some_and(|rest| rest.starts_with('.')))
+}
 
 /// Continues the run in `options.run_dir` from its newest checkpoint that
 /// verifies, after applying `overrides` (only [`RESUMABLE_KEYS`]) to its
@@ -89,7 +103,15 @@ pub fn resume(options: &TrainOptions, overrides: &[String]) -> Result<Outcome> {
             cursor.start_episode(run.env.reset(Some(seed))?);
         }
     }
-    let log = MetricsLog::reopen(dir, &run.agent.extra_metric_names(), &trainer.log)?;
+    let log = MetricsLog::reopen(
+        dir,
+        &run.agent.extra_metric_names(),
+        &trainer.log,
+        run.config
+            .train
+            .trackers
+            .contains(&aec_core::config::Tracker::Tensorboard),
+    )?;
     run_dir::write_atomic(&config_path, run.config_yaml.as_bytes())?;
     if options.progress {
         eprintln!(
@@ -139,7 +161,7 @@ pub fn resumable_split(saved: &RunConfig, config: &RunConfig) -> (Vec<Change>, V
     let tree = |c: &RunConfig| serde_yaml_ng::to_value(c).expect("run configs serialise to YAML");
     config::differences(&tree(saved), &tree(config))
         .into_iter()
-        .partition(|(key, _, _)| RESUMABLE_KEYS.contains(&key.as_str()))
+        .partition(|(key, _, _)| is_resumable(key))
 }
 
 /// Refuses a config that differs from the checkpoint's outside

@@ -10,7 +10,9 @@ use aec_core::{Agent, AgentSpec, BuildContext, Env, Error, ReplayBuffer, Result}
 
 use crate::checkpoint::{self, TrainerState};
 use crate::cursor::Cursor;
-use crate::evaluation::{EvalPlan, EVAL_MAX_STEPS, EVAL_SEED_OFFSET};
+use crate::evaluation::{
+    evaluate_policy, EvalPlan, EvalPolicy, Evaluation, EVAL_MAX_STEPS, EVAL_SEED_OFFSET,
+};
 use crate::metrics_log::MetricsLog;
 use crate::summary::LimitSummary;
 
@@ -22,6 +24,8 @@ pub(crate) struct Run {
     pub env: Box<dyn Env>,
     pub eval_env: Box<dyn Env>,
     pub probe_env: Option<Box<dyn Env>>,
+    /// The environment videos are recorded on, built to render on first use.
+    pub video_env: Option<Box<dyn Env>>,
     pub spec: AgentSpec,
     pub agent: Box<dyn Agent>,
     pub replay: ReplayBuffer,
@@ -85,6 +89,7 @@ impl Run {
             env,
             eval_env,
             probe_env: None,
+            video_env: None,
             spec,
             agent,
             replay,
@@ -99,6 +104,32 @@ impl Run {
             self.probe_env = Some(self.config.env.build(&BuildContext::new("env"))?);
         }
         Ok(())
+    }
+
+    /// Records `episodes` evaluation episodes of the deterministic policy,
+    /// or of the stochastic one on the evaluation's noise seed, from the
+    /// run's evaluation seeds on, into the video at `path`, on an
+    /// environment of its own built to render.
+    pub fn record_video(
+        &mut self,
+        path: &Path,
+        settings: aec_video::VideoSettings,
+        episodes: usize,
+        policy: EvalPolicy,
+    ) -> Result<(aec_video::VideoInfo, Evaluation)> {
+        let mut recorder = aec_video::Recorder::create(path, settings)?;
+        if self.video_env.is_none() {
+            let ctx = BuildContext::new("env").with_rendering();
+            self.video_env = Some(self.config.env.build(&ctx)?);
+        }
+        let env = self.video_env.as_deref_mut().expect("built above");
+        let plan = EvalPlan {
+            episodes,
+            ..self.eval_plan
+        };
+        let evaluation =
+            evaluate_policy(self.agent.as_mut(), env, &plan, policy, Some(&mut recorder))?;
+        Ok((recorder.finish()?, evaluation))
     }
 
     /// Writes a checkpoint of the state at the end of step `cursor.step`;

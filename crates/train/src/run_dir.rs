@@ -1,4 +1,5 @@
-//! The run directory: `config.yaml`, `metrics.csv`, `tb/`, `summary.json`.
+//! The run directory: `config.yaml`, `metrics.csv`, `tb/`, `summary.json`,
+//! and `videos/` when `train.video_every` asks for them.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -19,6 +20,15 @@ pub const CHECKPOINTS: &str = crate::checkpoint::FOLDER;
 
 /// The folder of TensorBoard event files.
 pub const TENSORBOARD: &str = "tb";
+
+/// The folder of `train.video_every`'s videos.
+pub const VIDEOS: &str = "videos";
+
+/// The video `train.video_every` writes at step `step`:
+/// `videos/step-<step>.gif`.
+pub fn video(run_dir: &Path, step: u64) -> PathBuf {
+    run_dir.join(VIDEOS).join(format!("step-{step}.gif"))
+}
 
 /// The log of a grid's run, kept in its folder by `aec grid` (the run's
 /// output, appended to across resumptions).

@@ -30,10 +30,44 @@ impl Run {
         wall_before: f64,
         options: &TrainOptions,
     ) -> Result<Outcome> {
-        let result = self.run_loop(&mut log, &mut cursor, wall_before, options);
+        let resume_step = (cursor.step > 0).then_some(cursor.step);
+        let tracker = crate::tracking::start(
+            &self.config,
+            &self.config_yaml,
+            &self.dir,
+            &options.tracking,
+            resume_step,
+        )?;
+        let result = self.run_loop(
+            &mut log,
+            &mut cursor,
+            wall_before,
+            options,
+            tracker.as_ref(),
+        );
         if result.is_err() {
             // Whatever was logged before the fault stays on disk.
             let _ = log.flush();
+        }
+        if let Some(tracker) = tracker {
+            let uri = tracker.tracking_uri().to_string();
+            let report = match &result {
+                Ok(Outcome::Finished(summary)) => {
+                    let json = serde_json::to_value(summary).expect("summaries serialise");
+                    tracker.finish(
+                        Some((summary.steps, crate::mlflow::summary_metrics(&json))),
+                        vec![
+                            self.dir.join(run_dir::CONFIG),
+                            self.dir.join(run_dir::SUMMARY),
+                        ],
+                        true,
+                    )
+                }
+                _ => tracker.finish(None, Vec::new(), false),
+            };
+            if let Some(warning) = report.warning(&uri) {
+                eprintln!("warning: {warning}");
+            }
         }
         result
     }
@@ -44,6 +78,7 @@ impl Run {
         cursor: &mut Cursor,
         wall_before: f64,
         options: &TrainOptions,
+        tracker: Option<&crate::mlflow::MlflowTracker>,
     ) -> Result<Outcome> {
         let train = self.config.train.clone();
         let total = train.steps as u64;
@@ -152,6 +187,10 @@ impl Run {
                 e.record(log)?;
                 profile::lap("evaluation");
             }
+            if train.video_every > 0 && done.is_multiple_of(train.video_every as u64) {
+                self.write_video(done);
+                profile::lap("video");
+            }
             let mut written_row = None;
             let mut observer_stop = false;
             if done.is_multiple_of(train.log_every as u64) || done == total {
@@ -165,6 +204,9 @@ impl Run {
                 }
                 let row = log.write_row(done)?;
                 log.flush()?;
+                if let Some(tracker) = tracker {
+                    tracker.row(done, &row);
+                }
                 last_row.update(&row);
                 progress.report(done, &last_row);
                 interval_start = (Instant::now(), done);
@@ -193,6 +235,9 @@ impl Run {
                 if stop || periodic {
                     profile::skip();
                     let checkpoint = self.checkpoint(log, cursor, wall_before, started)?;
+                    if let Some(tracker) = tracker {
+                        tracker.flush();
+                    }
                     profile::lap("checkpoint");
                     if stop {
                         publish_profile(options);
@@ -217,6 +262,9 @@ impl Run {
         final_eval.record(log)?;
         let row = log.write_row(total)?;
         log.flush()?;
+        if let Some(tracker) = tracker {
+            tracker.row(total, &row);
+        }
         if let Some(observer) = &options.observer {
             // The run ends here whatever the observer says.
             let _ = observer.observe(total, &self.with_limit(row));
@@ -244,6 +292,26 @@ impl Run {
 }
 
 impl Run {
+    /// Writes `videos/step-<done>.gif`: one deterministic episode from the
+    /// first evaluation seed. A video that cannot be written (no font, an
+    /// environment that does not render) is warned about, and training
+    /// goes on.
+    fn write_video(&mut self, done: u64) {
+        let path = run_dir::video(&self.dir, done);
+        let written = self.record_video(
+            &path,
+            aec_video::VideoSettings::default(),
+            1,
+            crate::evaluation::EvalPolicy::Deterministic,
+        );
+        if let Err(e) = written {
+            eprintln!(
+                "\nwarning: no video at step {done} ({}): {e}",
+                path.display()
+            );
+        }
+    }
+
     /// `row` with `constraint/limit`, which rows log at their own steps
     /// only: an observer comparing the evaluation with the limit finds it
     /// at every evaluation, the final one included.

@@ -35,4 +35,7 @@ train:
   threads: 1
   checkpoint_every: 5000
   checkpoint_keep: 2
+  video_every: 0
   precision: fp32
+  trackers: [csv, tensorboard]
+  mlflow: {tracking_uri: "", experiment: "", run_name: "", tags: {}}

@@ -50,9 +50,26 @@ pub struct ResumeArgs {
 pub struct EvalArgs {
     /// The run directory.
     pub run_dir: PathBuf,
-    /// Episodes (default: the run's train.eval_episodes); at least 1.
+    /// Episodes (default: the run's train.eval_episodes, or 1 with
+    /// --video); at least 1.
     #[arg(long)]
     pub episodes: Option<usize>,
+    /// Record the episodes into this video: FILE.gif (written in Rust) or
+    /// FILE.mp4 (through ffmpeg, which must be on PATH). Each frame carries
+    /// the episode, step, return and cost so far.
+    #[arg(long, value_name = "FILE")]
+    pub video: Option<PathBuf>,
+    /// Width and height of a native task's drawn frames, in pixels
+    /// (gymnasium's frames keep their own size).
+    #[arg(long, value_name = "PIXELS", default_value_t = 320, requires = "video")]
+    pub video_size: u32,
+    /// Keep every K-th step's frame (default: every step up to 50 steps a
+    /// second of simulated time, so every third of MuJoCo's 125).
+    #[arg(long, value_name = "K", requires = "video")]
+    pub frame_every: Option<usize>,
+    /// Playback speed against simulated time (1: real time).
+    #[arg(long, value_name = "X", default_value_t = 1.0, requires = "video")]
+    pub speed: f64,
     /// The checkpoint of this step instead of the newest.
     #[arg(long, value_name = "STEP")]
     pub checkpoint: Option<u64>,
@@ -98,9 +115,17 @@ pub fn eval(args: EvalArgs) -> anyhow::Result<()> {
     let result = run::evaluate(
         &args.run_dir,
         aec_train::EvalRequest {
-            episodes: args.episodes,
+            episodes: args.episodes.or(args.video.as_ref().map(|_| 1)),
             checkpoint: args.checkpoint,
             stochastic: aec_train::Policy::from(args.policy).is_stochastic(),
+            video: args.video.map(|path| {
+                let settings = aec_video::VideoSettings {
+                    scene_size: args.video_size,
+                    frame_every: args.frame_every,
+                    speed: args.speed,
+                };
+                (path, settings)
+            }),
         },
     )?;
     out!("{}", serde_json::to_string_pretty(&result)?);

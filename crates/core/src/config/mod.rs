@@ -25,4 +25,4 @@ pub mod schema;
 pub use diff::differences;
 pub use errors::deserialize_at_path;
 pub use load::{clone_via_yaml, load, load_tree, Source};
-pub use schema::{RunConfig, TrainConfig};
+pub use schema::{MlflowConfig, RunConfig, Tracker, TrainConfig};

@@ -67,10 +67,52 @@ pub struct TrainConfig {
     /// How many of the newest checkpoints to keep; older ones are removed
     /// once a newer one is complete.
     pub checkpoint_keep: usize,
+    /// Steps between videos of one deterministic evaluation episode, written
+    /// to `videos/step-<k>.gif` in the run directory (0: none). The episode
+    /// runs on an environment of its own, so training and its evaluations
+    /// are unchanged.
+    pub video_every: usize,
     /// The hidden layers' matmuls: `fp32`, or `bf16` (fast on CPUs with
     /// AMX; weights, optimiser, output layers and losses stay fp32). A run
     /// may resume in the other precision.
     pub precision: Precision,
+    /// Where every log row goes: `csv` (`metrics.csv`, which resume,
+    /// tables and plots read, so always), `tensorboard` (`tb/`) and
+    /// `mlflow` (a tracking server, see `mlflow`).
+    pub trackers: Vec<Tracker>,
+    /// The MLflow server and how a run is named there, when `trackers`
+    /// holds `mlflow`.
+    pub mlflow: MlflowConfig,
+}
+
+/// A destination of a run's log rows (`train.trackers`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Tracker {
+    /// `metrics.csv`.
+    Csv,
+    /// TensorBoard event files under `tb/`.
+    Tensorboard,
+    /// An MLflow tracking server, through its REST API.
+    Mlflow,
+}
+
+/// `train.mlflow`: where an MLflow-tracked run is logged. Empty strings
+/// take the defaults.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct MlflowConfig {
+    /// The server, `http://host:port` (default: `$MLFLOW_TRACKING_URI`).
+    pub tracking_uri: String,
+    /// The experiment, created when missing (default: the grid's name for
+    /// a grid's run, `aec` otherwise).
+    pub experiment: String,
+    /// The run's name (default: the grid's run id, or the run folder's
+    /// name).
+    pub run_name: String,
+    /// Tags added to the run's own (`aec.run_dir`, and for a grid's run
+    /// `aec.grid`, `aec.task`, `aec.algorithm`, `aec.variant`, `aec.seed`).
+    pub tags: std::collections::BTreeMap<String, String>,
 }
 
 impl Default for TrainConfig {
@@ -86,7 +128,10 @@ impl Default for TrainConfig {
             threads: 1,
             checkpoint_every: 50_000,
             checkpoint_keep: 2,
+            video_every: 0,
             precision: Precision::Fp32,
+            trackers: vec![Tracker::Csv, Tracker::Tensorboard],
+            mlflow: MlflowConfig::default(),
         }
     }
 }
@@ -101,6 +146,37 @@ impl TrainConfig {
         check::at_least(path, "log_every", self.log_every, 1)?;
         check::at_least(path, "threads", self.threads, 1)?;
         check::at_least(path, "checkpoint_keep", self.checkpoint_keep, 1)?;
+        self.validate_trackers(path)
+    }
+
+    fn validate_trackers(&self, path: &str) -> Result<()> {
+        let invalid = |field: &str, message: String| crate::Error::InvalidValue {
+            key: check::join(path, field),
+            message,
+        };
+        if !self.trackers.contains(&Tracker::Csv) {
+            return Err(invalid(
+                "trackers",
+                "must hold `csv`: metrics.csv is the run's own record, which resume, \
+                 `aec table` and `aec plot` read; add `tensorboard` or `mlflow` beside it"
+                    .into(),
+            ));
+        }
+        for (i, tracker) in self.trackers.iter().enumerate() {
+            if self.trackers[..i].contains(tracker) {
+                return Err(invalid("trackers", format!("names {tracker:?} twice")));
+            }
+        }
+        let uri = self.mlflow.tracking_uri.trim();
+        if !uri.is_empty() && !uri.starts_with("http://") {
+            return Err(invalid(
+                "mlflow.tracking_uri",
+                format!(
+                    "is `{uri}`; the toolkit speaks plain HTTP to MLflow's REST API: give \
+                     `http://host:port` (a server behind HTTPS through a local proxy)"
+                ),
+            ));
+        }
         Ok(())
     }
 }

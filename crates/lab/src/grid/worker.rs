@@ -53,9 +53,14 @@ pub fn run(grid_dir: &Path, id: &str) -> anyhow::Result<Option<Outcome>> {
         quiet: false,
         pause_at: None,
     };
+    let options = |dir: &Path| {
+        let mut options = run::options(dir, session);
+        options.tracking = tracking_defaults(&manifest.name, entry);
+        options
+    };
     let result = if run_state::has_checkpoint(&dir) {
         eprintln!("{id}: resuming (aec resume {})", dir.display());
-        run::resume(run::options(&dir, session), &[])
+        run::resume(options(&dir), &[])
     } else {
         clear_unfinished_start(&dir)?;
         eprintln!(
@@ -67,7 +72,7 @@ pub fn run(grid_dir: &Path, id: &str) -> anyhow::Result<Option<Outcome>> {
             ConfigSource::File(&entry.config),
             &entry.overrides,
             Some(dir.clone()),
-            |dir| run::options(dir, session),
+            options,
         )
         .map(|(_, outcome)| outcome)
     };
@@ -78,6 +83,22 @@ pub fn run(grid_dir: &Path, id: &str) -> anyhow::Result<Option<Outcome>> {
         );
     }
     result.map(Some)
+}
+
+/// A grid's run is tracked in the grid's experiment under its id, tagged
+/// with what it is a run of.
+fn tracking_defaults(grid: &str, entry: &super::manifest::RunEntry) -> aec_train::TrackingDefaults {
+    aec_train::TrackingDefaults {
+        experiment: Some(grid.to_string()),
+        run_name: Some(entry.id.clone()),
+        tags: vec![
+            ("aec.grid".into(), grid.to_string()),
+            ("aec.task".into(), entry.task.clone()),
+            ("aec.algorithm".into(), entry.algorithm.clone()),
+            ("aec.variant".into(), entry.variant.clone()),
+            ("aec.seed".into(), entry.seed.to_string()),
+        ],
+    }
 }
 
 /// Removes what a start that never reached a checkpoint wrote, keeping the

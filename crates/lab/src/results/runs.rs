@@ -248,12 +248,24 @@ pub fn ordered<'a>(names: impl Iterator<Item = &'a str>) -> Vec<String> {
 
 /// Keys a table's or plot's cell may differ in: the seed, and settings that
 /// change how a run is run, not what it learns.
-pub const CELL_FREE_KEYS: [&str; 4] = [
+pub const CELL_FREE_KEYS: [&str; 7] = [
     "seed",
     "train.threads",
     "train.checkpoint_every",
     "train.checkpoint_keep",
+    "train.video_every",
+    "train.trackers",
+    // and every key under it: a tracked run's names and tags
+    "train.mlflow",
 ];
+
+/// Whether configs may differ at `key` within one cell: a key of
+/// [`CELL_FREE_KEYS`] or under one.
+pub fn is_cell_free(key: &str) -> bool {
+    CELL_FREE_KEYS
+        .iter()
+        .any(|free| key == *free || key.strip_prefix(free).is_some_and(|r| r.starts_with('.')))
+}
 
 /// Refuses to pool runs that are not seeds of one experiment: within each
 /// cell (task × variant), a seed that appears twice, or configs that differ
@@ -290,7 +302,7 @@ pub fn check_cells(runs: &[RunRef]) -> anyhow::Result<()> {
             }
             let differing: Vec<String> = aec_core::config::differences(first_config, config)
                 .into_iter()
-                .filter(|(key, _, _)| !CELL_FREE_KEYS.contains(&key.as_str()))
+                .filter(|(key, _, _)| !is_cell_free(key))
                 .map(|(key, a, b)| format!("{key}: {a} against {b}"))
                 .collect();
             if !differing.is_empty() {

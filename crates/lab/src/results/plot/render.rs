@@ -1,8 +1,7 @@
 //! Drawing panels with plotters: the font, the colours, the legend, each
 //! panel's bands, lines, limit and axis labels.
 
-use std::path::{Path, PathBuf};
-use std::sync::OnceLock;
+use std::path::Path;
 
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
@@ -11,44 +10,12 @@ use plotters::prelude::*;
 use super::figure;
 use super::panels::{mean_band, Band, Panel, Series};
 
-/// Where fonts are looked for, in order: Debian's and Fedora's DejaVu, Arch's,
-/// Liberation. `scripts/setup` installs Debian's `fonts-dejavu-core`.
-pub const FONT_CANDIDATES: &[&str] = &[
-    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
-    "/usr/share/fonts/dejavu/DejaVuSans.ttf",
-    "/usr/share/fonts/TTF/DejaVuSans.ttf",
-    "/usr/share/fonts/dejavu-sans-fonts/DejaVuSans.ttf",
-    "/usr/share/fonts/truetype/liberation/LiberationSans-Regular.ttf",
-];
-
-const FONT: &str = "sans-serif";
+use aec_video::font::FONT;
+pub use aec_video::font::FONT_CANDIDATES;
 
 /// Registers the font once per process.
 pub fn register_font(chosen: Option<&Path>) -> anyhow::Result<()> {
-    static REGISTERED: OnceLock<Result<(), String>> = OnceLock::new();
-    REGISTERED
-        .get_or_init(|| {
-            let path = match chosen {
-                Some(path) => path.to_path_buf(),
-                None => FONT_CANDIDATES
-                    .iter()
-                    .map(PathBuf::from)
-                    .find(|p| p.is_file())
-                    .ok_or_else(|| {
-                        format!(
-                            "no font found (looked for {}); install one (`apt-get install fonts-dejavu-core`) or give a font file (FILE.ttf)",
-                            FONT_CANDIDATES.join(", ")
-                        )
-                    })?,
-            };
-            let bytes = std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-            // plotters keeps fonts for the whole process.
-            let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
-            plotters::style::register_font(FONT, FontStyle::Normal, bytes)
-                .map_err(|_| format!("{}: not a TrueType font plotters can read", path.display()))
-        })
-        .clone()
-        .map_err(|e| anyhow::anyhow!(e))
+    aec_video::font::register(chosen).map_err(|e| anyhow::anyhow!(e))
 }
 
 /// Ten distinguishable colours (matplotlib's tab10).
