@@ -172,19 +172,43 @@ def evaluate(
     *,
     checkpoint: Optional[int] = None,
     policy: str = "stochastic",
+    video: Optional[PathLike] = None,
+    video_size: int = 320,
+    frame_every: Optional[int] = None,
+    speed: float = 1.0,
 ) -> Dict[str, Any]:
     """Evaluates a checkpoint's policy, as ``aec eval`` does.
 
     Args:
         run_dir: the run folder.
-        episodes: how many (default: the run's ``train.eval_episodes``).
+        episodes: how many (default: the run's ``train.eval_episodes``, or 1
+            with ``video``).
         checkpoint: the checkpoint of this step (default: the newest that verifies).
         policy: ``"stochastic"`` (the default, the policy the limit is judged
             on: actions sampled) or ``"deterministic"`` (its mode).
+        video: record the episodes into this ``.gif`` (written in Rust) or
+            ``.mp4`` (through ffmpeg); the result gains a ``video`` entry.
+        video_size: width and height of a native task's frames, in pixels.
+        frame_every: keep every k-th step's frame (default: as few as keep
+            50 frames a second or fewer).
+        speed: playback against simulated time (1: real time).
     """
     if episodes is not None and episodes < 1:
         raise ConfigError(f"episodes = {episodes} is out of range: expected at least 1")
-    return json.loads(_aec.evaluate_run(os.fspath(run_dir), episodes, checkpoint, policy))
+    if video is not None and episodes is None:
+        episodes = 1
+    return json.loads(
+        _aec.evaluate_run(
+            os.fspath(run_dir),
+            episodes,
+            checkpoint,
+            policy,
+            None if video is None else os.fspath(video),
+            video_size,
+            frame_every,
+            speed,
+        )
+    )
 
 
 def export(

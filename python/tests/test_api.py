@@ -124,6 +124,15 @@ def test_evaluate_plugins_and_theory_return_what_the_cli_prints(tmp_path, aec_bi
     assert done.returncode == 0, done.stderr
     assert evaluation == json.loads(done.stdout)
 
+    # With a video: the same JSON as the CLI's, the same numbers as without.
+    filmed = aec.evaluate(run, episodes=2, video=tmp_path / "two.gif", video_size=64)
+    done = cli(aec_bin, "eval", str(run), "--episodes", "2", "--video",
+               str(tmp_path / "cli.gif"), "--video-size", "64")
+    from_cli = json.loads(done.stdout)
+    assert filmed["eval"] == evaluation["eval"] == from_cli["eval"]
+    assert filmed["video"]["frames"] == from_cli["video"]["frames"] > 0
+    assert (tmp_path / "two.gif").read_bytes()[:6] == b"GIF89a"
+
     listed = cli(aec_bin, "plugins", "--json")
     assert aec.plugins() == json.loads(listed.stdout)
 

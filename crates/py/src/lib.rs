@@ -113,19 +113,31 @@ fn resume_run(
 
 /// Evaluates a checkpoint of `run_dir`; returns `aec eval`'s JSON.
 #[pyfunction]
-#[pyo3(signature = (run_dir, episodes, checkpoint, policy))]
+#[pyo3(signature = (run_dir, episodes, checkpoint, policy, video, video_size, frame_every, speed))]
+#[allow(clippy::too_many_arguments)]
 fn evaluate_run(
     py: Python<'_>,
     run_dir: PathBuf,
     episodes: Option<usize>,
     checkpoint: Option<u64>,
     policy: String,
+    video: Option<PathBuf>,
+    video_size: u32,
+    frame_every: Option<usize>,
+    speed: f64,
 ) -> PyResult<String> {
     let request = aec_train::EvalRequest {
         episodes,
         checkpoint,
         stochastic: experiments::parse_policy(py, &policy)?.is_stochastic(),
-        video: None,
+        video: video.map(|path| {
+            let settings = aec_video::VideoSettings {
+                scene_size: video_size,
+                frame_every,
+                speed,
+            };
+            (path, settings)
+        }),
     };
     let result = py.detach(|| train::evaluate(&run_dir, request));
     match result {

@@ -54,6 +54,7 @@ impl OptionsMaker {
             pause_at: None,
             observer: self.observer.clone(),
             profile: None,
+            tracking: aec_train::TrackingDefaults::default(),
         }
     }
 }
