@@ -118,12 +118,17 @@ def the_run(client, experiment, name):
     return runs[0]
 
 
-def check_histories(client, run_id, run_dir):
-    """Every metric of metrics.csv has the CSV's history in MLflow, each step once."""
+def check_histories(client, run_id, run_dir, timing=True):
+    """Every metric of metrics.csv has the CSV's history in MLflow, each step
+    once (without `timing`, perf/steps_per_s only at the CSV's steps: a run
+    killed and resumed measures its speed anew)."""
     histories = csv_histories(run_dir)
     assert len(histories) > 5
     for key, expected in histories.items():
         got = sorted((m.step, m.value) for m in client.get_metric_history(run_id, key))
+        if key == "perf/steps_per_s" and not timing:
+            assert [s for s, _ in got] == [s for s, _ in expected], key
+            continue
         assert got == expected, key
 
 
@@ -234,6 +239,31 @@ def test_a_server_that_stops_mid_run_neither_stops_the_run_nor_loses_its_rows(tm
         check_histories(client, run_id, run)
     finally:
         server.stop()
+
+
+def test_a_run_killed_after_sending_past_its_checkpoint_resumes_without_duplicates(server, tmp_path):
+    run = tmp_path / "killed"
+    training = subprocess.Popen(
+        [AEC, "train", str(PRESET), "--out", str(run), "--quiet", *SMALL,
+         "--set", "train.steps=3000", "--set", "train.checkpoint_every=1000",
+         "--set", "train.trackers=[csv, mlflow]",
+         "--set", f"train.mlflow.tracking_uri={server.uri}"],
+        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+    )
+    try:
+        # Killed with rows past its checkpoint of step 1000 on the server.
+        wait_for("rows past the checkpoint", lambda: last_step(run) >= 1300
+                 and (run / "checkpoints").is_dir() and any((run / "checkpoints").iterdir()))
+    finally:
+        training.kill()
+        training.wait()
+    held = json.loads((run / "mlflow.json").read_text())
+    assert held["rows"] >= 13
+    aec("resume", str(run), "--quiet")
+    client = server.client()
+    assert client.get_run(held["run_id"]).info.status == "FINISHED"
+    # Steps 1100 to the kill came again from the resumed run: sent once.
+    check_histories(client, held["run_id"], run, timing=False)
 
 
 def test_a_run_finishes_and_reports_when_the_server_is_gone(tmp_path):

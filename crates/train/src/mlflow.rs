@@ -20,7 +20,6 @@
 use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 use std::sync::mpsc::{channel, Receiver, RecvTimeoutError, Sender};
-use std::thread::JoinHandle;
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
 use aec_core::{Error, Result};
@@ -68,7 +67,11 @@ pub struct MlflowState {
     pub artifact_uri: String,
     /// The parameters were logged.
     pub params_logged: bool,
-    /// The last step whose row the server has (`None`: none yet).
+    /// How many of the run's log rows the server has, in `metrics.csv`'s
+    /// order: a resumed run sends the CSV's rows from there, and skips as
+    /// many of its own first rows as the server holds beyond the CSV.
+    pub rows: u64,
+    /// The step of the last of them.
     pub last_step: Option<u64>,
 }
 
@@ -96,8 +99,14 @@ pub struct MlflowReport {
     pub rows_unsent: usize,
     /// The steps of the first and last row not sent.
     pub unsent_steps: Option<(u64, u64)>,
-    /// The summary and the artifacts were sent.
+    /// Everything queued was sent (for a finished run: the summary, the
+    /// status and the artifacts too).
     pub finished: bool,
+    /// The run ended (it was not stopped to be resumed).
+    pub ended: bool,
+    /// Items the server refused for good (an HTTP 4xx), dropped so that
+    /// the rest goes on.
+    pub refused: usize,
     /// The last error from the server, if any.
     pub last_error: Option<String>,
 }
@@ -106,25 +115,30 @@ impl MlflowReport {
     /// A line for the end of the run when something was not sent.
     pub fn warning(&self, tracking_uri: &str) -> Option<String> {
         let error = self.last_error.as_deref().unwrap_or("no answer");
+        let refused = if self.refused > 0 {
+            format!(" ({} item(s) refused by the server)", self.refused)
+        } else {
+            String::new()
+        };
+        let resume = if !self.ended && self.run_id.is_some() {
+            ", and `aec resume` sends them"
+        } else {
+            ""
+        };
         match (self.rows_unsent, self.unsent_steps) {
-            (0, _) if self.finished => None,
+            (0, _) if self.finished && self.refused == 0 => None,
             (0, _) => Some(format!(
-                "mlflow: the summary and artifacts were not sent to {tracking_uri} ({error}); \
-                 they are in summary.json and config.yaml"
+                "mlflow: not everything reached {tracking_uri}{refused} ({error}); \
+                 summary.json and config.yaml hold it"
             )),
             (n, Some((first, last))) => Some(format!(
                 "mlflow: {n} log row(s), steps {first} to {last}, {}were not sent to \
-                 {tracking_uri} ({error}); they are in metrics.csv{}",
-                if self.finished {
-                    ""
-                } else {
+                 {tracking_uri}{refused} ({error}); they are in metrics.csv{resume}",
+                if self.ended && !self.finished {
                     "and the summary "
-                },
-                if self.run_id.is_some() {
-                    ", and `aec resume` of a stopped run sends them"
                 } else {
                     ""
-                }
+                },
             )),
             (n, None) => Some(format!("mlflow: {n} log row(s) were not sent ({error})")),
         }
@@ -146,16 +160,37 @@ struct Row {
 
 struct Finish {
     /// The summary as final metrics at `step`, the files to upload, and
-    /// whether the run ended (`FINISHED`) rather than stopped.
+    /// the MLflow status the run ends in.
     summary: Option<(u64, Vec<(String, f64)>)>,
     artifacts: Vec<PathBuf>,
-    ended: bool,
+    status: RunEnd,
+}
+
+/// How a run's session ended, as MLflow's run status.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RunEnd {
+    /// Every step ran: `FINISHED`.
+    Finished,
+    /// Stopped with a checkpoint, to be resumed: `KILLED` until then.
+    Stopped,
+    /// Ended by an error: `FAILED`.
+    Failed,
+}
+
+impl RunEnd {
+    fn status(self) -> &'static str {
+        match self {
+            RunEnd::Finished => "FINISHED",
+            RunEnd::Stopped => "KILLED",
+            RunEnd::Failed => "FAILED",
+        }
+    }
 }
 
 /// The training thread's end of the sender.
 pub struct MlflowTracker {
     sender: Sender<Message>,
-    thread: Option<JoinHandle<MlflowReport>>,
+    reports: Receiver<MlflowReport>,
     tracking_uri: String,
 }
 
@@ -174,36 +209,44 @@ impl MlflowTracker {
     /// missed.
     pub fn start(target: MlflowTarget, run_dir: &Path, resume_step: Option<u64>) -> Self {
         let tracking_uri = target.tracking_uri.clone();
-        let state = MlflowState::read(run_dir).filter(|s| s.tracking_uri == tracking_uri);
+        let state = MlflowState::read(run_dir)
+            .filter(|s| s.tracking_uri == tracking_uri)
+            .unwrap_or_default();
+        // A resumed run's CSV holds its rows up to the checkpoint: those the
+        // server lacks are sent first, and as many of the run's own first
+        // rows as the server holds beyond them (sent before a crash, and
+        // logged again now) are skipped.
         let mut queue = VecDeque::new();
-        if let (Some(step), Some(state)) = (resume_step, &state) {
-            let after = state.last_step;
-            queue.extend(
-                rows_from_csv(run_dir)
-                    .into_iter()
-                    .filter(|r| after.is_none_or(|a| r.step > a) && r.step <= step)
-                    .map(Pending::Row),
-            );
+        let mut skip_live = 0;
+        if resume_step.is_some() {
+            let rows = rows_from_csv(run_dir);
+            let have = usize::try_from(state.rows).unwrap_or(usize::MAX);
+            skip_live = have.saturating_sub(rows.len());
+            queue.extend(rows.into_iter().skip(have).map(Pending::Row));
         }
         let (sender, receiver) = channel();
-        let mut worker = Worker {
+        let (report_sender, reports) = channel();
+        let reopened = !state.run_id.is_empty();
+        let worker = Worker {
             client: Client::new(&tracking_uri),
             target,
             run_dir: run_dir.to_path_buf(),
-            state: state.unwrap_or_default(),
+            state,
             queue,
             report: MlflowReport::default(),
-            skip_through: resume_step,
-            reopened: false,
+            skip_live,
+            reopened,
+            deadline: None,
         };
-        worker.reopened = !worker.state.run_id.is_empty();
-        let thread = std::thread::Builder::new()
+        std::thread::Builder::new()
             .name("mlflow".into())
-            .spawn(move || worker.run(receiver))
+            .spawn(move || {
+                let _ = report_sender.send(worker.run(receiver));
+            })
             .expect("a thread starts");
         MlflowTracker {
             sender,
-            thread: Some(thread),
+            reports,
             tracking_uri,
         }
     }
@@ -229,23 +272,33 @@ impl MlflowTracker {
     }
 
     /// Ends the sender: sends the summary (a finished run's, at its last
-    /// step) and uploads `artifacts`, waiting at most [`FINISH_WAIT`] for
-    /// the server, and says what could not be sent.
+    /// step), sets the run's status and uploads `artifacts`, waiting at most
+    /// [`FINISH_WAIT`] for the server, and says what could not be sent. A
+    /// sender still busy after that is left behind.
     pub fn finish(
-        mut self,
+        self,
         summary: Option<(u64, Vec<(String, f64)>)>,
         artifacts: Vec<PathBuf>,
-        ended: bool,
+        status: RunEnd,
     ) -> MlflowReport {
         let _ = self.sender.send(Message::Finish(Finish {
             summary,
             artifacts,
-            ended,
+            status,
         }));
-        self.thread
-            .take()
-            .and_then(|t| t.join().ok())
-            .unwrap_or_default()
+        // The sender checks its deadline before every request, each of
+        // which times out within it; a second of grace covers the last.
+        match self
+            .reports
+            .recv_timeout(FINISH_WAIT + Duration::from_secs(2))
+        {
+            Ok(report) => report,
+            Err(_) => MlflowReport {
+                ended: status == RunEnd::Finished,
+                last_error: Some("the sender did not finish in time".into()),
+                ..MlflowReport::default()
+            },
+        }
     }
 
     /// The server.
@@ -258,7 +311,7 @@ enum Pending {
     Row(Row),
     Summary(u64, Vec<(String, f64)>),
     Artifact(PathBuf),
-    End,
+    End(RunEnd),
 }
 
 struct Worker {
@@ -268,43 +321,69 @@ struct Worker {
     state: MlflowState,
     queue: VecDeque<Pending>,
     report: MlflowReport,
-    /// Rows of a resumed run up to its checkpoint's step came from the CSV
-    /// (or the server has them): the loop's own rows start after it.
-    skip_through: Option<u64>,
+    /// The run's own first rows the server already holds (see
+    /// [`MlflowTracker::start`]).
+    skip_live: usize,
     /// The run of `mlflow.json` is continued: it is set running again.
     reopened: bool,
+    /// When the end of the run stops waiting for the server.
+    deadline: Option<Instant>,
+}
+
+/// Why a request did not go through.
+enum Failure {
+    /// The server refused it for good (HTTP 4xx other than 408 and 429):
+    /// the item is dropped.
+    Refused(String),
+    /// The server is down, slow or failing: the item stays queued.
+    Retry(String),
+}
+
+impl Failure {
+    fn text(&self) -> &str {
+        match self {
+            Failure::Refused(t) | Failure::Retry(t) => t,
+        }
+    }
 }
 
 impl Worker {
     fn run(mut self, receiver: Receiver<Message>) -> MlflowReport {
         let mut backoff = Duration::ZERO;
         let mut retry_at = Instant::now();
-        let mut deadline: Option<Instant> = None;
+        let mut connected = true;
         loop {
-            // Wait for work, or for the next retry.
-            let wait = match deadline {
-                Some(d) => d
-                    .saturating_duration_since(Instant::now())
-                    .min(Duration::from_millis(500)),
-                None if self.queue.is_empty() => Duration::from_secs(3600),
-                None => retry_at.saturating_duration_since(Instant::now()),
+            // Wait for work, or for the next retry, or for the deadline.
+            let now = Instant::now();
+            let until = match self.deadline {
+                Some(d) => d.min(retry_at.max(now)),
+                None if self.queue.is_empty() => now + Duration::from_secs(3600),
+                None => retry_at,
             };
+            let wait = until.saturating_duration_since(now);
             let mut messages = Vec::new();
-            match receiver.recv_timeout(wait) {
-                Ok(m) => messages.push(m),
-                Err(RecvTimeoutError::Timeout) => {}
-                Err(RecvTimeoutError::Disconnected) if deadline.is_none() => {
-                    // The run ended without finishing (a panic, an error):
-                    // a last short try.
-                    deadline = Some(Instant::now() + Duration::from_secs(2));
+            if connected {
+                match receiver.recv_timeout(wait) {
+                    Ok(m) => messages.push(m),
+                    Err(RecvTimeoutError::Timeout) => {}
+                    Err(RecvTimeoutError::Disconnected) => {
+                        // The run ended without finishing (a panic): a last
+                        // short try.
+                        connected = false;
+                        self.deadline.get_or_insert(now + Duration::from_secs(2));
+                        retry_at = now;
+                    }
                 }
-                Err(RecvTimeoutError::Disconnected) => {}
+                messages.extend(receiver.try_iter());
+            } else {
+                std::thread::sleep(wait);
             }
-            messages.extend(receiver.try_iter());
             for message in messages {
                 match message {
                     Message::Row(row) => {
-                        if self.skip_through.is_none_or(|s| row.step > s) {
+                        if self.skip_live > 0 {
+                            self.skip_live -= 1;
+                        } else {
                             self.queue.push_back(Pending::Row(row));
                         }
                     }
@@ -313,12 +392,13 @@ impl Worker {
                         if let Some((step, summary)) = finish.summary {
                             self.queue.push_back(Pending::Summary(step, summary));
                         }
+                        // The status first: a run whose artifacts cannot be
+                        // stored still ends.
+                        self.queue.push_back(Pending::End(finish.status));
                         self.queue
                             .extend(finish.artifacts.into_iter().map(Pending::Artifact));
-                        if finish.ended {
-                            self.queue.push_back(Pending::End);
-                        }
-                        deadline = Some(Instant::now() + FINISH_WAIT);
+                        self.report.ended = finish.status == RunEnd::Finished;
+                        self.deadline = Some(Instant::now() + FINISH_WAIT);
                         retry_at = Instant::now();
                     }
                 }
@@ -330,7 +410,7 @@ impl Worker {
                         self.report.last_error = Some(e);
                         backoff = (backoff * 2).max(Duration::from_secs(1)).min(MAX_BACKOFF);
                         // Near the end, retry every half second.
-                        let pause = if deadline.is_some() {
+                        let pause = if self.deadline.is_some() {
                             Duration::from_millis(500)
                         } else {
                             backoff
@@ -339,7 +419,7 @@ impl Worker {
                     }
                 }
             }
-            if let Some(d) = deadline {
+            if let Some(d) = self.deadline {
                 if self.queue.is_empty() || Instant::now() >= d {
                     break;
                 }
@@ -366,52 +446,92 @@ impl Worker {
         }
     }
 
+    /// The time a request may take: the client's timeout, or what is left
+    /// before the deadline; `None` once it has passed.
+    fn time_left(&self) -> Option<Duration> {
+        match self.deadline {
+            None => Some(REQUEST_TIMEOUT),
+            Some(d) => {
+                let left = d.saturating_duration_since(Instant::now());
+                (!left.is_zero()).then(|| left.min(REQUEST_TIMEOUT))
+            }
+        }
+    }
+
+    /// Runs one request within the time left, counting what the server
+    /// refuses for good; `Ok(false)` for a refused item, to be dropped.
+    fn attempt(
+        &mut self,
+        request: impl FnOnce(&Client, Duration) -> std::result::Result<(), Failure>,
+    ) -> std::result::Result<bool, String> {
+        let Some(time) = self.time_left() else {
+            return Err("out of time at the end of the run".into());
+        };
+        match request(&self.client, time) {
+            Ok(()) => Ok(true),
+            Err(Failure::Refused(e)) => {
+                self.report.refused += 1;
+                self.report.last_error = Some(e);
+                Ok(false)
+            }
+            Err(Failure::Retry(e)) => Err(e),
+        }
+    }
+
     /// Sends the queue's head until it is empty or the server fails.
     fn send_queued(&mut self) -> std::result::Result<(), String> {
         self.ensure_run()?;
         while let Some(head) = self.queue.front() {
             match head {
                 Pending::Row(_) => {
-                    // Consecutive rows, up to MLflow's batch size.
+                    // Consecutive rows, up to MLflow's batch size (a row of
+                    // more metrics than that goes in parts).
                     let mut metrics = Vec::new();
                     let mut rows = 0;
                     let mut last_step = None;
                     for pending in &self.queue {
                         let Pending::Row(row) = pending else { break };
-                        if !metrics.is_empty() && metrics.len() + row.metrics.len() > BATCH_METRICS
-                        {
+                        if rows > 0 && metrics.len() + row.metrics.len() > BATCH_METRICS {
                             break;
                         }
                         metrics.extend(row.metrics.iter().map(|(k, v)| {
-                            json!({"key": k, "value": v, "timestamp": row.timestamp_ms, "step": row.step})
+                            json!({"key": mlflow_key(k), "value": v, "timestamp": row.timestamp_ms, "step": row.step})
                         }));
                         rows += 1;
                         last_step = Some(row.step);
                     }
-                    self.client
-                        .log_batch(&self.state.run_id, metrics, Vec::new())?;
+                    let run_id = self.state.run_id.clone();
+                    let mut all = true;
+                    for part in metrics.chunks(BATCH_METRICS) {
+                        all &= self
+                            .attempt(|c, t| c.log_batch(&run_id, part.to_vec(), Vec::new(), t))?;
+                    }
                     self.queue.drain(..rows);
-                    self.report.rows_sent += rows;
+                    if all {
+                        self.report.rows_sent += rows;
+                    }
+                    self.state.rows += rows as u64;
                     self.state.last_step = last_step;
                     let _ = self.state.write(&self.run_dir);
                 }
                 Pending::Summary(step, summary) => {
                     let timestamp = now_ms();
-                    let metrics = summary
+                    let metrics: Vec<Value> = summary
                         .iter()
-                        .map(|(k, v)| json!({"key": k, "value": v, "timestamp": timestamp, "step": step}))
+                        .map(|(k, v)| json!({"key": mlflow_key(k), "value": v, "timestamp": timestamp, "step": step}))
                         .collect();
-                    self.client
-                        .log_batch(&self.state.run_id, metrics, Vec::new())?;
+                    let run_id = self.state.run_id.clone();
+                    self.attempt(|c, t| c.log_batch(&run_id, metrics, Vec::new(), t))?;
                     self.queue.pop_front();
                 }
                 Pending::Artifact(path) => {
-                    self.client
-                        .upload_artifact(&self.state.artifact_uri, path)?;
+                    let (uri, path) = (self.state.artifact_uri.clone(), path.clone());
+                    self.attempt(|c, t| c.upload_artifact(&uri, &path, t))?;
                     self.queue.pop_front();
                 }
-                Pending::End => {
-                    self.client.set_status(&self.state.run_id, "FINISHED")?;
+                Pending::End(end) => {
+                    let (run_id, status) = (self.state.run_id.clone(), end.status());
+                    self.attempt(|c, t| c.set_status(&run_id, status, t))?;
                     self.queue.pop_front();
                 }
             }
@@ -422,32 +542,53 @@ impl Worker {
     /// Creates the experiment and the run on first contact (or reopens the
     /// run of `mlflow.json`), and logs the parameters once.
     fn ensure_run(&mut self) -> std::result::Result<(), String> {
+        let Some(time) = self.time_left() else {
+            return Err("out of time at the end of the run".into());
+        };
         if self.state.run_id.is_empty() {
-            let experiment_id = self.client.experiment_id(&self.target.experiment)?;
-            let (run_id, artifact_uri) =
-                self.client
-                    .create_run(&experiment_id, &self.target.run_name, &self.target.tags)?;
+            let experiment_id = self
+                .client
+                .experiment_id(&self.target.experiment, time)
+                .map_err(|f| f.text().to_string())?;
+            let (run_id, artifact_uri) = self
+                .client
+                .create_run(
+                    &experiment_id,
+                    &self.target.run_name,
+                    &self.target.tags,
+                    time,
+                )
+                .map_err(|f| f.text().to_string())?;
             self.state = MlflowState {
                 tracking_uri: self.target.tracking_uri.clone(),
                 experiment_id,
                 run_id,
                 artifact_uri,
                 params_logged: false,
-                last_step: None,
+                rows: self.state.rows,
+                last_step: self.state.last_step,
             };
             let _ = self.state.write(&self.run_dir);
         } else if self.reopened {
-            self.client.set_status(&self.state.run_id, "RUNNING")?;
+            let run_id = self.state.run_id.clone();
+            self.attempt(|c, t| c.set_status(&run_id, "RUNNING", t))?;
             self.reopened = false;
         }
         if !self.state.params_logged {
-            for chunk in self.target.params.chunks(BATCH_PARAMS) {
-                let params = chunk
-                    .iter()
-                    .map(|(k, v)| json!({"key": k, "value": v}))
-                    .collect();
-                self.client
-                    .log_batch(&self.state.run_id, Vec::new(), params)?;
+            let run_id = self.state.run_id.clone();
+            let chunks: Vec<Vec<Value>> = self
+                .target
+                .params
+                .chunks(BATCH_PARAMS)
+                .map(|chunk| {
+                    chunk
+                        .iter()
+                        .map(|(k, v)| json!({"key": mlflow_key(k), "value": v}))
+                        .collect()
+                })
+                .collect();
+            for params in chunks {
+                self.attempt(|c, t| c.log_batch(&run_id, Vec::new(), params, t))?;
             }
             self.state.params_logged = true;
             let _ = self.state.write(&self.run_dir);
@@ -456,11 +597,28 @@ impl Worker {
     }
 }
 
+/// `name` as MLflow accepts a metric or parameter key: letters, digits,
+/// `_ - . : /` and spaces; anything else becomes `_`.
+pub fn mlflow_key(name: &str) -> String {
+    name.chars()
+        .map(|c| {
+            if c.is_alphanumeric() || "_-.:/ ".contains(c) {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect()
+}
+
 /// The REST calls the tracker makes.
 struct Client {
     base: String,
     agent: ureq::Agent,
 }
+
+/// The longest any one request may take.
+const REQUEST_TIMEOUT: Duration = Duration::from_secs(5);
 
 impl Client {
     fn new(tracking_uri: &str) -> Self {
@@ -468,38 +626,58 @@ impl Client {
             base: tracking_uri.trim_end_matches('/').to_string(),
             agent: ureq::AgentBuilder::new()
                 .timeout_connect(Duration::from_secs(2))
-                .timeout(Duration::from_secs(5))
+                .timeout(REQUEST_TIMEOUT)
                 .build(),
         }
     }
 
-    fn post(&self, endpoint: &str, body: &Value) -> std::result::Result<Value, String> {
+    fn post(
+        &self,
+        endpoint: &str,
+        body: &Value,
+        time: Duration,
+    ) -> std::result::Result<Value, Failure> {
         let url = format!("{}/api/2.0/mlflow/{endpoint}", self.base);
         answer(
             self.agent
                 .post(&url)
+                .timeout(time)
                 .set("Content-Type", "application/json")
                 .send_string(&body.to_string()),
         )
     }
 
-    fn experiment_id(&self, name: &str) -> std::result::Result<String, String> {
+    fn experiment_by_name(
+        &self,
+        name: &str,
+        time: Duration,
+    ) -> std::result::Result<Value, Failure> {
         let url = format!("{}/api/2.0/mlflow/experiments/get-by-name", self.base);
-        let found = answer(self.agent.get(&url).query("experiment_name", name).call());
-        match found {
+        answer(
+            self.agent
+                .get(&url)
+                .timeout(time)
+                .query("experiment_name", name)
+                .call(),
+        )
+    }
+
+    fn experiment_id(&self, name: &str, time: Duration) -> std::result::Result<String, Failure> {
+        let missing = |f: &Failure| f.text().contains("RESOURCE_DOES_NOT_EXIST");
+        match self.experiment_by_name(name, time) {
             Ok(v) => id_at(&v, "/experiment/experiment_id"),
-            Err(e) if e.contains("RESOURCE_DOES_NOT_EXIST") => {
-                match self.post("experiments/create", &json!({ "name": name })) {
+            Err(f) if missing(&f) => {
+                match self.post("experiments/create", &json!({ "name": name }), time) {
                     Ok(v) => id_at(&v, "/experiment_id"),
                     // Another run of the grid created it first.
-                    Err(e) if e.contains("RESOURCE_ALREADY_EXISTS") => {
-                        let v = answer(self.agent.get(&url).query("experiment_name", name).call())?;
-                        id_at(&v, "/experiment/experiment_id")
-                    }
-                    Err(e) => Err(e),
+                    Err(f) if f.text().contains("RESOURCE_ALREADY_EXISTS") => id_at(
+                        &self.experiment_by_name(name, time)?,
+                        "/experiment/experiment_id",
+                    ),
+                    Err(f) => Err(f),
                 }
             }
-            Err(e) => Err(e),
+            Err(f) => Err(f),
         }
     }
 
@@ -508,10 +686,11 @@ impl Client {
         experiment_id: &str,
         run_name: &str,
         tags: &[(String, String)],
-    ) -> std::result::Result<(String, String), String> {
+        time: Duration,
+    ) -> std::result::Result<(String, String), Failure> {
         let tags: Vec<Value> = tags
             .iter()
-            .map(|(k, v)| json!({"key": k, "value": v}))
+            .map(|(k, v)| json!({"key": mlflow_key(k), "value": v}))
             .collect();
         let v = self.post(
             "runs/create",
@@ -521,6 +700,7 @@ impl Client {
                 "start_time": now_ms(),
                 "tags": tags,
             }),
+            time,
         )?;
         let run_id = id_at(&v, "/run/info/run_id")?;
         let artifact_uri = v
@@ -536,79 +716,113 @@ impl Client {
         run_id: &str,
         metrics: Vec<Value>,
         params: Vec<Value>,
-    ) -> std::result::Result<(), String> {
+        time: Duration,
+    ) -> std::result::Result<(), Failure> {
         self.post(
             "runs/log-batch",
             &json!({"run_id": run_id, "metrics": metrics, "params": params}),
+            time,
         )
         .map(|_| ())
     }
 
-    fn set_status(&self, run_id: &str, status: &str) -> std::result::Result<(), String> {
+    fn set_status(
+        &self,
+        run_id: &str,
+        status: &str,
+        time: Duration,
+    ) -> std::result::Result<(), Failure> {
         let mut body = json!({"run_id": run_id, "status": status});
-        if status == "FINISHED" {
+        if status != "RUNNING" {
             body["end_time"] = json!(now_ms());
         }
-        self.post("runs/update", &body).map(|_| ())
+        self.post("runs/update", &body, time).map(|_| ())
     }
 
     /// Uploads `path` into the run's artifacts: through the server's
     /// artifact proxy for an `mlflow-artifacts:` root (`mlflow server`'s
-    /// default), by copying for a local one.
-    fn upload_artifact(&self, artifact_uri: &str, path: &Path) -> std::result::Result<(), String> {
+    /// default), by copying for an absolute local one on a server on this
+    /// machine; any other store is refused.
+    fn upload_artifact(
+        &self,
+        artifact_uri: &str,
+        path: &Path,
+        time: Duration,
+    ) -> std::result::Result<(), Failure> {
         let name = path
             .file_name()
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_default();
-        let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let bytes = std::fs::read(path)
+            .map_err(|e| Failure::Refused(format!("{}: {e}", path.display())))?;
         if let Some(rest) = artifact_uri.strip_prefix("mlflow-artifacts:") {
+            // `mlflow-artifacts:/1/<run>/artifacts`, or with an authority,
+            // `mlflow-artifacts://host:port/1/<run>/artifacts`.
+            let rest = match rest.strip_prefix("//") {
+                Some(with_host) => with_host.split_once('/').map_or("", |(_, p)| p),
+                None => rest,
+            };
             let rest = rest.trim_start_matches('/');
             let url = format!(
                 "{}/api/2.0/mlflow-artifacts/artifacts/{rest}/{name}",
                 self.base
             );
-            answer(self.agent.put(&url).send_bytes(&bytes)).map(|_| ())
-        } else {
-            let folder = artifact_uri.strip_prefix("file://").unwrap_or(artifact_uri);
-            if folder.is_empty() || folder.contains("://") {
-                return Err(format!(
-                    "the run's artifact store `{artifact_uri}` is neither the server's \
-                     proxy (mlflow-artifacts:) nor a local folder"
-                ));
-            }
-            std::fs::create_dir_all(folder).map_err(|e| format!("{folder}: {e}"))?;
-            std::fs::write(Path::new(folder).join(&name), bytes)
-                .map_err(|e| format!("{folder}/{name}: {e}"))
+            return answer(self.agent.put(&url).timeout(time).send_bytes(&bytes)).map(|_| ());
         }
+        let folder = artifact_uri.strip_prefix("file://").unwrap_or(artifact_uri);
+        let local_server = ["http://127.0.0.1", "http://localhost", "http://[::1]"]
+            .iter()
+            .any(|p| self.base.starts_with(p));
+        if !folder.starts_with('/') || !local_server {
+            return Err(Failure::Refused(format!(
+                "the run's artifact store `{artifact_uri}` is neither the server's proxy \
+                 (mlflow-artifacts:, `mlflow server`'s default) nor an absolute folder of a \
+                 server on this machine"
+            )));
+        }
+        let refused = |e: std::io::Error| Failure::Refused(format!("{folder}/{name}: {e}"));
+        std::fs::create_dir_all(folder).map_err(refused)?;
+        std::fs::write(Path::new(folder).join(&name), bytes).map_err(refused)
     }
 }
 
-/// The JSON of a reply, or the error as text: MLflow's `error_code` and
-/// message, the HTTP status, or the transport's failure.
+/// The JSON of a reply, or why there is none: MLflow's `error_code` and
+/// message with the HTTP status (a 4xx other than 408 and 429 is a refusal),
+/// or the transport's failure.
 fn answer(
     reply: std::result::Result<ureq::Response, ureq::Error>,
-) -> std::result::Result<Value, String> {
+) -> std::result::Result<Value, Failure> {
     match reply {
         Ok(response) => {
-            let text = response.into_string().map_err(|e| e.to_string())?;
+            let text = response
+                .into_string()
+                .map_err(|e| Failure::Retry(e.to_string()))?;
             if text.trim().is_empty() {
                 return Ok(Value::Null);
             }
-            serde_json::from_str(&text).map_err(|e| format!("unreadable reply: {e}"))
+            serde_json::from_str(&text)
+                .map_err(|e| Failure::Retry(format!("unreadable reply: {e}")))
         }
         Err(ureq::Error::Status(code, response)) => {
-            let text = response.into_string().unwrap_or_default();
-            Err(format!("HTTP {code}: {}", text.trim()))
+            let text = format!(
+                "HTTP {code}: {}",
+                response.into_string().unwrap_or_default().trim()
+            );
+            if (400..500).contains(&code) && code != 408 && code != 429 {
+                Err(Failure::Refused(text))
+            } else {
+                Err(Failure::Retry(text))
+            }
         }
-        Err(e) => Err(e.to_string()),
+        Err(e) => Err(Failure::Retry(e.to_string())),
     }
 }
 
-fn id_at(v: &Value, pointer: &str) -> std::result::Result<String, String> {
+fn id_at(v: &Value, pointer: &str) -> std::result::Result<String, Failure> {
     v.pointer(pointer)
         .and_then(Value::as_str)
         .map(str::to_string)
-        .ok_or_else(|| format!("the reply lacks {pointer}: {v}"))
+        .ok_or_else(|| Failure::Retry(format!("the reply lacks {pointer}: {v}")))
 }
 
 fn now_ms() -> i64 {
@@ -636,6 +850,7 @@ fn rows_from_csv(run_dir: &Path) -> Vec<Row> {
                 .zip(&cells)
                 .skip(1)
                 .filter_map(|(c, v)| Some((c.to_string(), v.parse::<f64>().ok()?)))
+                .filter(|(_, v)| v.is_finite())
                 .collect();
             Some(Row {
                 step,
@@ -787,7 +1002,7 @@ mod tests {
             started.elapsed() < Duration::from_millis(100),
             "rows never wait"
         );
-        let report = tracker.finish(None, Vec::new(), true);
+        let report = tracker.finish(None, Vec::new(), RunEnd::Finished);
         assert!(started.elapsed() < FINISH_WAIT + Duration::from_secs(3));
         assert_eq!((report.rows_sent, report.rows_unsent), (0, 3));
         assert_eq!(report.unsent_steps, Some((100, 300)));

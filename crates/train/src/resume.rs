@@ -91,6 +91,8 @@ pub fn resume(options: &TrainOptions, overrides: &[String]) -> Result<Outcome> {
         )));
     }
     options.check_pause(step)?;
+    // A tracker without a server is refused before the log is cut back.
+    crate::tracking::tracking_uri(&config)?;
     let mut run = Run::build(config, dir)?;
     run.agent.load_state(&saved.agent)?;
     saved.load_replay(&mut run.replay)?;

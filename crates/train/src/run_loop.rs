@@ -60,10 +60,13 @@ impl Run {
                             self.dir.join(run_dir::CONFIG),
                             self.dir.join(run_dir::SUMMARY),
                         ],
-                        true,
+                        crate::mlflow::RunEnd::Finished,
                     )
                 }
-                _ => tracker.finish(None, Vec::new(), false),
+                Ok(Outcome::Stopped { .. }) => {
+                    tracker.finish(None, Vec::new(), crate::mlflow::RunEnd::Stopped)
+                }
+                Err(_) => tracker.finish(None, Vec::new(), crate::mlflow::RunEnd::Failed),
             };
             if let Some(warning) = report.warning(&uri) {
                 eprintln!("warning: {warning}");

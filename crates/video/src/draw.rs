@@ -84,20 +84,24 @@ pub fn draw_scene(scene: &Scene, step_cost: f64, rgb: &mut [u8], size: u32) -> R
     root.fill(&BACKGROUND).map_err(plot_error)?;
     if let Some(spacing) = scene.grid.filter(|s| *s > 0.0) {
         let [x0, x1, y0, y1] = scene.window;
-        let (lo, hi) = (x0.min(y0) - spacing, x1.max(y1) + spacing);
-        let mut v = (lo / spacing).floor() * spacing;
-        while v <= hi {
-            for (a, b) in [
-                ([v, y0 - spacing], [v, y1 + spacing]),
-                ([x0 - spacing, v], [x1 + spacing, v]),
-            ] {
-                root.draw(&PathElement::new(
-                    vec![projection.pixel(a), projection.pixel(b)],
-                    GRID.stroke_width(1),
-                ))
-                .map_err(plot_error)?;
-            }
-            v += spacing;
+        let lines = |lo: f64, hi: f64| {
+            let first = (lo / spacing).floor() as i64;
+            let last = (hi / spacing).ceil() as i64;
+            (first..=last).map(move |i| i as f64 * spacing)
+        };
+        for x in lines(x0, x1) {
+            root.draw(&PathElement::new(
+                vec![projection.pixel([x, y0]), projection.pixel([x, y1])],
+                GRID.stroke_width(1),
+            ))
+            .map_err(plot_error)?;
+        }
+        for y in lines(y0, y1) {
+            root.draw(&PathElement::new(
+                vec![projection.pixel([x0, y]), projection.pixel([x1, y])],
+                GRID.stroke_width(1),
+            ))
+            .map_err(plot_error)?;
         }
     }
     for item in &scene.items {

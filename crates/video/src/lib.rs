@@ -20,10 +20,13 @@ pub use recorder::{Caption, Format, Recorder, VideoInfo, VideoSettings};
 
 use aec_core::{Env, Error, Result};
 
-/// Adds the frame of `env`'s state after the step `caption` describes; an
-/// error when the environment shows nothing, so that a video is never
-/// silently empty.
+/// Adds the frame of `env`'s state after the step `caption` describes (the
+/// environment renders only the steps the stride keeps); an error when the
+/// environment shows nothing, so that a video is never silently empty.
 pub fn record_step(recorder: &mut Recorder, env: &mut dyn Env, caption: &Caption) -> Result<()> {
+    if !recorder.wants(caption.step) {
+        return Ok(());
+    }
     let view = env.view()?.ok_or_else(|| {
         Error::Video(
             "this environment shows no view to record; the native tasks draw their \

@@ -214,6 +214,13 @@ impl Recorder {
         })
     }
 
+    /// Whether the frame after episode step `step` (from 1) is kept: the
+    /// environment need not render the others. Before the first frame the
+    /// stride is not known yet, and every step is wanted.
+    pub fn wants(&self, step: usize) -> bool {
+        self.sink.is_none() || step.saturating_sub(1).is_multiple_of(self.frame_every)
+    }
+
     /// Adds the frame of `view` after the step `caption` describes, unless
     /// the stride skips that step. Every frame must have the size of the
     /// first.
@@ -304,6 +311,7 @@ impl Recorder {
     }
 
     fn write_frame(&mut self) -> Result<()> {
+        let delay = self.next_delay();
         match self.sink.as_mut().expect("started") {
             Sink::Gif(encoder) => {
                 // Only the rectangle that changed since the last frame is
@@ -327,7 +335,7 @@ impl Recorder {
                 frame.left = gif_side(left as u32)?;
                 frame.top = gif_side(top as u32)?;
                 frame.dispose = gif::DisposalMethod::Keep;
-                frame.delay = (100.0 / self.fps).round().max(2.0) as u16;
+                frame.delay = delay;
                 encoder.write_frame(&frame).map_err(gif_error)?;
                 self.previous.clone_from(&self.rgb);
                 Ok(())
@@ -341,6 +349,16 @@ impl Recorder {
         }
     }
 
+    /// The delay of the next GIF frame in centiseconds: the rounding of
+    /// every frame's end time, so that the delays add up to real time (at
+    /// 41.7 frames a second, 2, 3, 2, 3, 2, … centiseconds), and never
+    /// under GIF's 2.
+    fn next_delay(&self) -> u16 {
+        let end = |frames: usize| (100.0 * frames as f64 / self.fps).round();
+        let delay = end(self.frames + 1) - end(self.frames);
+        delay.max(2.0) as u16
+    }
+
     /// Frames written so far.
     pub fn frames(&self) -> usize {
         self.frames
@@ -348,7 +366,7 @@ impl Recorder {
 
     /// Completes the file and says what it holds. A video with no frame is
     /// an error: the episode showed nothing.
-    pub fn finish(self) -> Result<VideoInfo> {
+    pub fn finish(mut self) -> Result<VideoInfo> {
         let info = VideoInfo {
             path: self.path.clone(),
             format: self.format,
@@ -356,9 +374,13 @@ impl Recorder {
             width: self.width,
             height: self.height,
             frame_every: self.frame_every,
-            fps: self.fps,
+            fps: match self.format {
+                // GIF's delays are at least 2 cs.
+                Format::Gif => self.fps.min(GIF_MAX_FPS),
+                Format::Mp4 => self.fps,
+            },
         };
-        match self.sink {
+        match self.sink.take() {
             None => {
                 return Err(Error::Video(format!(
                     "{}: no frame to write; the environment shows no view \
@@ -422,6 +444,23 @@ fn changed_rectangle(
         return (0, 0, 1, 1);
     }
     (left, top, right - left + 1, bottom - top + 1)
+}
+
+/// A recorder dropped before [`Recorder::finish`] (the episode failed)
+/// leaves no file that looks complete: ffmpeg is stopped and waited for,
+/// and the partial file removed.
+impl Drop for Recorder {
+    fn drop(&mut self) {
+        match self.sink.take() {
+            None => return,
+            Some(Sink::Mp4(mut child)) => {
+                let _ = child.kill();
+                let _ = child.wait();
+            }
+            Some(Sink::Gif(encoder)) => drop(encoder),
+        }
+        let _ = std::fs::remove_file(&self.path);
+    }
 }
 
 fn gif_side(pixels: u32) -> Result<u16> {

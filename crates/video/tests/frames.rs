@@ -255,3 +255,45 @@ fn bad_names_and_an_env_without_a_view_are_refused_clearly() {
     let err = empty.finish().unwrap_err().to_string();
     assert!(err.contains("no frame"), "{err}");
 }
+
+#[test]
+fn gif_delays_add_up_to_real_time_and_a_dropped_recorder_leaves_no_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("mujoco.gif");
+    let pixels = View::Pixels(aec_core::Pixels {
+        width: 8,
+        height: 8,
+        rgb: vec![40; 8 * 8 * 3],
+        fps: 125.0,
+    });
+    let mut recorder = Recorder::create(&path, VideoSettings::default()).unwrap();
+    for step in 1..=12 {
+        if recorder.wants(step) {
+            let caption = Caption {
+                step,
+                ..Default::default()
+            };
+            recorder.frame(&pixels, &caption).unwrap();
+        }
+    }
+    // Every third of 125 steps a second: a frame each 2.4 cs, so the
+    // delays round each frame's end time: 2, 5, 7, 10 → 2, 3, 2, 3.
+    assert!(!recorder.wants(2) && recorder.wants(4));
+    let info = recorder.finish().unwrap();
+    assert_eq!(info.frames, 4);
+    let mut decoder = gif::DecodeOptions::new()
+        .read_info(std::fs::File::open(&path).unwrap())
+        .unwrap();
+    let mut delays = Vec::new();
+    while let Some(frame) = decoder.read_next_frame().unwrap() {
+        delays.push(frame.delay);
+    }
+    assert_eq!(delays, vec![2, 3, 2, 3]);
+
+    let partial = dir.path().join("partial.gif");
+    let mut recorder = Recorder::create(&partial, VideoSettings::default()).unwrap();
+    recorder.frame(&pixels, &Caption::default()).unwrap();
+    assert!(partial.exists());
+    drop(recorder);
+    assert!(!partial.exists(), "an episode that failed leaves no video");
+}

@@ -104,14 +104,19 @@ fn tracking_defaults(grid: &str, entry: &super::manifest::RunEntry) -> aec_train
 /// Removes what a start that never reached a checkpoint wrote, keeping the
 /// grid's log: the run starts again from step 0.
 fn clear_unfinished_start(dir: &Path) -> anyhow::Result<()> {
-    for file in ["config.yaml", "metrics.csv"] {
+    for file in [
+        "config.yaml",
+        "metrics.csv",
+        "mlflow.json",
+        "mlflow.json.tmp",
+    ] {
         match std::fs::remove_file(dir.join(file)) {
             Ok(()) => {}
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
             Err(e) => return Err(e.into()),
         }
     }
-    for folder in ["tb", "checkpoints"] {
+    for folder in ["tb", "checkpoints", "videos"] {
         if dir.join(folder).is_dir() {
             std::fs::remove_dir_all(dir.join(folder))?;
         }
