@@ -24,7 +24,16 @@ def resume_run(
     callback: Optional[Callable[[int, Dict[str, float]], Any]],
     quiet: bool,
 ) -> Tuple[str, str]: ...
-def evaluate_run(run_dir: str, episodes: Optional[int], checkpoint: Optional[int], policy: str) -> str: ...
+def evaluate_run(
+    run_dir: str,
+    episodes: Optional[int],
+    checkpoint: Optional[int],
+    policy: str,
+    video: Optional[str],
+    video_size: int,
+    frame_every: Optional[int],
+    speed: float,
+) -> str: ...
 def export_policy(run_dir: str, files: List[Tuple[str, str]], checkpoint: Optional[int], gaussian: bool) -> str: ...
 def policy_numbers(
     run_dir: str, checkpoint: Optional[int], observations: Optional[List[List[float]]], rows: Optional[int]
