@@ -45,12 +45,7 @@ pub const RESUMABLE_KEYS: &[&str] = &[
 /// Whether a resumed run may change `key`: a key of [`RESUMABLE_KEYS`] or
 /// under one.
 pub fn is_resumable(key: &str) -> bool {
-    RESUMABLE_KEYS.iter().any(|k| {
-        key == *k
-            || key
-                .strip_prefix(k)
-                .is_some_and(|rest| rest.starts_with('.'))
-    })
+    config::is_at_or_under(key, RESUMABLE_KEYS)
 }
 
 /// Continues the run in `options.run_dir` from its newest checkpoint that

@@ -228,27 +228,21 @@ impl Recorder {
         if self.sink.is_none() {
             self.start(view)?;
         }
-        if !caption
-            .step
-            .saturating_sub(1)
-            .is_multiple_of(self.frame_every)
-        {
+        if !self.wants(caption.step) {
             return Ok(());
         }
-        let (width, height) = match view {
+        let (width, height) = self.frame_size(view);
+        match view {
             View::Scene(scene) => {
-                let size = self.settings.scene_size;
-                self.rgb.resize(size as usize * size as usize * 3, 0);
-                draw_scene(scene, caption.step_cost, &mut self.rgb, size)?;
-                (size, size)
+                self.rgb.resize(width as usize * height as usize * 3, 0);
+                draw_scene(scene, caption.step_cost, &mut self.rgb, width)?;
             }
             View::Pixels(pixels) => {
                 pixels.check()?;
                 self.rgb.clear();
                 self.rgb.extend_from_slice(&pixels.rgb);
-                (pixels.width, pixels.height)
             }
-        };
+        }
         if (width, height) != (self.width, self.height) {
             return Err(Error::Video(format!(
                 "{}: a frame of {width}×{height} pixels after frames of {}×{}",
@@ -263,11 +257,16 @@ impl Recorder {
         Ok(())
     }
 
-    fn start(&mut self, view: &View) -> Result<()> {
-        let (width, height) = match view {
+    /// The size of `view`'s frame: a drawn scene's is the settings' square.
+    fn frame_size(&self, view: &View) -> (u32, u32) {
+        match view {
             View::Scene(_) => (self.settings.scene_size, self.settings.scene_size),
             View::Pixels(p) => (p.width, p.height),
-        };
+        }
+    }
+
+    fn start(&mut self, view: &View) -> Result<()> {
+        let (width, height) = self.frame_size(view);
         let step_fps = view.fps() * self.settings.speed;
         if !(step_fps.is_finite() && step_fps > 0.0) {
             return Err(Error::Video(format!(

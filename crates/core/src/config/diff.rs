@@ -3,6 +3,18 @@
 
 use crate::check;
 
+/// Whether the key path `key` is one of `roots` or lies under one
+/// (`train.mlflow.tags.team` under `train.mlflow`): how a list of keys that
+/// may differ names whole blocks.
+pub fn is_at_or_under(key: &str, roots: &[&str]) -> bool {
+    roots.iter().any(|root| {
+        key == *root
+            || key
+                .strip_prefix(root)
+                .is_some_and(|rest| rest.starts_with('.'))
+    })
+}
+
 /// Every key path at which two config trees differ, with both values as
 /// YAML (`null` where a key is absent), in key order. Mappings are compared key
 /// by key; any other values as wholes.
@@ -52,6 +64,17 @@ fn diff_at(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_key_is_at_or_under_a_root_only_across_a_dot() {
+        let roots = ["train.mlflow", "seed"];
+        assert!(is_at_or_under("train.mlflow", &roots));
+        assert!(is_at_or_under("train.mlflow.tags.team", &roots));
+        assert!(is_at_or_under("seed", &roots));
+        assert!(!is_at_or_under("train.mlflow_x", &roots));
+        assert!(!is_at_or_under("seeds", &roots));
+        assert!(!is_at_or_under("train", &roots));
+    }
 
     #[test]
     fn differences_name_every_changed_leaf_by_its_full_path() {

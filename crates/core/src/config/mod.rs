@@ -22,7 +22,7 @@ pub mod errors;
 pub mod load;
 pub mod schema;
 
-pub use diff::differences;
+pub use diff::{differences, is_at_or_under};
 pub use errors::deserialize_at_path;
 pub use load::{clone_via_yaml, load, load_tree, Source};
 pub use schema::{MlflowConfig, RunConfig, Tracker, TrainConfig};

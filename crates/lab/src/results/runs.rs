@@ -262,9 +262,7 @@ pub const CELL_FREE_KEYS: [&str; 7] = [
 /// Whether configs may differ at `key` within one cell: a key of
 /// [`CELL_FREE_KEYS`] or under one.
 pub fn is_cell_free(key: &str) -> bool {
-    CELL_FREE_KEYS
-        .iter()
-        .any(|free| key == *free || key.strip_prefix(free).is_some_and(|r| r.starts_with('.')))
+    aec_core::config::is_at_or_under(key, &CELL_FREE_KEYS)
 }
 
 /// Refuses to pool runs that are not seeds of one experiment: within each
