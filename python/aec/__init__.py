@@ -195,8 +195,6 @@ def evaluate(
     """
     if episodes is not None and episodes < 1:
         raise ConfigError(f"episodes = {episodes} is out of range: expected at least 1")
-    if video is not None and episodes is None:
-        episodes = 1
     return json.loads(
         _aec.evaluate_run(
             os.fspath(run_dir),

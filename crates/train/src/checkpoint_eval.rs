@@ -16,7 +16,8 @@ use crate::summary::EvalSummary;
 /// What `aec eval` evaluates.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct EvalRequest {
-    /// Episodes (default: the run's `train.eval_episodes`); at least 1.
+    /// Episodes (default: the run's `train.eval_episodes`, or 1 for a
+    /// video); at least 1.
     pub episodes: Option<usize>,
     /// The checkpoint of this step (default: the newest that verifies).
     pub checkpoint: Option<u64>,
@@ -60,7 +61,10 @@ pub fn evaluate_checkpoint(run_dir: &Path, request: EvalRequest) -> Result<Check
         mut run,
     } = RestoredPolicy::load(run_dir, request.checkpoint)?;
     let plan = EvalPlan {
-        episodes: request.episodes.unwrap_or(run.eval_plan.episodes),
+        episodes: request.episodes.unwrap_or(match request.video {
+            Some(_) => 1,
+            None => run.eval_plan.episodes,
+        }),
         ..run.eval_plan
     };
     let (mode, policy) = if request.stochastic {

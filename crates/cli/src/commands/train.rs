@@ -115,7 +115,7 @@ pub fn eval(args: EvalArgs) -> anyhow::Result<()> {
     let result = run::evaluate(
         &args.run_dir,
         aec_train::EvalRequest {
-            episodes: args.episodes.or(args.video.as_ref().map(|_| 1)),
+            episodes: args.episodes,
             checkpoint: args.checkpoint,
             stochastic: aec_train::Policy::from(args.policy).is_stochastic(),
             video: args.video.map(|path| {
