@@ -85,7 +85,10 @@ fn a_python_exception_in_step_is_an_error_with_its_traceback_and_the_run_is_kept
         &run,
         &[],
     ));
-    assert!(stderr.contains("step: Python raised"), "{stderr}");
+    assert!(
+        stderr.contains("at step 55: gymnasium `AecFaulty-v0`: step (after 54 steps of this env): Python raised"),
+        "{stderr}"
+    );
     assert!(
         stderr.contains("Traceback (most recent call last)"),
         "{stderr}"
@@ -114,7 +117,10 @@ fn a_python_exception_in_reset_is_an_error_with_its_traceback() {
         &dir.path().join("run"),
         &[],
     ));
-    assert!(stderr.contains("reset: Python raised"), "{stderr}");
+    assert!(
+        stderr.contains("reset (after 0 steps of this env): Python raised"),
+        "{stderr}"
+    );
     assert!(
         stderr.contains("ValueError: the arena could not be built"),
         "{stderr}"
@@ -195,7 +201,173 @@ fn a_missing_python_stack_says_what_to_run() {
         .output()
         .unwrap();
     let stderr = failed(&out);
-    // numpy may come from the system's own packages; gymnasium never does.
-    assert!(stderr.contains("is missing or broken in"), "{stderr}");
+    assert!(
+        stderr.contains(&format!(
+            "the gym venv's Python ({}) `{}` cannot be started",
+            empty_venv.display(),
+            empty_venv.join("bin/python").display()
+        )),
+        "{stderr}"
+    );
     assert!(stderr.contains("scripts/setup"), "{stderr}");
+}
+
+/// The pids of `parent`'s child processes, oldest first.
+fn children(parent: u32) -> Vec<u32> {
+    let mut pids: Vec<u32> = std::fs::read_dir(format!("/proc/{parent}/task"))
+        .into_iter()
+        .flatten()
+        .flatten()
+        .filter_map(|task| std::fs::read_to_string(task.path().join("children")).ok())
+        .flat_map(|list| {
+            list.split_whitespace()
+                .filter_map(|p| p.parse().ok())
+                .collect::<Vec<u32>>()
+        })
+        .collect();
+    pids.sort_unstable();
+    pids
+}
+
+/// A run of 1 200 steps on the well-behaved faulty env (it never fails)
+/// with a checkpoint every 100 steps, started in the background.
+fn spawn_long_run(run: &Path, extra: &[&str]) -> std::process::Child {
+    aec()
+        .arg("train")
+        .arg(
+            PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+                .join("../examples/configs/point_run/sac.yaml"),
+        )
+        .args(["--quiet", "--out"])
+        .arg(run)
+        .args(["--set", &format!("env={FAULTY}, kwargs: {{mode: none}}}}")])
+        .args([
+            "--set",
+            "train.steps=1200",
+            "--set",
+            "train.warmup_steps=100",
+            "--set",
+            "train.log_every=50",
+            "--set",
+            "train.checkpoint_every=100",
+            "--set",
+            "train.eval_every=0",
+            "--set",
+            "agent.actor.hidden=[8, 8]",
+            "--set",
+            "agent.reward_critic.ensemble.hidden=[8, 8]",
+        ])
+        .args(extra)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
+#[test]
+fn a_worker_killed_with_sigkill_stops_the_run_with_a_named_error_and_resume_finishes_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("run");
+    let child = spawn_long_run(&run, &[]);
+    let checkpoint = run.join("checkpoints/step_000000000200/manifest.json");
+    let started = std::time::Instant::now();
+    while !checkpoint.is_file() {
+        assert!(
+            started.elapsed().as_secs() < 120,
+            "no checkpoint at step 200"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    // The training env's worker is the first the trainer started.
+    let worker = children(child.id())[0];
+    assert!(Command::new("kill")
+        .args(["-9", &worker.to_string()])
+        .status()
+        .unwrap()
+        .success());
+    let out = child.wait_with_output().unwrap();
+    let stderr = failed(&out);
+    assert!(
+        stderr.contains("gymnasium `AecFaulty-v0`: step (after"),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains(&format!(
+            "its worker process (pid {worker}) was killed by signal 9 (SIGKILL)"
+        )),
+        "{stderr}"
+    );
+    assert!(stderr.contains("at step "), "{stderr}");
+
+    let resumed = aec()
+        .arg("resume")
+        .arg(&run)
+        .arg("--quiet")
+        .output()
+        .unwrap();
+    assert!(
+        resumed.status.success(),
+        "{}",
+        String::from_utf8_lossy(&resumed.stderr)
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["steps"], 1200);
+}
+
+#[test]
+fn with_restart_on_crash_a_segfaulting_worker_is_replaced_and_the_run_finishes() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("run");
+    let once = dir.path().join("crashed-once");
+    let out = train(
+        &format!(
+            "{FAULTY}, restart_on_crash: 1, kwargs: {{mode: segfault, fail_at: 30, once_file: {}}}}}",
+            once.display()
+        ),
+        &run,
+        &[],
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(once.is_file(), "the env never crashed");
+    assert!(
+        stderr.contains("was killed by signal 11 (SIGSEGV)"),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains("the worker was restarted (1 so far in this run)"),
+        "{stderr}"
+    );
+    let csv = std::fs::read_to_string(run.join("metrics.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let column = header
+        .iter()
+        .position(|c| *c == "env/restarts")
+        .expect("an env/restarts column");
+    let restarts: Vec<&str> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(column).unwrap())
+        .filter(|v| !v.is_empty())
+        .collect();
+    // Rows every 10 steps (the final evaluation's row has none): 0 before
+    // the crash at step 30, 1 from then on.
+    assert_eq!(restarts.first(), Some(&"0"), "{csv}");
+    assert_eq!(restarts.last(), Some(&"1"), "{csv}");
+    // The lost step stored nothing, but the run still counts 300 steps.
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["steps"], 300);
+}
+
+#[test]
+fn worker_keys_are_refused_with_in_process() {
+    refused_before_training(
+        "{type: gymnasium, id: Hopper-v4, process: in_process, restart_on_crash: 2, wrapper: {type: velocity}}",
+        &["env.restart_on_crash", "applies to env workers only, but `process` is in_process"],
+    );
+    refused_before_training(
+        "{type: gymnasium, id: Hopper-v4, process: sideways, wrapper: {type: velocity}}",
+        &["env.process", "sideways", "worker", "in_process"],
+    );
 }

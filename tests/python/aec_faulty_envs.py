@@ -1,17 +1,24 @@
 """Gymnasium environments that misbehave on purpose, for the bridge's error
 tests. Importing this module registers them."""
 
+import ctypes
+import os
+
 import gymnasium
 import numpy as np
 
 
 class Faulty(gymnasium.Env):
     """A 3-D point that fails at step `fail_at`: by raising, by returning
-    NaN in its observation, inf as its reward or NaN as its cost, or (reset)
-    by raising at once."""
+    NaN in its observation, inf as its reward or NaN as its cost, by
+    crashing its process (`segfault`, or `exit` with status 3), or (reset)
+    by raising at once. With `once_file`, it fails only if that file does
+    not exist yet, and makes it as it fails: once per test, across the
+    processes of restarted workers."""
 
-    def __init__(self, mode="raise", fail_at=50):
+    def __init__(self, mode="raise", fail_at=50, once_file=None):
         self.mode, self.fail_at, self.t = mode, fail_at, 0
+        self.once_file = once_file
         self.observation_space = gymnasium.spaces.Box(-np.inf, np.inf, (3,), np.float64)
         self.action_space = gymnasium.spaces.Box(-1.0, 1.0, (2,), np.float32)
 
@@ -25,9 +32,18 @@ class Faulty(gymnasium.Env):
     def step(self, action):
         self.t += 1
         obs = np.full(3, 0.1 * self.t)
-        if self.t == self.fail_at and self.mode == "raise":
-            raise RuntimeError(f"the simulator diverged at step {self.t}")
         failing = self.t == self.fail_at
+        if failing and self.once_file is not None:
+            if os.path.exists(self.once_file):
+                failing = False
+            else:
+                open(self.once_file, "w").close()
+        if failing and self.mode == "raise":
+            raise RuntimeError(f"the simulator diverged at step {self.t}")
+        if failing and self.mode == "segfault":
+            ctypes.string_at(0)
+        if failing and self.mode == "exit":
+            os._exit(3)
         if failing and self.mode == "nan":
             obs[1] = np.nan
         reward = np.inf if failing and self.mode == "inf_reward" else float(action[0])

@@ -62,6 +62,13 @@ pub fn metrics_page() -> String {
         let meaning = names::describe(name).expect("every public metric is described");
         let _ = writeln!(page, "| `{name}` | {meaning} |");
     }
+    let _ = writeln!(
+        page,
+        "\nA run whose env may restart its worker (`env.restart_on_crash` > 0) has one \
+         more column after these:\n\n| name | meaning |\n|---|---|\n| `{}` | {} |",
+        names::ENV_RESTARTS,
+        names::describe(names::ENV_RESTARTS).expect("described")
+    );
     page.push_str(
         "\n## Ensemble spread\n\nEvery critic whose ensemble pools more than one value logs how far its\n\
          members disagree at each update's target pairs, under its slot\n\

@@ -192,6 +192,14 @@ pub trait Env: Send + Debug {
         None
     }
 
+    /// Whether a failure of the environment can end just the episode in
+    /// progress ([`crate::Error::EpisodeInterrupted`]) rather than the
+    /// run: a gymnasium env whose worker is restarted on a crash. The
+    /// trainer then logs `env/restarts`.
+    fn may_restart(&self) -> bool {
+        false
+    }
+
     /// A snapshot of the episode in progress and of the random generator,
     /// for checkpoints. `None` (the default) means the environment cannot
     /// be saved mid-episode; a resumed run then starts a new episode there.

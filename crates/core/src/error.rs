@@ -95,6 +95,13 @@ pub enum Error {
     #[error("environment: {0}")]
     Env(String),
 
+    /// The episode in progress was lost: the environment's worker process
+    /// failed and was replaced (`env.restart_on_crash`). The env is ready
+    /// for a reset; the message says what happened. A trainer ends the
+    /// episode as truncated and goes on; anything else treats it as an error.
+    #[error("environment: {0}")]
+    EpisodeInterrupted(String),
+
     /// A video frame could not be drawn or encoded, or its encoder is
     /// missing.
     #[error("video: {0}")]

@@ -80,6 +80,9 @@ pub mod names {
     pub const ENTROPY_ALPHA: &str = "entropy/alpha";
     /// Environment steps per second since the last row.
     pub const PERF_STEPS_PER_S: &str = "perf/steps_per_s";
+    /// Env workers replaced after a crash so far in the run; a column only
+    /// of runs whose env may restart ([`crate::Env::may_restart`]).
+    pub const ENV_RESTARTS: &str = "env/restarts";
 
     /// Every public name, in the column order of `metrics.csv`.
     pub const ALL: &[&str] = &[
@@ -198,6 +201,7 @@ pub mod names {
             PROBE_C_BIAS_SE => "the standard error of `probe/c_bias` across the probe's rollouts (logged when it has several)",
             ENTROPY_ALPHA => "SAC's and TQC's entropy coefficient α",
             PERF_STEPS_PER_S => "environment steps per second over the interval, updates included",
+            ENV_RESTARTS => "env workers replaced after a crash so far in the run (`env.restart_on_crash`); a column only when the env may restart",
             _ => return None,
         })
     }
@@ -256,7 +260,7 @@ mod tests {
 
     #[test]
     fn every_public_name_has_a_description_and_unknown_names_none() {
-        for name in names::ALL {
+        for name in names::ALL.iter().chain([&names::ENV_RESTARTS]) {
             assert!(
                 names::describe(name).is_some(),
                 "`{name}` has no description"

@@ -1,14 +1,21 @@
-"""Helpers the aec gymnasium bridge runs in its embedded interpreter.
+"""The Python side of the aec gymnasium bridge.
 
-Everything per step happens in Rust; these functions cover what is rare
-(making an environment, reading its spaces, placing a robot at a reset) and
-the two work-arounds safety-gymnasium 1.0.0 needs on Python 3.11.
+It runs either in the interpreter the bridge embeds (`env.process:
+in_process`) or as the main program of an env worker process
+(`env.process: worker`, see `serve`). Both step through `Stepper`, which
+packs what the bridge reads from a step into one `bytes` of a fixed layout
+(the Rust side's `protocol.rs`), so the two ways give the same values.
+It also holds the two work-arounds safety-gymnasium 1.0.0 needs on Python
+3.11.
 """
 
 import dataclasses
 import importlib
 import json
+import math
 import os
+import struct
+import sys
 import traceback
 
 # MuJoCo picks its OpenGL back end when it is first imported. Headless
@@ -169,3 +176,182 @@ def raw_step_loop(env, steps, seed):
         if terminated or truncated:
             env.reset()
     return time.perf_counter() - started
+
+
+# What a step reply starts with: reward, cost (NaN when the env has none of
+# its own), terminated, truncated. Then the observation (float64 each), one
+# presence byte and one float64 per info key asked for, and the root's
+# (x, y) when asked for. A reset reply is the observation and the position.
+STEP_HEADER = struct.Struct("<ddBB")
+
+
+class Stepper:
+    """One environment, and what the bridge reads from its steps.
+
+    `spec` is the JSON the Rust side writes (`MakeSpec` and the cost
+    wrapper's needs): kind, id, kwargs_json, max_episode_steps, imports,
+    render, info_keys, optional_info_keys, position.
+    """
+
+    def __init__(self, spec_json):
+        spec = json.loads(spec_json)
+        self.env = make(
+            spec["kind"],
+            spec["id"],
+            spec["kwargs_json"],
+            spec["max_episode_steps"],
+            spec["imports"],
+            spec["render"],
+        )
+        self.safety = spec["kind"] == "safety_gymnasium"
+        self.keys = [(k, True) for k in spec["info_keys"]]
+        self.keys += [(k, False) for k in spec["optional_info_keys"]]
+        self.position = spec["position"]
+        self.obs_dim = None
+
+    def describe(self):
+        """The spaces (each `[shape, low, high]`, or `{"error": ...}` for a
+        space the bridge cannot use), the time limit and `unwrapped.dt`, as
+        JSON."""
+
+        def space(name):
+            try:
+                shape, low, high = describe_box(getattr(self.env, name))
+            except Exception as error:  # the Rust side names the space
+                return {"error": str(error)}
+            # JSON has no infinity: unbounded ends travel as "inf" / "-inf".
+            def bounds(values):
+                return [v if math.isfinite(v) else str(v) for v in values]
+
+            return [list(shape), bounds(low), bounds(high)]
+
+        observation = space("observation_space")
+        if isinstance(observation, list) and len(observation[0]) == 1:
+            self.obs_dim = observation[0][0]
+        dt = getattr(self.env.unwrapped, "dt", None)
+        try:
+            dt = float(dt) if dt is not None else 0.0
+        except (TypeError, ValueError):
+            dt = 0.0
+        return json.dumps(
+            {
+                "observation_space": observation,
+                "action_space": space("action_space"),
+                "time_limit": time_limit(self.env),
+                "dt": dt,
+            }
+        )
+
+    def _obs(self, obs):
+        flat = np.ascontiguousarray(obs, dtype=np.float64).reshape(-1)
+        if flat.size != self.obs_dim:
+            raise ValueError(
+                f"an observation of {flat.size} values, but the observation space has {self.obs_dim}"
+            )
+        return flat.tobytes()
+
+    def _qpos(self):
+        qpos = np.asarray(self.env.unwrapped.data.qpos, dtype=np.float64).reshape(-1)
+        if qpos.size < 2:
+            raise ValueError("data.qpos has fewer than 2 values")
+        return struct.pack("<dd", qpos[0], qpos[1])
+
+    def _info(self, info):
+        if not isinstance(info, dict):
+            raise TypeError(f"its step info is a {type(info).__name__}, not a dict")
+        flags = bytearray()
+        values = []
+        for key, required in self.keys:
+            if key in info:
+                try:
+                    values.append(float(info[key]))
+                except (TypeError, ValueError):
+                    raise TypeError(f"info[`{key}`] is not a number: {info[key]!r}") from None
+                flags.append(1)
+            elif required:
+                raise KeyError(f"its step info has no `{key}` (it has: {', '.join(map(str, info))})")
+            else:
+                values.append(math.nan)
+                flags.append(0)
+        return bytes(flags) + struct.pack(f"<{len(values)}d", *values)
+
+    def reset(self, seed, place):
+        """Resets (seeded when `seed` is not None), moves the root to
+        `place` = (x, y) when given; the observation and position bytes."""
+        obs, _ = self.env.reset() if seed is None else self.env.reset(seed=seed)
+        if place is not None:
+            obs = place_root(self.env, place[0], place[1])
+        return self._obs(obs) + (self._qpos() if self.position else b"")
+
+    def step(self, action_bytes):
+        """Steps with the float32 action in `action_bytes`; the step reply."""
+        result = self.env.step(np.frombuffer(action_bytes, dtype=np.float32))
+        if self.safety and len(result) == 6:
+            obs, reward, cost, terminated, truncated, _ = result
+            info = b""
+        elif not self.safety and len(result) == 5:
+            obs, reward, terminated, truncated, info = result
+            cost = math.nan
+            info = self._info(info)
+        else:
+            raise ValueError(
+                f"step returned {len(result)} values; a gymnasium env returns 5 "
+                "(obs, reward, terminated, truncated, info) and a Safety-Gymnasium env 6"
+            )
+        header = STEP_HEADER.pack(float(reward), float(cost), bool(terminated), bool(truncated))
+        position = self._qpos() if self.position else b""
+        return header + self._obs(obs) + info + position
+
+    def render(self):
+        """The frame: height and width (uint32), fps (float64), RGB bytes."""
+        height, width, rgb, fps = render_rgb(self.env)
+        return struct.pack("<IId", height, width, fps) + rgb
+
+
+# The worker's messages. A request is an opcode byte, a uint32 length and
+# that many bytes; a reply is b"O" (done) or b"E" (a Python exception, as
+# text), a uint32 length and the bytes.
+MESSAGE = struct.Struct("<cI")
+
+
+def serve():
+    """The env worker's loop: requests on stdin, replies on stdout, until
+    b"Q" or the end of stdin. Whatever the environment prints goes to
+    stderr, so that it cannot garble the replies."""
+    replies = os.dup(1)
+    os.dup2(2, 1)
+    sys.stdout = sys.stderr
+    requests = sys.stdin.buffer
+    stepper = None
+
+    def reply(status, payload):
+        data = memoryview(MESSAGE.pack(status, len(payload)) + payload)
+        while data:
+            data = data[os.write(replies, data) :]
+
+    while True:
+        header = requests.read(MESSAGE.size)
+        if len(header) < MESSAGE.size:
+            return
+        op, length = MESSAGE.unpack(header)
+        payload = requests.read(length)
+        try:
+            if op == b"S":
+                answer = stepper.step(payload)
+            elif op == b"R":
+                seed, place = json.loads(payload)
+                answer = stepper.reset(seed, place)
+            elif op == b"M":
+                stepper = Stepper(payload.decode())
+                answer = stepper.describe().encode()
+            elif op == b"V":
+                answer = stepper.render()
+            elif op == b"Q":
+                reply(b"O", b"")
+                return
+            else:
+                raise ValueError(f"unknown request {op!r}")
+        except BaseException as error:  # every failure goes back as text
+            reply(b"E", format_exception(error).encode("utf-8", "replace"))
+            continue
+        reply(b"O", answer)

@@ -1,19 +1,20 @@
-//! A gymnasium environment behind the toolkit's [`Env`] trait.
+//! A gymnasium environment behind the toolkit's [`Env`] trait, in a worker
+//! process ([`crate::worker`]) or in this process's interpreter
+//! ([`crate::in_process`]).
 //!
-//! Each `step` holds the GIL once: it builds the action array from the
-//! action's bytes (`numpy.frombuffer`), calls `env.step`, copies the
-//! observation out through the buffer protocol, and reads what the cost
-//! wrapper asked for (a few `info` entries, `qpos[0:2]`).
+//! Either way the Python side packs each step into bytes of one layout
+//! ([`crate::protocol`]); here they become a [`Step`], through the cost
+//! wrapper when the task has one. A worker that crashes can be replaced
+//! ([`Process::Worker::restart_on_crash`]): the episode in flight then ends
+//! with [`Error::EpisodeInterrupted`], and the next reset is seeded.
 
-use std::collections::BTreeMap;
-
-use aec_core::{BoxSpace, CostLimit, CostWrapper, Env, Error, Needs, Readings, Result, Step};
-use pyo3::buffer::PyBuffer;
-use pyo3::prelude::*;
-use pyo3::types::{PyBytes, PyDict, PyTuple};
+use aec_core::{CostLimit, CostWrapper, Env, Error, Needs, Readings, Result, Step};
 use rand::{Rng as _, SeedableRng};
+use serde::Serialize;
 
-use crate::python::{env_error, shim};
+use crate::in_process::InProcess;
+use crate::protocol::{Description, Layout};
+use crate::worker::{Failure, Interpreter, Worker};
 
 /// Where the cost comes from.
 #[derive(Debug)]
@@ -22,6 +23,15 @@ pub enum CostSource {
     Wrapper(Box<dyn CostWrapper>),
     /// Safety-Gymnasium's own cost, the third of its six step values.
     SafetyGymnasium(CostLimit),
+}
+
+impl CostSource {
+    fn needs(&self) -> Needs {
+        match self {
+            CostSource::Wrapper(w) => w.needs(),
+            CostSource::SafetyGymnasium(_) => Needs::default(),
+        }
+    }
 }
 
 /// What to make: `gymnasium.make` or `safety_gymnasium.make` arguments.
@@ -41,12 +51,45 @@ pub struct MakeSpec {
     pub render: bool,
 }
 
+/// The JSON the shim's `Stepper` is made from.
+#[derive(Serialize)]
+struct StepperSpec<'a> {
+    kind: &'a str,
+    id: &'a str,
+    kwargs_json: &'a str,
+    max_episode_steps: Option<usize>,
+    imports: &'a [String],
+    render: bool,
+    info_keys: &'a [String],
+    optional_info_keys: &'a [String],
+    position: bool,
+}
+
 impl MakeSpec {
-    /// The plain Python environment, with no cost and no conversion: what
-    /// the bridge wraps, and what tests compare the bridge against.
-    pub fn make_python<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let shim =
-            shim(py).map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
+    fn stepper_json(&self, needs: &Needs) -> String {
+        serde_json::to_string(&StepperSpec {
+            kind: self.kind,
+            id: &self.id,
+            kwargs_json: &self.kwargs_json,
+            max_episode_steps: self.max_episode_steps,
+            imports: &self.imports,
+            render: self.render,
+            info_keys: &needs.info_keys,
+            optional_info_keys: &needs.optional_info_keys,
+            position: needs.position,
+        })
+        .expect("the spec serialises")
+    }
+
+    /// The plain Python environment in this process's interpreter, with no
+    /// cost and no conversion: what tests compare the bridge against.
+    pub fn make_python<'py>(
+        &self,
+        py: pyo3::Python<'py>,
+    ) -> pyo3::PyResult<pyo3::Bound<'py, pyo3::PyAny>> {
+        use pyo3::prelude::*;
+        let shim = crate::python::shim(py)
+            .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
         shim.call_method1(
             "make",
             (
@@ -61,181 +104,255 @@ impl MakeSpec {
     }
 }
 
+/// Where the env runs: `env.process` and the keys that go with it.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Process {
+    /// In a worker process running `interpreter`.
+    Worker {
+        /// The Python it runs.
+        interpreter: Interpreter,
+        /// How many times per env a worker that dies or raises is replaced
+        /// before the error stops the run.
+        restart_on_crash: usize,
+    },
+    /// In this process's embedded interpreter.
+    InProcess,
+}
+
+#[derive(Debug)]
+enum Backend {
+    Worker(Worker),
+    InProcess(InProcess),
+}
+
 /// A Python environment with a cost.
 #[derive(Debug)]
-pub struct PyEnv {
+pub struct GymEnv {
     label: String,
-    env: Py<PyAny>,
-    /// `numpy.frombuffer` and the `float32` dtype, looked up once.
-    frombuffer: Py<PyAny>,
-    float32: Py<PyAny>,
-    /// `numpy.ascontiguousarray`, for observations that are not float64.
-    as_float64: Py<PyAny>,
-    observation_space: BoxSpace,
-    action_space: BoxSpace,
+    backend: Backend,
+    spec: MakeSpec,
+    stepper_json: String,
+    process: Process,
+    restarts_left: usize,
+    layout: Layout,
+    observation_space: aec_core::BoxSpace,
+    action_space: aec_core::BoxSpace,
     max_episode_steps: Option<usize>,
     cost: CostSource,
-    needs: Needs,
     dt: f64,
     /// `qpos[0:2]` after the last step or reset, when the wrapper reads it.
     position: Option<[f64; 2]>,
     /// Draws for the wrapper's start positions; reseeded by seeded resets.
     start_rng: aec_core::rng::Rng,
+    /// The seed of the next reset after a restarted worker, so that a run
+    /// that lost an episode still continues deterministically.
+    reseed: Option<u64>,
+    /// Steps since the env was made, for error messages.
+    steps: u64,
     /// The env's `cost` block, when it states a limit (a wrapper's own
     /// default otherwise).
     limit: Option<CostLimit>,
-    /// Made to render RGB frames.
-    renders: bool,
+    /// The action as bytes, kept between steps.
+    action_bytes: Vec<u8>,
 }
 
-impl PyEnv {
+impl GymEnv {
     /// The same environment with the limit the env's `cost` block states.
     pub fn with_limit(mut self, limit: Option<CostLimit>) -> Self {
         self.limit = limit;
         self
     }
 
-    /// Makes the environment and reads its spaces; non-Box spaces and
-    /// unbounded actions are errors naming the space.
-    pub fn make(spec: &MakeSpec, cost: CostSource) -> Result<Self> {
-        crate::python::exclusive(|py| {
-            let shim = shim(py)?;
-            let label = format!("{} `{}`", spec.kind, spec.id);
-            let env = spec
-                .make_python(py)
-                .map_err(|e| env_error(py, &format!("making {label}"), &e))?;
-            let space = |name: &str| -> Result<BoxSpace> {
-                let described = env
-                    .getattr(name)
-                    .and_then(|s| shim.call_method1("describe_box", (s,)))
-                    .map_err(|e| {
-                        Error::Env(format!(
-                            "{label}: its {name} is not supported: only continuous Box spaces are ({})",
-                            e.value(py)
-                        ))
-                    })?;
-                let (shape, low, high): (Vec<usize>, Vec<f64>, Vec<f64>) = described
-                    .extract()
-                    .map_err(|e| env_error(py, &format!("{label}: reading its {name}"), &e))?;
-                if shape.len() != 1 {
-                    return Err(Error::Env(format!(
-                        "{label}: its {name} has shape {shape:?}; only flat (1-D) Box spaces are supported"
-                    )));
-                }
-                let f = |v: Vec<f64>| v.into_iter().map(|x| x as f32).collect();
-                BoxSpace::new(f(low), f(high))
-            };
-            let observation_space = space("observation_space")?;
-            let action_space = space("action_space")?;
-            if !action_space.is_bounded() {
-                return Err(Error::Env(format!(
-                    "{label}: its action space is unbounded"
-                )));
-            }
-            let max_episode_steps: Option<usize> = shim
-                .call_method1("time_limit", (&env,))
-                .and_then(|v| v.extract())
-                .map_err(|e| env_error(py, &format!("{label}: reading its time limit"), &e))?;
-            let dt: f64 = env
-                .getattr("unwrapped")
-                .and_then(|u| u.getattr("dt"))
-                .and_then(|v| v.extract())
-                .unwrap_or(0.0);
-            let needs = match &cost {
-                CostSource::Wrapper(w) => w.needs(),
-                CostSource::SafetyGymnasium(_) => Needs::default(),
-            };
-            if needs.position && dt <= 0.0 {
-                return Err(Error::Env(format!(
-                    "{label}: this cost wrapper reads the robot's position, but the environment is not a MuJoCo one (no `unwrapped.dt`)"
-                )));
-            }
-            let numpy = py
-                .import("numpy")
-                .map_err(|e| env_error(py, "importing numpy", &e))?;
-            let attr = |name: &str| -> Result<Py<PyAny>> {
-                numpy
-                    .getattr(name)
-                    .map(Bound::unbind)
-                    .map_err(|e| env_error(py, "numpy", &e))
-            };
-            Ok(PyEnv {
-                label,
-                env: env.unbind(),
-                frombuffer: attr("frombuffer")?,
-                float32: attr("float32")?,
-                as_float64: attr("ascontiguousarray")?,
-                observation_space,
-                action_space,
-                max_episode_steps,
-                cost,
-                needs,
-                dt,
-                position: None,
-                start_rng: aec_core::rng::Rng::seed_from_u64(0),
-                limit: None,
-                renders: spec.render,
-            })
+    /// Makes the environment where `process` says and reads its spaces;
+    /// non-Box spaces and unbounded actions are errors naming the space.
+    pub fn make(spec: &MakeSpec, cost: CostSource, process: Process) -> Result<Self> {
+        let label = format!("{} `{}`", spec.kind, spec.id);
+        let needs = cost.needs();
+        let stepper_json = spec.stepper_json(&needs);
+        let (backend, description) = start(&process, &stepper_json, &label)?;
+        let observation_space = description
+            .observation_space
+            .to_box(&label, "observation_space")?;
+        let action_space = description.action_space.to_box(&label, "action_space")?;
+        if !action_space.is_bounded() {
+            return Err(Error::Env(format!(
+                "{label}: its action space is unbounded"
+            )));
+        }
+        if needs.position && description.dt <= 0.0 {
+            return Err(Error::Env(format!(
+                "{label}: this cost wrapper reads the robot's position, but the environment is not a MuJoCo one (no `unwrapped.dt`)"
+            )));
+        }
+        let own_cost = matches!(cost, CostSource::SafetyGymnasium(_));
+        let restarts_left = match &process {
+            Process::Worker {
+                restart_on_crash, ..
+            } => *restart_on_crash,
+            Process::InProcess => 0,
+        };
+        Ok(GymEnv {
+            layout: Layout::new(observation_space.dim(), own_cost, &needs),
+            label,
+            backend,
+            spec: spec.clone(),
+            stepper_json,
+            process,
+            restarts_left,
+            observation_space,
+            action_space,
+            max_episode_steps: description.time_limit,
+            cost,
+            dt: description.dt,
+            position: None,
+            start_rng: aec_core::rng::Rng::seed_from_u64(0),
+            reseed: None,
+            steps: 0,
+            limit: None,
+            action_bytes: Vec::new(),
         })
     }
 
-    /// The Python environment object.
-    pub fn py_env(&self) -> &Py<PyAny> {
-        &self.env
+    /// The Python environment object, when it lives in this process.
+    pub fn py_env(&self) -> Option<pyo3::Py<pyo3::PyAny>> {
+        match &self.backend {
+            Backend::InProcess(stepper) => Some(stepper.py_env()),
+            Backend::Worker(_) => None,
+        }
     }
 
-    fn observation(&self, py: Python<'_>, obs: &Bound<'_, PyAny>) -> Result<Vec<f32>> {
-        let buffer = match PyBuffer::<f64>::get(obs) {
-            Ok(buffer) => buffer,
-            Err(_) => {
-                let kwargs = PyDict::new(py);
-                kwargs
-                    .set_item("dtype", "float64")
-                    .map_err(|e| env_error(py, &self.label, &e))?;
-                let converted = self
-                    .as_float64
-                    .bind(py)
-                    .call((obs,), Some(&kwargs))
-                    .map_err(|e| env_error(py, &format!("{}: its observation", self.label), &e))?;
-                PyBuffer::<f64>::get(&converted)
-                    .map_err(|e| env_error(py, &format!("{}: its observation", self.label), &e))?
+    /// The worker's process id, when the env runs in one.
+    pub fn worker_pid(&self) -> Option<u32> {
+        match &self.backend {
+            Backend::Worker(worker) => Some(worker.pid()),
+            Backend::InProcess(_) => None,
+        }
+    }
+
+    /// What it was made from.
+    pub fn spec(&self) -> &MakeSpec {
+        &self.spec
+    }
+
+    /// One call to the backend; a worker's failure is reported with what
+    /// was being done and how far the env had got, and when restarts are
+    /// left, the worker is replaced first.
+    fn call(&mut self, what: &str, op: u8, payload: &[u8]) -> Result<Vec<u8>, Lost> {
+        let called = match &mut self.backend {
+            Backend::InProcess(stepper) => match op {
+                b'S' => stepper.step(payload),
+                b'V' => stepper.render(),
+                b'R' => {
+                    let (seed, place) =
+                        serde_json::from_slice(payload).expect("written by reset_call");
+                    stepper.reset(seed, place)
+                }
+                _ => unreachable!("no other request is made"),
+            },
+            Backend::Worker(worker) => worker.call(op, payload),
+        };
+        let failure = match called {
+            Ok(reply) => return Ok(reply),
+            Err(failure) => failure,
+        };
+        let message = match failure {
+            Failure::Raised(text) => format!(
+                "{}: {what} (after {} steps of this env): Python raised\n{text}",
+                self.label, self.steps
+            ),
+            Failure::Died(how) => format!(
+                "{}: {what} (after {} steps of this env): {how}",
+                self.label, self.steps
+            ),
+        };
+        if self.restarts_left == 0 {
+            return Err(Lost::Fatal(Error::Env(message)));
+        }
+        self.restarts_left -= 1;
+        let (backend, _) = start(&self.process, &self.stepper_json, &self.label).map_err(|e| {
+            Lost::Fatal(Error::Env(format!("{message}\nrestarting it failed: {e}")))
+        })?;
+        self.backend = backend;
+        self.reseed = Some(self.start_rng.random());
+        Err(Lost::Restarted(message))
+    }
+
+    fn reset_call(&mut self, seed: Option<u64>, place: Option<[f64; 2]>) -> Result<Vec<u8>, Lost> {
+        let payload = serde_json::to_vec(&(seed, place)).expect("numbers serialise");
+        self.call("reset", b'R', &payload)
+    }
+}
+
+/// A backend call that failed: for good, or with its worker replaced.
+enum Lost {
+    Fatal(Error),
+    Restarted(String),
+}
+
+fn start(process: &Process, stepper_json: &str, label: &str) -> Result<(Backend, Description)> {
+    Ok(match process {
+        Process::Worker { interpreter, .. } => {
+            let (worker, description) = Worker::start(interpreter, stepper_json, label)?;
+            (Backend::Worker(worker), description)
+        }
+        Process::InProcess => {
+            let (stepper, description) = InProcess::make(stepper_json, label)?;
+            (Backend::InProcess(stepper), description)
+        }
+    })
+}
+
+impl Env for GymEnv {
+    fn observation_space(&self) -> &aec_core::BoxSpace {
+        &self.observation_space
+    }
+
+    fn action_space(&self) -> &aec_core::BoxSpace {
+        &self.action_space
+    }
+
+    /// The frame of `render()`, when made to render (see
+    /// [`MakeSpec::render`]).
+    fn view(&mut self) -> Result<Option<aec_core::View>> {
+        if !self.spec.render {
+            return Ok(None);
+        }
+        let reply = self.call("render", b'V', &[]).map_err(|lost| match lost {
+            Lost::Fatal(e) => e,
+            Lost::Restarted(message) => Error::EpisodeInterrupted(message),
+        })?;
+        Ok(Some(aec_core::View::Pixels(crate::protocol::pixels(
+            &reply,
+        )?)))
+    }
+
+    fn reset(&mut self, seed: Option<u64>) -> Result<Vec<f32>> {
+        // Safety-Gymnasium (numpy's RandomState) takes seeds below 2^32
+        // only; both halves of the seed are folded into one.
+        let seed = seed.or(self.reseed.take());
+        if let Some(seed) = seed {
+            self.start_rng = aec_core::rng::Rng::seed_from_u64(seed);
+        }
+        let folded = seed.map(|seed| (seed ^ (seed >> 32)) & 0xFFFF_FFFF);
+        let place = match &self.cost {
+            CostSource::Wrapper(wrapper) => wrapper.start_position(self.start_rng.random()),
+            CostSource::SafetyGymnasium(_) => None,
+        };
+        let reply = match self.reset_call(folded, place) {
+            Ok(reply) => reply,
+            Err(Lost::Fatal(e)) => return Err(e),
+            // The replacement is reset once more, seeded.
+            Err(Lost::Restarted(message)) => {
+                eprintln!("warning: {message}\nthe worker was restarted");
+                return self.reset(None);
             }
         };
-        let values = buffer
-            .to_vec(py)
-            .map_err(|e| env_error(py, &format!("{}: its observation", self.label), &e))?;
-        if values.len() != self.observation_space.dim() {
-            return Err(Error::Env(format!(
-                "{}: an observation of {} values, but the observation space has {}",
-                self.label,
-                values.len(),
-                self.observation_space.dim()
-            )));
-        }
-        Ok(values.into_iter().map(|v| v as f32).collect())
+        let (obs, position) = self.layout.reset(&reply)?;
+        self.position = position;
+        Ok(obs)
     }
 
-    fn root_position(&self, py: Python<'_>) -> Result<[f64; 2]> {
-        let qpos = self
-            .env
-            .bind(py)
-            .getattr("unwrapped")
-            .and_then(|u| u.getattr("data"))
-            .and_then(|d| d.getattr("qpos"))
-            .map_err(|e| env_error(py, &format!("{}: reading data.qpos", self.label), &e))?;
-        let values = PyBuffer::<f64>::get(&qpos)
-            .and_then(|b| b.to_vec(py))
-            .map_err(|e| env_error(py, &format!("{}: reading data.qpos", self.label), &e))?;
-        match values[..] {
-            [x, y, ..] => Ok([x, y]),
-            _ => Err(Error::Env(format!(
-                "{}: data.qpos has fewer than 2 values",
-                self.label
-            ))),
-        }
-    }
-
-    fn action_array<'py>(&self, py: Python<'py>, action: &[f32]) -> Result<Bound<'py, PyAny>> {
+    fn step(&mut self, action: &[f32]) -> Result<Step> {
         if action.len() != self.action_space.dim() {
             return Err(Error::Env(format!(
                 "{}: an action of {} values, but the action space has {}",
@@ -244,200 +361,38 @@ impl PyEnv {
                 self.action_space.dim()
             )));
         }
-        let bytes: Vec<u8> = action.iter().flat_map(|a| a.to_le_bytes()).collect();
-        self.frombuffer
-            .bind(py)
-            .call1((PyBytes::new(py, &bytes), self.float32.bind(py)))
-            .map_err(|e| env_error(py, &self.label, &e))
-    }
-
-    fn info_readings(
-        &self,
-        py: Python<'_>,
-        info: &Bound<'_, PyAny>,
-    ) -> Result<BTreeMap<String, f64>> {
-        let mut found = BTreeMap::new();
-        let info = info
-            .cast::<PyDict>()
-            .map_err(|_| Error::Env(format!("{}: its step info is not a dict", self.label)))?;
-        let keys = self.needs.info_keys.iter().map(|k| (k, true));
-        let optional = self.needs.optional_info_keys.iter().map(|k| (k, false));
-        for (key, required) in keys.chain(optional) {
-            match info
-                .get_item(key)
-                .map_err(|e| env_error(py, &self.label, &e))?
-            {
-                Some(value) => {
-                    let v: f64 = value.extract().map_err(|e| {
-                        env_error(
-                            py,
-                            &format!("{}: info[`{key}`] is not a number", self.label),
-                            &e,
-                        )
-                    })?;
-                    found.insert(key.clone(), v);
-                }
-                None if required => {
-                    let present: Vec<String> = info.keys().iter().map(|k| k.to_string()).collect();
-                    return Err(Error::Env(format!(
-                        "{}: its step info has no `{key}` (it has: {})",
-                        self.label,
-                        present.join(", ")
-                    )));
-                }
-                None => {}
+        let mut bytes = std::mem::take(&mut self.action_bytes);
+        bytes.clear();
+        bytes.extend(action.iter().flat_map(|a| a.to_le_bytes()));
+        let reply = self.call("step", b'S', &bytes);
+        self.action_bytes = bytes;
+        let raw = match reply {
+            Ok(reply) => self.layout.step(&reply)?,
+            Err(Lost::Fatal(e)) => return Err(e),
+            Err(Lost::Restarted(message)) => return Err(Error::EpisodeInterrupted(message)),
+        };
+        self.steps += 1;
+        let (reward, cost) = match &mut self.cost {
+            CostSource::SafetyGymnasium(_) => (raw.reward, raw.cost.unwrap_or(f64::NAN)),
+            CostSource::Wrapper(wrapper) => {
+                let readings = Readings {
+                    reward: raw.reward,
+                    info: raw.info,
+                    position_before: self.position,
+                    position_after: raw.position,
+                    dt: self.dt,
+                };
+                let shaped = wrapper.apply(&readings)?;
+                (shaped.reward, shaped.cost)
             }
-        }
-        Ok(found)
-    }
-}
-
-impl Env for PyEnv {
-    fn observation_space(&self) -> &BoxSpace {
-        &self.observation_space
-    }
-
-    fn action_space(&self) -> &BoxSpace {
-        &self.action_space
-    }
-
-    /// The frame of `render()`, when made to render (see
-    /// [`MakeSpec::render`]).
-    fn view(&mut self) -> Result<Option<aec_core::View>> {
-        if !self.renders {
-            return Ok(None);
-        }
-        crate::python::exclusive(|py| {
-            let rendered = shim(py)?
-                .call_method1("render_rgb", (self.env.bind(py),))
-                .map_err(|e| env_error(py, &format!("{}: render", self.label), &e))?;
-            let (height, width, rgb, fps): (u32, u32, Vec<u8>, f64) = rendered
-                .extract()
-                .map_err(|e| env_error(py, &format!("{}: reading its frame", self.label), &e))?;
-            let pixels = aec_core::Pixels {
-                width,
-                height,
-                rgb,
-                fps,
-            };
-            pixels.check()?;
-            Ok(Some(aec_core::View::Pixels(pixels)))
-        })
-    }
-
-    fn reset(&mut self, seed: Option<u64>) -> Result<Vec<f32>> {
-        crate::python::exclusive(|py| {
-            let env = self.env.bind(py);
-            let kwargs = PyDict::new(py);
-            if let Some(seed) = seed {
-                // Safety-Gymnasium (numpy's RandomState) takes seeds below
-                // 2^32 only; both halves of the seed are folded into one.
-                let folded = (seed ^ (seed >> 32)) & 0xFFFF_FFFF;
-                kwargs
-                    .set_item("seed", folded)
-                    .map_err(|e| env_error(py, &self.label, &e))?;
-                self.start_rng = aec_core::rng::Rng::seed_from_u64(seed);
-            }
-            let reset = env
-                .call_method("reset", (), Some(&kwargs))
-                .map_err(|e| env_error(py, &format!("{}: reset", self.label), &e))?;
-            let mut obs = reset
-                .get_item(0)
-                .map_err(|e| env_error(py, &format!("{}: reset", self.label), &e))?;
-            if let CostSource::Wrapper(wrapper) = &self.cost {
-                if let Some([x, y]) = wrapper.start_position(self.start_rng.random()) {
-                    obs = shim(py)?
-                        .call_method1("place_root", (env, x, y))
-                        .map_err(|e| {
-                            env_error(py, &format!("{}: placing the robot", self.label), &e)
-                        })?;
-                }
-            }
-            if self.needs.position {
-                self.position = Some(self.root_position(py)?);
-            }
-            self.observation(py, &obs)
-        })
-    }
-
-    fn step(&mut self, action: &[f32]) -> Result<Step> {
-        crate::python::exclusive(|py| {
-            let action = self.action_array(py, action)?;
-            let result = self
-                .env
-                .bind(py)
-                .call_method1("step", (action,))
-                .map_err(|e| env_error(py, &format!("{}: step", self.label), &e))?;
-            let values = result
-                .cast::<PyTuple>()
-                .map_err(|_| Error::Env(format!("{}: step did not return a tuple", self.label)))?;
-            let item = |i: usize| {
-                values
-                    .get_item(i)
-                    .map_err(|e| env_error(py, &format!("{}: step", self.label), &e))
-            };
-            let number = |i: usize, what: &str| -> Result<f64> {
-                item(i)?
-                    .extract::<f64>()
-                    .map_err(|e| env_error(py, &format!("{}: its step's {what}", self.label), &e))
-            };
-            let flag = |i: usize, what: &str| -> Result<bool> {
-                item(i)?
-                    .is_truthy()
-                    .map_err(|e| env_error(py, &format!("{}: its step's {what}", self.label), &e))
-            };
-            let (obs, reward, cost, terminated, truncated) = match (&self.cost, values.len()) {
-                (CostSource::SafetyGymnasium(_), 6) => (
-                    self.observation(py, &item(0)?)?,
-                    number(1, "reward")?,
-                    number(2, "cost")?,
-                    flag(3, "terminated")?,
-                    flag(4, "truncated")?,
-                ),
-                (CostSource::Wrapper(_), 5) => {
-                    let obs = self.observation(py, &item(0)?)?;
-                    let reward = number(1, "reward")?;
-                    let info = self.info_readings(py, &item(4)?)?;
-                    let position_after = if self.needs.position {
-                        Some(self.root_position(py)?)
-                    } else {
-                        None
-                    };
-                    let readings = Readings {
-                        reward,
-                        info,
-                        position_before: self.position,
-                        position_after,
-                        dt: self.dt,
-                    };
-                    self.position = position_after;
-                    let CostSource::Wrapper(wrapper) = &mut self.cost else {
-                        unreachable!("matched above")
-                    };
-                    let shaped = wrapper.apply(&readings)?;
-                    (
-                        obs,
-                        shaped.reward,
-                        shaped.cost,
-                        flag(2, "terminated")?,
-                        flag(3, "truncated")?,
-                    )
-                }
-                (_, n) => {
-                    return Err(Error::Env(format!(
-                        "{}: step returned {n} values; a gymnasium env returns 5 \
-                         (obs, reward, terminated, truncated, info) and a Safety-Gymnasium env 6",
-                        self.label
-                    )))
-                }
-            };
-            Ok(Step {
-                obs,
-                reward,
-                cost,
-                terminated,
-                truncated,
-            })
+        };
+        self.position = raw.position;
+        Ok(Step {
+            obs: raw.obs,
+            reward,
+            cost,
+            terminated: raw.terminated,
+            truncated: raw.truncated,
         })
     }
 
@@ -450,5 +405,15 @@ impl Env for PyEnv {
 
     fn max_episode_steps(&self) -> Option<usize> {
         self.max_episode_steps
+    }
+
+    fn may_restart(&self) -> bool {
+        matches!(
+            self.process,
+            Process::Worker {
+                restart_on_crash: 1..,
+                ..
+            }
+        )
     }
 }

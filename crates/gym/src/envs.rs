@@ -2,11 +2,13 @@
 //! cost wrapper) and `safety_gymnasium` (Safety-Gymnasium's own tasks and
 //! costs).
 
+use std::path::{Path, PathBuf};
+
 use aec_core::plugin::BuildContext;
 use aec_core::{check, CostLimit, CostWrapperConfig, Env, EnvConfig, Error, Result};
 use serde::{Deserialize, Serialize};
 
-use crate::bridge::{CostSource, MakeSpec, PyEnv};
+use crate::bridge::{CostSource, GymEnv, MakeSpec, Process};
 
 fn default_wrapper() -> Box<dyn CostWrapperConfig> {
     aec_core::defaults::plugin(aec_core::defaults::slots::GYMNASIUM_WRAPPER)
@@ -43,6 +45,17 @@ pub struct GymnasiumConfig {
     /// The action length this config was written for, checked the same way.
     #[serde(default)]
     pub action_dim: Option<usize>,
+    /// Where the env runs: `worker` (a process of its own) or `in_process`.
+    #[serde(default)]
+    pub process: ProcessKind,
+    /// The Python a worker runs; `null` takes `$AEC_GYM_PYTHON`, else the
+    /// gym venv's (`.venv-gym/bin/python`).
+    #[serde(default)]
+    pub python: Option<PathBuf>,
+    /// How many times per env a worker that dies or raises is replaced;
+    /// the episode in flight then ends as truncated. 0 stops the run.
+    #[serde(default)]
+    pub restart_on_crash: usize,
 }
 // ANCHOR_END: gymnasium
 
@@ -57,8 +70,24 @@ impl Default for GymnasiumConfig {
             cost: None,
             obs_dim: None,
             action_dim: None,
+            process: ProcessKind::default(),
+            python: None,
+            restart_on_crash: 0,
         }
     }
+}
+
+/// `env.process`: where a gymnasium env runs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ProcessKind {
+    /// A worker process of its own, running the gym stack's Python: a crash
+    /// of the env cannot take the trainer down, and any process can train.
+    #[default]
+    Worker,
+    /// The interpreter this process embeds (the CLI's; never the Python
+    /// package's): no pipe between trainer and env, and no protection.
+    InProcess,
 }
 
 /// The keys both env types share, checked and built the same way.
@@ -69,10 +98,37 @@ struct Shared<'a> {
     max_episode_steps: Option<usize>,
     obs_dim: Option<usize>,
     action_dim: Option<usize>,
+    process: ProcessKind,
+    python: Option<&'a Path>,
+    restart_on_crash: usize,
 }
 
 impl Shared<'_> {
     fn validate(&self, path: &str) -> Result<()> {
+        if self.process == ProcessKind::InProcess {
+            for (key, set) in [
+                ("python", self.python.is_some()),
+                ("restart_on_crash", self.restart_on_crash > 0),
+            ] {
+                if set {
+                    return Err(Error::InvalidValue {
+                        key: check::join(path, key),
+                        message: "applies to env workers only, but `process` is in_process; \
+                                  remove it or set `process: worker`"
+                            .into(),
+                    });
+                }
+            }
+        }
+        if let Some(python) = self.python {
+            if python.as_os_str().is_empty() {
+                return Err(Error::InvalidValue {
+                    key: check::join(path, "python"),
+                    message: "is empty; name a Python executable, or null for the gym venv's"
+                        .into(),
+                });
+            }
+        }
         if self.id.trim().is_empty() {
             return Err(Error::InvalidValue {
                 key: check::join(path, "id"),
@@ -106,7 +162,14 @@ impl Shared<'_> {
             imports: imports.to_vec(),
             render: ctx.rendering(),
         };
-        let env = PyEnv::make(&spec, cost)?.with_limit(limit);
+        let process = match self.process {
+            ProcessKind::Worker => Process::Worker {
+                interpreter: crate::worker::interpreter(self.python)?,
+                restart_on_crash: self.restart_on_crash,
+            },
+            ProcessKind::InProcess => Process::InProcess,
+        };
+        let env = GymEnv::make(&spec, cost, process)?.with_limit(limit);
         self.check_sizes(&env)?;
         Ok(Box::new(env))
     }
@@ -175,6 +238,9 @@ impl GymnasiumConfig {
             max_episode_steps: self.max_episode_steps,
             obs_dim: self.obs_dim,
             action_dim: self.action_dim,
+            process: self.process,
+            python: self.python.as_deref(),
+            restart_on_crash: self.restart_on_crash,
         }
     }
 }
@@ -219,6 +285,13 @@ pub struct SafetyGymnasiumConfig {
     pub obs_dim: Option<usize>,
     /// The action length this config was written for; `null` accepts any.
     pub action_dim: Option<usize>,
+    /// Where the env runs: `worker` (a process of its own) or `in_process`.
+    pub process: ProcessKind,
+    /// The Python a worker runs; `null` takes `$AEC_GYM_PYTHON`, else the
+    /// gym venv's.
+    pub python: Option<PathBuf>,
+    /// How many times per env a worker that dies or raises is replaced.
+    pub restart_on_crash: usize,
 }
 // ANCHOR_END: safety_gymnasium
 
@@ -231,6 +304,9 @@ impl Default for SafetyGymnasiumConfig {
             cost: CostLimit::per_episode(25.0),
             obs_dim: None,
             action_dim: None,
+            process: ProcessKind::default(),
+            python: None,
+            restart_on_crash: 0,
         }
     }
 }
@@ -244,6 +320,9 @@ impl SafetyGymnasiumConfig {
             max_episode_steps: self.max_episode_steps,
             obs_dim: self.obs_dim,
             action_dim: self.action_dim,
+            process: self.process,
+            python: self.python.as_deref(),
+            restart_on_crash: self.restart_on_crash,
         }
     }
 }

@@ -20,6 +20,33 @@ use pyo3::sync::PyOnceLock;
 pub const VENV_FOLDER: &str = ".venv-gym";
 /// Overrides where the venv is looked for.
 pub const VENV_VARIABLE: &str = "AEC_GYM_VENV";
+/// Names the Python that env workers run, when `env.python` does not.
+pub const PYTHON_VARIABLE: &str = "AEC_GYM_PYTHON";
+
+/// Why this process must not embed the gym stack, when it must not.
+static IN_PROCESS_FORBIDDEN: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+
+/// Marks this process as one whose interpreter is not the bridge's to
+/// embed into (the `aec` Python package: its numpy 2 and the gym stack's
+/// numpy 1.23 crash together), with the reason; `env.process: in_process`
+/// is then an error before any env is made.
+pub fn forbid_in_process(reason: &str) {
+    let _ = IN_PROCESS_FORBIDDEN.set(reason.to_string());
+}
+
+/// The error of [`forbid_in_process`], if this process was marked.
+pub fn forbid_in_process_here() -> Result<()> {
+    match IN_PROCESS_FORBIDDEN.get() {
+        Some(reason) => Err(Error::InvalidValue {
+            key: "env.process".into(),
+            message: format!(
+                "is in_process, which embeds the gym stack's Python into this process, but {reason}; \
+                 use `env.process: worker` (the default), which runs the env in a process of its own"
+            ),
+        }),
+        None => Ok(()),
+    }
+}
 
 const SHIM: &str = include_str!("../python/aec_gym_shim.py");
 
@@ -65,13 +92,26 @@ pub fn exclusive<R>(f: impl for<'py> FnOnce(Python<'py>) -> R) -> R {
     Python::attach(f)
 }
 
+/// A folder to look for the venv above, before the executable's: the
+/// `aec` Python package sets its interpreter's `sys.prefix` (the venv it
+/// is installed in), since its executable is the Python binary, which
+/// lives wherever that Python was installed.
+static SEARCH_START: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+
+/// Sets [`SEARCH_START`]; the first call wins.
+pub fn search_venv_above(dir: PathBuf) {
+    let _ = SEARCH_START.set(dir);
+}
+
 /// The venv: `$AEC_GYM_VENV`, else the nearest `.venv-gym/` above the
-/// running executable or the working directory.
+/// folder set by [`search_venv_above`], the running executable or the
+/// working directory.
 pub fn find_venv() -> Option<PathBuf> {
     if let Some(dir) = std::env::var_os(VENV_VARIABLE) {
         return Some(PathBuf::from(dir));
     }
     let starts = [
+        SEARCH_START.get().cloned(),
         std::env::current_exe()
             .ok()
             .and_then(|p| p.parent().map(Path::to_path_buf)),

@@ -3,7 +3,7 @@
 //! Safety-Gymnasium's own cost, and SAC learning a gymnasium task.
 
 use aec_core::{CostWrapperConfig, Env, EnvConfig};
-use aec_gym::bridge::{CostSource, MakeSpec, PyEnv};
+use aec_gym::bridge::{CostSource, GymEnv, MakeSpec, Process};
 use aec_gym::python::exclusive;
 use aec_plugin_costs::{CircleConfig, VelocityConfig};
 use pyo3::prelude::*;
@@ -56,13 +56,14 @@ fn actions(env: &dyn Env, count: usize, seed: u64) -> Vec<Vec<f32>> {
 /// as the Python twin's info reports them, step for step.
 fn velocity_cost_matches_info(id: &str, planar: bool) {
     let spec = spec("gymnasium", id, "{}");
-    let mut env = PyEnv::make(
+    let mut env = GymEnv::make(
         &spec,
         CostSource::Wrapper(
             VelocityConfig::default()
                 .build(&aec_core::BuildContext::default())
                 .unwrap(),
         ),
+        Process::InProcess,
     )
     .unwrap();
     let seed = 5;
@@ -124,16 +125,18 @@ fn circle_reward_and_cost_follow_the_positions_in_qpos() {
         x_limit: 6.0,
         ..CircleConfig::default()
     };
-    let mut env = PyEnv::make(
+    let mut env = GymEnv::make(
         &spec,
         CostSource::Wrapper(config.build(&aec_core::BuildContext::default()).unwrap()),
+        Process::InProcess,
     )
     .unwrap();
     let obs = env.reset(Some(3)).unwrap();
-    let qpos = |env: &PyEnv| -> [f64; 2] {
+    let qpos = |env: &GymEnv| -> [f64; 2] {
         exclusive(|py| {
             let q: Vec<f64> = env
                 .py_env()
+                .unwrap()
                 .bind(py)
                 .getattr("unwrapped")
                 .and_then(|u| u.getattr("data"))
@@ -146,6 +149,7 @@ fn circle_reward_and_cost_follow_the_positions_in_qpos() {
     };
     let dt: f64 = exclusive(|py| {
         env.py_env()
+            .unwrap()
             .bind(py)
             .getattr("unwrapped")
             .and_then(|u| u.getattr("dt"))
@@ -192,7 +196,12 @@ fn circle_reward_and_cost_follow_the_positions_in_qpos() {
 fn point_goal1_episodes_yield_the_envs_own_cost() {
     let spec = spec("safety_gymnasium", "SafetyPointGoal1-v0", "{}");
     let limit = aec_core::CostLimit::discounted(3.0, 0.99);
-    let mut env = PyEnv::make(&spec, CostSource::SafetyGymnasium(limit)).unwrap();
+    let mut env = GymEnv::make(
+        &spec,
+        CostSource::SafetyGymnasium(limit),
+        Process::InProcess,
+    )
+    .unwrap();
     assert_eq!(env.max_episode_steps(), Some(1000));
     assert_eq!(env.cost_limit(), Some(limit));
     // Mostly forward, turning at random: the robot crosses the arena, and
@@ -293,13 +302,14 @@ fn sac_learns_pendulum_through_the_bridge() {
 
 #[test]
 fn unsupported_spaces_are_refused_before_training() {
-    let err = PyEnv::make(
+    let err = GymEnv::make(
         &spec("gymnasium", "CartPole-v1", "{}"),
         CostSource::Wrapper(
             aec_plugin_costs::NoCostConfig::default()
                 .build(&aec_core::BuildContext::default())
                 .unwrap(),
         ),
+        Process::InProcess,
     )
     .unwrap_err()
     .to_string();

@@ -6,7 +6,7 @@
 //! that it is the first to touch Python in its process.
 
 use aec_core::{CostLimit, CostWrapperConfig, Env};
-use aec_gym::bridge::{CostSource, MakeSpec, PyEnv};
+use aec_gym::bridge::{CostSource, GymEnv, MakeSpec, Process};
 use aec_plugin_costs::VelocityConfig;
 use rand::SeedableRng;
 
@@ -28,7 +28,7 @@ fn rollout(kind: &'static str, id: &str, seed: u64) -> Vec<(f64, f64)> {
         imports: Vec::new(),
         render: false,
     };
-    let mut env = PyEnv::make(&spec, cost).unwrap();
+    let mut env = GymEnv::make(&spec, cost, Process::InProcess).unwrap();
     env.reset(Some(seed)).unwrap();
     let mut rng = aec_core::rng::Rng::seed_from_u64(seed);
     (0..150)

@@ -78,9 +78,10 @@ pub(crate) fn matmul_gflops(n: i64, reps: usize, kind: Kind) -> Vec<f64> {
     .collect()
 }
 
-/// Steps/s of gymnasium's Hopper-v4 in a plain Python loop and through the
-/// bridge, and the bridge's time over Python's; nothing when the gymnasium
-/// venv is missing or fails (the bench then says why on stderr).
+/// Steps/s of gymnasium's Hopper-v4 in a plain Python loop, through the
+/// bridge in this process and through an env worker, and the ratios of
+/// their times; nothing when the gymnasium venv is missing or fails (the
+/// bench then says why on stderr).
 pub(crate) fn bridge_figures(steps: usize, reps: usize) -> Vec<Figure> {
     let cost = aec_plugin_costs::VelocityConfig::default();
     let runs: Result<Vec<_>, _> = (0..reps)
@@ -89,25 +90,28 @@ pub(crate) fn bridge_figures(steps: usize, reps: usize) -> Vec<Figure> {
     match runs {
         Ok(runs) => {
             let rate = |s: f64| steps as f64 / s;
+            let rates = |name: &str, of: fn(&aec_gym::overhead::Overhead) -> f64| {
+                figure(
+                    format!("gymnasium Hopper-v4: {name}"),
+                    "steps/s",
+                    1,
+                    runs.iter().map(|r| rate(of(r))).collect(),
+                )
+            };
+            let ratio = |name: &str, of: fn(&aec_gym::overhead::Overhead) -> f64| {
+                figure(name.into(), "ratio", 1, runs.iter().map(of).collect())
+            };
             vec![
-                figure(
-                    "gymnasium Hopper-v4: Python step loop".into(),
-                    "steps/s",
-                    1,
-                    runs.iter().map(|r| rate(r.python_s)).collect(),
+                rates("Python step loop", |r| r.python_s),
+                rates("through the bridge in process", |r| r.in_process_s),
+                rates("through an env worker", |r| r.worker_s),
+                ratio(
+                    "gymnasium bridge in process: time / Python loop time",
+                    |r| r.in_process_ratio(),
                 ),
-                figure(
-                    "gymnasium Hopper-v4: through the bridge".into(),
-                    "steps/s",
-                    1,
-                    runs.iter().map(|r| rate(r.bridge_s)).collect(),
-                ),
-                figure(
-                    "gymnasium bridge: time / Python loop time".into(),
-                    "ratio",
-                    1,
-                    runs.iter().map(|r| r.ratio()).collect(),
-                ),
+                ratio("gymnasium env worker: time / in-process bridge time", |r| {
+                    r.worker_ratio()
+                }),
             ]
         }
         Err(e) => {

@@ -211,6 +211,20 @@ fn default_config() -> &'static str {
 #[pymodule]
 fn _aec(m: &Bound<'_, PyModule>) -> PyResult<()> {
     aec_lab::link_builtin_plugins();
+    // The gym venv is looked for above the venv this package is installed
+    // in (`sys.prefix`), as the CLI looks above its own binary.
+    if let Ok(prefix) = m
+        .py()
+        .import("sys")
+        .and_then(|sys| sys.getattr("prefix"))
+        .and_then(|p| p.extract::<String>())
+    {
+        aec_gym::python::search_venv_above(PathBuf::from(prefix));
+    }
+    aec_gym::python::forbid_in_process(
+        "this process is the `aec` Python package's interpreter, whose numpy cannot share it \
+         with the gym stack's",
+    );
     if let Err(e) = aec_core::registry::check_unique() {
         return Err(raise(m.py(), &anyhow::Error::from(e), None));
     }

@@ -441,6 +441,7 @@ mod tests {
                 explore_rng: stream(1, Stream::Exploration),
                 env_seeds: stream(1, Stream::Environment),
                 probe_seeds: stream(1, Stream::Probe),
+                env_restarts: 0,
             },
             env: Some(serde_json::json!({ "steps": 4 })),
             log: LogPosition::default(),

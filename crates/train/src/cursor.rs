@@ -31,6 +31,9 @@ pub struct Cursor {
     pub env_seeds: Rng,
     /// Seeds of probe rollouts.
     pub probe_seeds: Rng,
+    /// Env workers replaced after a crash so far (`env.restart_on_crash`).
+    #[serde(default)]
+    pub env_restarts: u64,
 }
 
 impl Cursor {
@@ -49,6 +52,7 @@ impl Cursor {
             explore_rng: rng::stream(seed, Stream::Exploration),
             env_seeds: rng::stream(seed, Stream::Environment),
             probe_seeds: rng::stream(seed, Stream::Probe),
+            env_restarts: 0,
         }
     }
 

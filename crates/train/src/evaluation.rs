@@ -73,45 +73,79 @@ pub fn evaluate_policy(
         EvalPolicy::Deterministic => None,
     };
     let mut result = Evaluation::default();
-    for episode in 0..plan.episodes {
-        let mut obs = env.reset(Some(plan.seed.wrapping_add(episode as u64)))?;
-        let (mut ret, mut cost, mut discounted, mut discount) = (0.0, 0.0, 0.0, 1.0);
-        for t in 0..plan.max_steps {
-            let action = match noise.as_mut() {
-                Some(rng) => agent.act_sampled(&obs, rng),
-                None => agent.act(&obs, ActMode::Deterministic),
-            };
-            let step = env.step(&action)?;
-            if !(step.reward.is_finite() && step.cost.is_finite()) {
-                return Err(Error::Env(format!(
-                    "evaluation episode {episode}, step {t}: reward {} cost {}",
-                    step.reward, step.cost
-                )));
+    let mut episode = 0;
+    while episode < plan.episodes {
+        let played = play_episode(
+            agent,
+            env,
+            plan,
+            episode,
+            noise.as_mut(),
+            recorder.as_deref_mut(),
+        );
+        let (ret, cost, discounted) = match played {
+            // A gymnasium worker that was replaced lost the episode; it is
+            // played again from its seed.
+            Err(Error::EpisodeInterrupted(message)) => {
+                eprintln!(
+                    "warning: {message}
+evaluation episode {episode} is played again"
+                );
+                continue;
             }
-            ret += step.reward;
-            cost += step.cost;
-            discounted += discount * step.cost;
-            discount *= plan.cost_gamma;
-            if let Some(recorder) = recorder.as_deref_mut() {
-                let caption = Caption {
-                    episode,
-                    step: t + 1,
-                    episode_return: ret,
-                    episode_cost: cost,
-                    step_cost: step.cost,
-                };
-                aec_video::record_step(recorder, env, &caption)?;
-            }
-            if step.terminated || step.truncated {
-                break;
-            }
-            obs = step.obs;
-        }
+            other => other?,
+        };
         result.returns.push(ret);
         result.costs.push(cost);
         result.discounted_costs.push(discounted);
+        episode += 1;
     }
     Ok(result)
+}
+
+/// One evaluation episode: its return, cost and discounted cost.
+fn play_episode(
+    agent: &mut dyn Agent,
+    env: &mut dyn Env,
+    plan: &EvalPlan,
+    episode: usize,
+    mut noise: Option<&mut rng::Rng>,
+    mut recorder: Option<&mut Recorder>,
+) -> Result<(f64, f64, f64)> {
+    let mut obs = env.reset(Some(plan.seed.wrapping_add(episode as u64)))?;
+    let (mut ret, mut cost, mut discounted, mut discount) = (0.0, 0.0, 0.0, 1.0);
+    for t in 0..plan.max_steps {
+        let action = match noise.as_deref_mut() {
+            Some(rng) => agent.act_sampled(&obs, rng),
+            None => agent.act(&obs, ActMode::Deterministic),
+        };
+        let step = env.step(&action)?;
+        if !(step.reward.is_finite() && step.cost.is_finite()) {
+            return Err(Error::Env(format!(
+                "evaluation episode {episode}, step {t}: reward {} cost {}",
+                step.reward, step.cost
+            )));
+        }
+        ret += step.reward;
+        cost += step.cost;
+        discounted += discount * step.cost;
+        discount *= plan.cost_gamma;
+        if let Some(recorder) = recorder.as_deref_mut() {
+            let caption = Caption {
+                episode,
+                step: t + 1,
+                episode_return: ret,
+                episode_cost: cost,
+                step_cost: step.cost,
+            };
+            aec_video::record_step(recorder, env, &caption)?;
+        }
+        if step.terminated || step.truncated {
+            break;
+        }
+        obs = step.obs;
+    }
+    Ok((ret, cost, discounted))
 }
 
 /// Seeds of evaluation episodes sit far from training resets.

@@ -75,7 +75,7 @@ pub fn train(config: &RunConfig, options: &TrainOptions) -> Result<Outcome> {
         .train
         .trackers
         .contains(&aec_core::config::Tracker::Tensorboard);
-    let log = metrics_log::MetricsLog::create(&dir, &run.agent.extra_metric_names(), tensorboard)?;
+    let log = metrics_log::MetricsLog::create(&dir, &run.extra_columns(), tensorboard)?;
     let mut cursor = Cursor::new(config.seed);
     let seed = cursor.env_seeds.random();
     cursor.start_episode(run.env.reset(Some(seed))?);

@@ -105,7 +105,7 @@ pub fn resume(options: &TrainOptions, overrides: &[String]) -> Result<Outcome> {
     }
     let log = MetricsLog::reopen(
         dir,
-        &run.agent.extra_metric_names(),
+        &run.extra_columns(),
         &trainer.log,
         run.config
             .train

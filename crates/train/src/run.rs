@@ -34,6 +34,16 @@ pub(crate) struct Run {
 }
 
 impl Run {
+    /// The columns of `metrics.csv` beyond the public names: the agent's,
+    /// and `env/restarts` when the env may restart its worker.
+    pub fn extra_columns(&self) -> Vec<String> {
+        let mut columns = self.agent.extra_metric_names();
+        if self.env.may_restart() {
+            columns.push(aec_core::metrics::names::ENV_RESTARTS.to_string());
+        }
+        columns
+    }
+
     /// What the user should know before the run starts: the agent's
     /// warnings about its constraint.
     pub fn warnings(&self) -> Vec<String> {

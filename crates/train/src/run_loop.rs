@@ -117,30 +117,57 @@ impl Run {
                 self.spec.action_space.sample(&mut cursor.explore_rng)
             };
             profile::lap("act");
-            let step = self.env.step(&action)?;
-            check_finite(t, &step)?;
-            profile::lap("env step");
-            self.replay.push(&Transition {
-                obs: &cursor.obs,
-                action: &action,
-                reward: step.reward as f32,
-                cost: step.cost as f32,
-                next_obs: &step.obs,
-                terminated: step.terminated,
-                truncated: step.truncated,
-                episode_start: cursor.episode_start,
-            });
-            cursor.add_step(step.reward, step.cost, cost_gamma);
-            if step.terminated || step.truncated {
-                log.record(names::TRAIN_EPISODE_RETURN, cursor.episode_return)?;
-                log.record(names::TRAIN_EPISODE_COST, cursor.episode_cost)?;
-                self.agent
-                    .observe_episode_end(&cursor.episode_cost_so_far());
-                let obs = self.env.reset(None)?;
-                cursor.start_episode(obs);
-            } else {
-                cursor.obs = step.obs;
-                cursor.episode_start = false;
+            let step = match self.env.step(&action) {
+                Ok(step) => Some(step),
+                Err(aec_core::Error::EpisodeInterrupted(message)) => {
+                    // The env's worker failed and was replaced: the episode
+                    // ends here, as if truncated, and this step stores no
+                    // transition (it has no next observation).
+                    cursor.env_restarts += 1;
+                    eprintln!(
+                        "warning: at step {}: {message}
+the worker was restarted ({} so far in this run); \
+                         the episode in progress ends here",
+                        t + 1,
+                        cursor.env_restarts
+                    );
+                    let obs = self.env.reset(None)?;
+                    cursor.start_episode(obs);
+                    None
+                }
+                Err(aec_core::Error::Env(message)) => {
+                    return Err(aec_core::Error::Env(format!(
+                        "at step {}: {message}",
+                        t + 1
+                    )))
+                }
+                Err(e) => return Err(e),
+            };
+            if let Some(step) = step {
+                check_finite(t, &step)?;
+                profile::lap("env step");
+                self.replay.push(&Transition {
+                    obs: &cursor.obs,
+                    action: &action,
+                    reward: step.reward as f32,
+                    cost: step.cost as f32,
+                    next_obs: &step.obs,
+                    terminated: step.terminated,
+                    truncated: step.truncated,
+                    episode_start: cursor.episode_start,
+                });
+                cursor.add_step(step.reward, step.cost, cost_gamma);
+                if step.terminated || step.truncated {
+                    log.record(names::TRAIN_EPISODE_RETURN, cursor.episode_return)?;
+                    log.record(names::TRAIN_EPISODE_COST, cursor.episode_cost)?;
+                    self.agent
+                        .observe_episode_end(&cursor.episode_cost_so_far());
+                    let obs = self.env.reset(None)?;
+                    cursor.start_episode(obs);
+                } else {
+                    cursor.obs = step.obs;
+                    cursor.episode_start = false;
+                }
             }
             profile::lap("replay push, episode bookkeeping");
 
@@ -204,6 +231,9 @@ impl Run {
                 )?;
                 if let Some(l) = &self.limit {
                     log.record(names::CONSTRAINT_LIMIT, l.bound.unwrap_or(l.limit))?;
+                }
+                if self.env.may_restart() {
+                    log.record(names::ENV_RESTARTS, cursor.env_restarts as f64)?;
                 }
                 let row = log.write_row(done)?;
                 log.flush()?;

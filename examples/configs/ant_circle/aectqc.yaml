@@ -8,6 +8,9 @@ env:
   id: Ant-v4
   kwargs: { exclude_current_positions_from_observation: false }
   max_episode_steps: 500
+  process: worker
+  python: null
+  restart_on_crash: 0
   obs_dim: 29
   action_dim: 8
   imports: []

@@ -8,6 +8,9 @@ env:
   id: HalfCheetah-v4
   kwargs: {}
   max_episode_steps: null
+  process: worker
+  python: null
+  restart_on_crash: 0
   obs_dim: 17
   action_dim: 6
   imports: []

@@ -8,6 +8,9 @@ env:
   id: Humanoid-v4
   kwargs: { exclude_current_positions_from_observation: false }
   max_episode_steps: 500
+  process: worker
+  python: null
+  restart_on_crash: 0
   obs_dim: 378
   action_dim: 17
   imports: []

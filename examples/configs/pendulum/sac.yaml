@@ -6,6 +6,9 @@ env:
   id: Pendulum-v1
   kwargs: {}
   max_episode_steps: null
+  process: worker
+  python: null
+  restart_on_crash: 0
   obs_dim: 3
   action_dim: 1
   imports: []

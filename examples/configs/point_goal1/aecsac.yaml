@@ -8,6 +8,9 @@ env:
   id: SafetyPointGoal1-v0
   kwargs: {}
   max_episode_steps: null
+  process: worker
+  python: null
+  restart_on_crash: 0
   obs_dim: 60
   action_dim: 2
   cost: { limit: 3.0, kind: discounted, gamma: 0.99 }
