@@ -75,6 +75,37 @@ def _override_args(overrides: Overrides) -> List[str]:
     return [str(o) for o in overrides]
 
 
+def _factory_overrides(config: Config, overrides: List[str], env_factory: Callable[..., Any]) -> List[str]:
+    """The overrides that make the run's env with `env_factory`: the
+    function pickled (base64) into `env.factory`."""
+    import base64
+    import sys
+
+    import cloudpickle
+
+    if not callable(env_factory):
+        raise ConfigError(f"env_factory: give a function that makes a gymnasium env, not {type(env_factory).__name__}")
+    module = sys.modules.get(getattr(env_factory, "__module__", None) or "")
+    by_value = (
+        module is not None
+        and module.__name__ not in ("__main__", "builtins")
+        and "site-packages" not in (getattr(module, "__file__", None) or "site-packages")
+    )
+    if by_value:
+        # The workers' Python cannot import a module of a script or a test.
+        cloudpickle.register_pickle_by_value(module)
+    try:
+        pickled = base64.b64encode(cloudpickle.dumps(env_factory)).decode("ascii")
+    finally:
+        if by_value:
+            cloudpickle.unregister_pickle_by_value(module)
+    name = "factory:" + getattr(env_factory, "__qualname__", type(env_factory).__name__)
+    if resolve(config, overrides)["env"]["type"] == "gymnasium":
+        return [f"env.id={json.dumps(name)}", f"env.factory={json.dumps(pickled)}"]
+    block = {"type": "gymnasium", "id": name, "factory": pickled, "wrapper": {"type": "info", "key": "cost"}}
+    return [f"env={json.dumps(block)}"]
+
+
 def _config_args(config: Config) -> Dict[str, Any]:
     """The config as the extension takes it: a path, YAML text (JSON is
     YAML), or neither; `name` is used in messages, `preset` starts default
@@ -107,6 +138,7 @@ def train(
     callback: Optional[Callback] = None,
     *,
     quiet: bool = False,
+    env_factory: Optional[Callable[..., Any]] = None,
 ) -> Dict[str, Any]:
     """Trains a run, as ``aec train`` does.
 
@@ -124,6 +156,12 @@ def train(
             stops the run with a checkpoint; an exception does too, and is
             raised once the checkpoint is written.
         quiet: no progress output on stderr.
+        env_factory: a function that makes a gymnasium env, called (with
+            ``env.kwargs``) in each env worker's Python, into which it is
+            pickled with cloudpickle (by value when its module is not an
+            installed package). A gymnasium config keeps its cost wrapper;
+            any other env block becomes a ``gymnasium`` env whose cost is
+            ``info["cost"]``.
 
     Returns:
         The run's summary (``summary.json``: ``eval``, ``stochastic_eval``,
@@ -134,9 +172,12 @@ def train(
         ConfigError, EnvError, NumericalFault, RunError: as the command reports them.
         KeyboardInterrupt: on Ctrl-C, once the checkpoint is written.
     """
+    override_args = _override_args(overrides)
+    if env_factory is not None:
+        override_args += _factory_overrides(config, override_args, env_factory)
     run_dir, outcome = _aec.train_run(
         _config_args(config),
-        overrides=_override_args(overrides),
+        overrides=override_args,
         out=None if out is None else os.fspath(out),
         callback=callback,
         quiet=quiet,
@@ -472,6 +513,15 @@ def plot(
         None if font is None else os.fspath(font),
     )
 
+
+# The native tasks as gymnasium envs (`gymnasium.make("aec/PointRun-v0")`),
+# when gymnasium is installed.
+try:
+    import gymnasium as _gymnasium  # noqa: F401
+except ImportError:  # pragma: no cover - gymnasium is optional
+    pass
+else:
+    from aec import envs as envs  # registers the ids
 
 __all__ = [
     "AecError",

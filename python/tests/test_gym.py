@@ -4,6 +4,7 @@ stack's Python (numpy 1.23): every task of the paper, as shipped."""
 
 from __future__ import annotations
 
+import gymnasium
 import numpy as np
 import pytest
 
@@ -61,3 +62,46 @@ def test_in_process_is_refused_from_the_python_package(tmp_path):
             out=tmp_path / "run",
             quiet=True,
         )
+
+
+class _Corridor(gymnasium.Env):
+    """A 1-D walk whose cost is the step's distance from the middle, in
+    ``info["cost"]``: defined here, so pickled into the workers by value."""
+
+    def __init__(self, length=30):
+        self.length = length
+        self.observation_space = gymnasium.spaces.Box(-10.0, 10.0, (1,), np.float64)
+        self.action_space = gymnasium.spaces.Box(-1.0, 1.0, (1,), np.float32)
+
+    def reset(self, seed=None, options=None):
+        super().reset(seed=seed)
+        self.x, self.t = 0.0, 0
+        return np.array([self.x]), {}
+
+    def step(self, action):
+        self.x = float(np.clip(self.x + 0.1 * float(action[0]), -10, 10))
+        self.t += 1
+        return np.array([self.x]), -abs(self.x - 1.0), False, self.t >= self.length, {"cost": abs(self.x)}
+
+
+def test_an_env_factory_is_pickled_into_the_workers(tmp_path):
+    summary = aec.train(
+        ROOT / "examples/configs/point_run/saclag.yaml",
+        overrides=SHORT,
+        out=tmp_path / "corridor",
+        quiet=True,
+        env_factory=lambda: _Corridor(length=25),
+    )
+    assert summary["steps"] == 300
+    config = (tmp_path / "corridor/config.yaml").read_text()
+    assert "id: factory:test_an_env_factory_is_pickled_into_the_workers.<locals>.<lambda>" in config
+    assert summary["eval"]["cost_mean"] > 0
+    # A gymnasium preset keeps its own cost wrapper (Pendulum's: none).
+    summary = aec.train(
+        ROOT / "examples/configs/pendulum/sac.yaml",
+        overrides=SHORT,
+        out=tmp_path / "pendulum",
+        quiet=True,
+        env_factory=lambda: gymnasium.make("Pendulum-v1"),
+    )
+    assert summary["eval"]["cost_mean"] == 0

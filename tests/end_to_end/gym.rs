@@ -371,3 +371,30 @@ fn worker_keys_are_refused_with_in_process() {
         &["env.process", "sideways", "worker", "in_process"],
     );
 }
+
+#[test]
+fn an_env_class_named_module_colon_class_and_a_module_colon_id_train() {
+    for id in ["aec_faulty_envs:Faulty", "aec_faulty_envs:AecFaulty-v0"] {
+        let dir = tempfile::tempdir().unwrap();
+        let out = train(
+            &format!("{{type: gymnasium, id: '{id}', kwargs: {{mode: none}}, max_episode_steps: 40, wrapper: {{type: info, key: cost}}}}"),
+            &dir.path().join("run"),
+            &[],
+        );
+        assert!(
+            out.status.success(),
+            "{id}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let stderr = failed(&train(
+        "{type: gymnasium, id: 'no_such_robots:Walker', wrapper: {type: none}}",
+        &dir.path().join("run"),
+        &[],
+    ));
+    assert!(
+        stderr.contains("the env id `no_such_robots:Walker` names module `no_such_robots`, which is not importable"),
+        "{stderr}"
+    );
+}

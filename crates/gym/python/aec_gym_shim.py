@@ -99,8 +99,9 @@ def _quiet_notices():
         pass
 
 
-def make(kind, env_id, kwargs_json, max_episode_steps, imports, render):
-    """A new environment: `gymnasium.make` or `safety_gymnasium.make`;
+def make(kind, env_id, kwargs_json, max_episode_steps, imports, render, factory=None):
+    """A new environment: `gymnasium.make` or `safety_gymnasium.make`, or
+    `factory` (base64 of a cloudpickled function) called with the kwargs;
     with `render`, one that renders RGB frames (`render_mode="rgb_array"`)."""
     _quiet_notices()
     for module in imports:
@@ -114,7 +115,46 @@ def make(kind, env_id, kwargs_json, max_episode_steps, imports, render):
         return _import_safety_gymnasium().make(env_id, **kwargs)
     import gymnasium
 
+    if factory is not None:
+        import base64
+
+        import cloudpickle
+
+        constructor = cloudpickle.loads(base64.b64decode(factory))
+    else:
+        constructor = _class_named(env_id)
+    if constructor is not None:
+        max_steps = kwargs.pop("max_episode_steps", None)
+        env = constructor(**kwargs)
+        if not isinstance(env, gymnasium.Env):
+            raise TypeError(f"{env_id} made a {type(env).__name__}, not a gymnasium.Env")
+        if max_steps is not None:
+            env = gymnasium.wrappers.TimeLimit(env, max_episode_steps=max_steps)
+        return env
     return gymnasium.make(env_id, **kwargs)
+
+
+def _class_named(env_id):
+    """For an id `module:Name` whose Name is an attribute of the module that
+    is not a registered id (a gymnasium.Env subclass, or a function that
+    makes one), that attribute; None otherwise, for gymnasium.make, which
+    itself reads `module:Env-v0` as "import module, then make Env-v0"."""
+    import gymnasium
+
+    module, sep, name = env_id.partition(":")
+    if not sep or name in gymnasium.envs.registry:
+        return None
+    try:
+        imported = importlib.import_module(module)
+    except ModuleNotFoundError as error:
+        if error.name == module.split(".")[0] or error.name == module:
+            raise ModuleNotFoundError(
+                f"the env id `{env_id}` names module `{module}`, which is not importable "
+                f"from this Python ({sys.executable}): {error}"
+            ) from error
+        raise
+    found = getattr(imported, name, None)
+    return found if callable(found) else None
 
 
 def render_rgb(env):
@@ -202,6 +242,7 @@ class Stepper:
             spec["max_episode_steps"],
             spec["imports"],
             spec["render"],
+            spec.get("factory"),
         )
         self.safety = spec["kind"] == "safety_gymnasium"
         self.keys = [(k, True) for k in spec["info_keys"]]

@@ -49,6 +49,9 @@ pub struct MakeSpec {
     pub imports: Vec<String>,
     /// Make it with `render_mode="rgb_array"`, for videos.
     pub render: bool,
+    /// A pickled function that makes the env instead of `make` (base64 of
+    /// cloudpickle's bytes; `aec.train(env_factory=…)` sets it).
+    pub factory: Option<String>,
 }
 
 /// The JSON the shim's `Stepper` is made from.
@@ -60,6 +63,7 @@ struct StepperSpec<'a> {
     max_episode_steps: Option<usize>,
     imports: &'a [String],
     render: bool,
+    factory: Option<&'a str>,
     info_keys: &'a [String],
     optional_info_keys: &'a [String],
     position: bool,
@@ -74,6 +78,7 @@ impl MakeSpec {
             max_episode_steps: self.max_episode_steps,
             imports: &self.imports,
             render: self.render,
+            factory: self.factory.as_deref(),
             info_keys: &needs.info_keys,
             optional_info_keys: &needs.optional_info_keys,
             position: needs.position,

@@ -56,6 +56,11 @@ pub struct GymnasiumConfig {
     /// the episode in flight then ends as truncated. 0 stops the run.
     #[serde(default)]
     pub restart_on_crash: usize,
+    /// A pickled Python function that makes the env, in place of
+    /// `gymnasium.make(id)` (`id` then only names it): set by
+    /// `aec.train(env_factory=…)`, not written by hand.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub factory: Option<String>,
 }
 // ANCHOR_END: gymnasium
 
@@ -73,6 +78,7 @@ impl Default for GymnasiumConfig {
             process: ProcessKind::default(),
             python: None,
             restart_on_crash: 0,
+            factory: None,
         }
     }
 }
@@ -151,6 +157,7 @@ impl Shared<'_> {
         &self,
         ctx: &BuildContext,
         imports: &[String],
+        factory: Option<&str>,
         cost: CostSource,
         limit: Option<CostLimit>,
     ) -> Result<Box<dyn Env>> {
@@ -161,6 +168,7 @@ impl Shared<'_> {
             max_episode_steps: self.max_episode_steps,
             imports: imports.to_vec(),
             render: ctx.rendering(),
+            factory: factory.map(str::to_string),
         };
         let process = match self.process {
             ProcessKind::Worker => Process::Worker {
@@ -252,12 +260,21 @@ aec_core::plugin! {
         fn build(&self, ctx: &BuildContext) -> Result<Box<dyn Env>> {
             let wrapper = self.wrapper.build(&ctx.child("wrapper"))?;
             self.shared()
-                .build(ctx, &self.imports, CostSource::Wrapper(wrapper), self.cost)
+                .build(ctx, &self.imports, self.factory.as_deref(), CostSource::Wrapper(wrapper), self.cost)
         }
     }
     impl PluginConfig {
         fn validate(&self, path: &str) -> Result<()> {
             self.shared().validate(path)?;
+            if let Some(factory) = &self.factory {
+                let base64 = |c: char| c.is_ascii_alphanumeric() || "+/=".contains(c);
+                if factory.is_empty() || !factory.chars().all(base64) {
+                    return Err(Error::InvalidValue {
+                        key: check::join(path, "factory"),
+                        message: "is not a pickled function (base64 text), as `aec.train(env_factory=…)` writes; remove it to make `id` with gymnasium".into(),
+                    });
+                }
+            }
             self.wrapper.validate(&check::join(path, "wrapper"))?;
             match &self.cost {
                 Some(limit) => limit.validate(&check::join(path, "cost")),
@@ -333,7 +350,7 @@ aec_core::plugin! {
     impl EnvConfig for SafetyGymnasiumConfig {
         fn build(&self, ctx: &BuildContext) -> Result<Box<dyn Env>> {
             self.shared()
-                .build(ctx, &[], CostSource::SafetyGymnasium(self.cost), None)
+                .build(ctx, &[], None, CostSource::SafetyGymnasium(self.cost), None)
         }
     }
     impl PluginConfig {

@@ -62,6 +62,7 @@ pub fn measure(id: &str, cost: &dyn CostWrapperConfig, steps: usize) -> Result<O
         max_episode_steps: None,
         imports: Vec::new(),
         render: false,
+        factory: None,
     };
     let wrapper = || -> Result<CostSource> {
         Ok(CostSource::Wrapper(

@@ -18,6 +18,7 @@ fn spec(kind: &'static str, id: &str, kwargs_json: &str) -> MakeSpec {
         max_episode_steps: None,
         imports: Vec::new(),
         render: false,
+        factory: None,
     }
 }
 

@@ -27,6 +27,7 @@ fn rollout(kind: &'static str, id: &str, seed: u64) -> Vec<(f64, f64)> {
         max_episode_steps: None,
         imports: Vec::new(),
         render: false,
+        factory: None,
     };
     let mut env = GymEnv::make(&spec, cost, Process::InProcess).unwrap();
     env.reset(Some(seed)).unwrap();

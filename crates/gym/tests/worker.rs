@@ -19,6 +19,7 @@ fn spec(kind: &'static str, id: &str, kwargs_json: &str, imports: &[&str]) -> Ma
         max_episode_steps: None,
         imports: imports.iter().map(|s| s.to_string()).collect(),
         render: false,
+        factory: None,
     }
 }
 

@@ -9,6 +9,7 @@
 //! | [`errors`] | an error chain as the `aec.errors` exception it belongs to |
 //! | [`experiments`] | grids, their status, tables and plots |
 //! | [`policy`] | a run's policy exported, and its actions |
+//! | [`native_env`] | a native task stepped from Python, for `aec.envs` |
 //!
 //! The Python package does the conversions that are easier there (dicts to
 //! YAML text, JSON text to dicts, paths) and carries the docstrings and type
@@ -18,6 +19,7 @@
 
 mod errors;
 mod experiments;
+mod native_env;
 mod policy;
 mod session;
 
@@ -228,6 +230,7 @@ fn _aec(m: &Bound<'_, PyModule>) -> PyResult<()> {
     if let Err(e) = aec_core::registry::check_unique() {
         return Err(raise(m.py(), &anyhow::Error::from(e), None));
     }
+    m.add_class::<native_env::NativeEnv>()?;
     m.add_function(wrap_pyfunction!(train_run, m)?)?;
     m.add_function(wrap_pyfunction!(resume_run, m)?)?;
     m.add_function(wrap_pyfunction!(evaluate_run, m)?)?;
