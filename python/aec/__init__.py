@@ -85,10 +85,17 @@ def _factory_overrides(config: Config, overrides: List[str], env_factory: Callab
 
     if not callable(env_factory):
         raise ConfigError(f"env_factory: give a function that makes a gymnasium env, not {type(env_factory).__name__}")
-    module = sys.modules.get(getattr(env_factory, "__module__", None) or "")
+    # The workers' Python (another venv) cannot import the trainer's
+    # scripts, tests or local packages: those travel by value, the whole
+    # top-level package at once. The standard library and installed
+    # packages (gymnasium, a robot package installed in the gym venv too)
+    # travel by name.
+    top = (getattr(env_factory, "__module__", None) or "").partition(".")[0]
+    module = sys.modules.get(top)
     by_value = (
         module is not None
-        and module.__name__ not in ("__main__", "builtins")
+        and top not in sys.stdlib_module_names
+        and top not in ("__main__", "builtins")
         and "site-packages" not in (getattr(module, "__file__", None) or "site-packages")
     )
     if by_value:
@@ -158,10 +165,11 @@ def train(
         quiet: no progress output on stderr.
         env_factory: a function that makes a gymnasium env, called (with
             ``env.kwargs``) in each env worker's Python, into which it is
-            pickled with cloudpickle (by value when its module is not an
-            installed package). A gymnasium config keeps its cost wrapper;
-            any other env block becomes a ``gymnasium`` env whose cost is
-            ``info["cost"]``.
+            pickled with cloudpickle: by value when its top-level module is
+            a script, a test or a local package, by name when it is in the
+            standard library or installed (the gym venv must then have it
+            too). A gymnasium config keeps its cost wrapper; any other env
+            block becomes a ``gymnasium`` env whose cost is ``info["cost"]``.
 
     Returns:
         The run's summary (``summary.json``: ``eval``, ``stochastic_eval``,

@@ -55,7 +55,13 @@ class NativeEnv(gymnasium.Env):
         task: str = "point_run",
         env: Optional[Mapping[str, Any]] = None,
         cost_limit: Optional[Mapping[str, Any]] = None,
+        render_mode: Optional[str] = None,
     ):
+        if render_mode is not None:
+            raise ValueError(
+                f"render_mode={render_mode!r}: the native tasks draw their videos in Rust "
+                "(aec eval --video, train.video_every), not through gymnasium's render"
+            )
         block = dict(env) if env is not None else {"type": task}
         self._env = _aec.NativeEnv(json.dumps(block))
         observation, action = self._env.spaces()

@@ -17,9 +17,11 @@ fn aec() -> Command {
     cmd
 }
 
-/// A short SAC run on the env block `env`, into `run`.
-fn train(env: &str, run: &Path, extra: &[&str]) -> Output {
-    aec()
+/// `aec train` of a tiny SAC on the env block `env`, into `run`, with
+/// `settings` (`key=value`, each passed as `--set`).
+fn train_command(env: &str, run: &Path, settings: &[&str]) -> Command {
+    let mut command = aec();
+    command
         .arg("train")
         .arg(
             PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -27,24 +29,36 @@ fn train(env: &str, run: &Path, extra: &[&str]) -> Output {
         )
         .args(["--quiet", "--out"])
         .arg(run)
-        .args(["--set", &format!("env={env}")])
-        .args([
-            "--set",
+        .args(["--set", &format!("env={env}")]);
+    let tiny = [
+        "agent.actor.hidden=[8, 8]",
+        "agent.reward_critic.ensemble.hidden=[8, 8]",
+    ];
+    for setting in settings.iter().chain(&tiny) {
+        command.args(["--set", setting]);
+    }
+    command
+}
+
+/// A short SAC run on the env block `env`, into `run`.
+fn train(env: &str, run: &Path, extra: &[&str]) -> Output {
+    train_command(
+        env,
+        run,
+        &[
             "train.steps=300",
-            "--set",
             "train.warmup_steps=100",
-            "--set",
             "train.log_every=10",
-            "--set",
             "train.checkpoint_every=20",
-            "--set",
-            "agent.actor.hidden=[8, 8]",
-            "--set",
-            "agent.reward_critic.ensemble.hidden=[8, 8]",
-        ])
-        .args(extra)
-        .output()
-        .unwrap()
+        ],
+    )
+    .args(extra)
+    .output()
+    .unwrap()
+}
+
+fn summary(run: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(run.join("summary.json")).unwrap()).unwrap()
 }
 
 fn failed(out: &Output) -> String {
@@ -231,43 +245,28 @@ fn children(parent: u32) -> Vec<u32> {
 
 /// A run of 1 200 steps on the well-behaved faulty env (it never fails)
 /// with a checkpoint every 100 steps, started in the background.
-fn spawn_long_run(run: &Path, extra: &[&str]) -> std::process::Child {
-    aec()
-        .arg("train")
-        .arg(
-            PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-                .join("../examples/configs/point_run/sac.yaml"),
-        )
-        .args(["--quiet", "--out"])
-        .arg(run)
-        .args(["--set", &format!("env={FAULTY}, kwargs: {{mode: none}}}}")])
-        .args([
-            "--set",
+fn spawn_long_run(run: &Path) -> std::process::Child {
+    train_command(
+        &format!("{FAULTY}, kwargs: {{mode: none}}}}"),
+        run,
+        &[
             "train.steps=1200",
-            "--set",
             "train.warmup_steps=100",
-            "--set",
             "train.log_every=50",
-            "--set",
             "train.checkpoint_every=100",
-            "--set",
             "train.eval_every=0",
-            "--set",
-            "agent.actor.hidden=[8, 8]",
-            "--set",
-            "agent.reward_critic.ensemble.hidden=[8, 8]",
-        ])
-        .args(extra)
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .unwrap()
+        ],
+    )
+    .stderr(std::process::Stdio::piped())
+    .spawn()
+    .unwrap()
 }
 
 #[test]
 fn a_worker_killed_with_sigkill_stops_the_run_with_a_named_error_and_resume_finishes_it() {
     let dir = tempfile::tempdir().unwrap();
     let run = dir.path().join("run");
-    let child = spawn_long_run(&run, &[]);
+    let child = spawn_long_run(&run);
     let checkpoint = run.join("checkpoints/step_000000000200/manifest.json");
     let started = std::time::Instant::now();
     while !checkpoint.is_file() {
@@ -309,9 +308,7 @@ fn a_worker_killed_with_sigkill_stops_the_run_with_a_named_error_and_resume_fini
         "{}",
         String::from_utf8_lossy(&resumed.stderr)
     );
-    let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(run.join("summary.json")).unwrap()).unwrap();
-    assert_eq!(summary["steps"], 1200);
+    assert_eq!(summary(&run)["steps"], 1200);
 }
 
 #[test]
@@ -355,9 +352,7 @@ fn with_restart_on_crash_a_segfaulting_worker_is_replaced_and_the_run_finishes()
     assert_eq!(restarts.first(), Some(&"0"), "{csv}");
     assert_eq!(restarts.last(), Some(&"1"), "{csv}");
     // The lost step stored nothing, but the run still counts 300 steps.
-    let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(run.join("summary.json")).unwrap()).unwrap();
-    assert_eq!(summary["steps"], 300);
+    assert_eq!(summary(&run)["steps"], 300);
 }
 
 #[test]

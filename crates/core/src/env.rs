@@ -192,12 +192,14 @@ pub trait Env: Send + Debug {
         None
     }
 
-    /// Whether a failure of the environment can end just the episode in
-    /// progress ([`crate::Error::EpisodeInterrupted`]) rather than the
-    /// run: a gymnasium env whose worker is restarted on a crash. The
-    /// trainer then logs `env/restarts`.
-    fn may_restart(&self) -> bool {
-        false
+    /// How many times the environment has replaced itself after a failure
+    /// (a gymnasium env's worker, restarted on a crash), when it may:
+    /// `None` for an env whose failures always end the run. A failure in a
+    /// step ends just the episode in progress
+    /// ([`crate::Error::EpisodeInterrupted`]); the trainer logs the count
+    /// as `env/restarts`.
+    fn restarts(&self) -> Option<u64> {
+        None
     }
 
     /// A snapshot of the episode in progress and of the random generator,

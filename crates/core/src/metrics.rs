@@ -81,7 +81,7 @@ pub mod names {
     /// Environment steps per second since the last row.
     pub const PERF_STEPS_PER_S: &str = "perf/steps_per_s";
     /// Env workers replaced after a crash so far in the run; a column only
-    /// of runs whose env may restart ([`crate::Env::may_restart`]).
+    /// of runs whose env may restart ([`crate::Env::restarts`]).
     pub const ENV_RESTARTS: &str = "env/restarts";
 
     /// Every public name, in the column order of `metrics.csv`.
@@ -201,7 +201,7 @@ pub mod names {
             PROBE_C_BIAS_SE => "the standard error of `probe/c_bias` across the probe's rollouts (logged when it has several)",
             ENTROPY_ALPHA => "SAC's and TQC's entropy coefficient α",
             PERF_STEPS_PER_S => "environment steps per second over the interval, updates included",
-            ENV_RESTARTS => "env workers replaced after a crash so far in the run (`env.restart_on_crash`); a column only when the env may restart",
+            ENV_RESTARTS => "times the training env's worker was replaced after a crash so far in the run (`env.restart_on_crash`), resumed processes included; a column only when the env may restart",
             _ => return None,
         })
     }

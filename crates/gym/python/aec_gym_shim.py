@@ -130,6 +130,8 @@ def make(kind, env_id, kwargs_json, max_episode_steps, imports, render, factory=
             raise TypeError(f"{env_id} made a {type(env).__name__}, not a gymnasium.Env")
         if max_steps is not None:
             env = gymnasium.wrappers.TimeLimit(env, max_episode_steps=max_steps)
+            # Its spec is the inner env's (none): time_limit reads this.
+            env._aec_time_limit = max_steps
         return env
     return gymnasium.make(env_id, **kwargs)
 
@@ -182,6 +184,9 @@ def describe_box(space):
 
 
 def time_limit(env):
+    own = getattr(env, "_aec_time_limit", None)
+    if own is not None:
+        return own
     spec = getattr(env, "spec", None)
     return getattr(spec, "max_episode_steps", None)
 
@@ -304,6 +309,8 @@ class Stepper:
         values = []
         for key, required in self.keys:
             if key in info:
+                if isinstance(info[key], (str, bytes)):
+                    raise TypeError(f"info[`{key}`] is not a number: {info[key]!r}")
                 try:
                     values.append(float(info[key]))
                 except (TypeError, ValueError):
@@ -355,10 +362,33 @@ class Stepper:
 MESSAGE = struct.Struct("<cI")
 
 
+def _die_with_parent():
+    """Linux: SIGKILL when the trainer dies, even if this worker is stuck in
+    a step and never reads the end of its pipe."""
+    parent = os.getppid()
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, 9)  # PR_SET_PDEATHSIG, SIGKILL
+    except (OSError, AttributeError):
+        return
+    if os.getppid() != parent:  # the trainer died before prctl
+        os._exit(1)
+
+
 def serve():
     """The env worker's loop: requests on stdin, replies on stdout, until
     b"Q" or the end of stdin. Whatever the environment prints goes to
     stderr, so that it cannot garble the replies."""
+    import signal
+
+    # The trainer stops between steps and then closes the pipe, which ends
+    # this loop: a Ctrl-C or a SIGTERM meant for the trainer's job must not
+    # end the worker in the middle of a step.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
+    _die_with_parent()
     replies = os.dup(1)
     os.dup2(2, 1)
     sys.stdout = sys.stderr

@@ -139,6 +139,8 @@ pub struct GymEnv {
     stepper_json: String,
     process: Process,
     restarts_left: usize,
+    /// Workers replaced so far.
+    restarts: u64,
     layout: Layout,
     observation_space: aec_core::BoxSpace,
     action_space: aec_core::BoxSpace,
@@ -204,6 +206,7 @@ impl GymEnv {
             stepper_json,
             process,
             restarts_left,
+            restarts: 0,
             observation_space,
             action_space,
             max_episode_steps: description.time_limit,
@@ -274,6 +277,7 @@ impl GymEnv {
             return Err(Lost::Fatal(Error::Env(message)));
         }
         self.restarts_left -= 1;
+        self.restarts += 1;
         let (backend, _) = start(&self.process, &self.stepper_json, &self.label).map_err(|e| {
             Lost::Fatal(Error::Env(format!("{message}\nrestarting it failed: {e}")))
         })?;
@@ -346,10 +350,11 @@ impl Env for GymEnv {
         let reply = match self.reset_call(folded, place) {
             Ok(reply) => reply,
             Err(Lost::Fatal(e)) => return Err(e),
-            // The replacement is reset once more, seeded.
+            // The replacement is reset once more, with the same seed (or,
+            // for an unseeded reset, the seed drawn when it was started).
             Err(Lost::Restarted(message)) => {
                 eprintln!("warning: {message}\nthe worker was restarted");
-                return self.reset(None);
+                return self.reset(seed);
             }
         };
         let (obs, position) = self.layout.reset(&reply)?;
@@ -412,7 +417,7 @@ impl Env for GymEnv {
         self.max_episode_steps
     }
 
-    fn may_restart(&self) -> bool {
+    fn restarts(&self) -> Option<u64> {
         matches!(
             self.process,
             Process::Worker {
@@ -420,5 +425,6 @@ impl Env for GymEnv {
                 ..
             }
         )
+        .then_some(self.restarts)
     }
 }

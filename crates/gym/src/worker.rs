@@ -154,18 +154,24 @@ impl Worker {
         if received.is_err() {
             return Err(Failure::Died(self.death()));
         }
+        if !matches!(header[0], b'O' | b'E') {
+            return Err(Failure::Died(format!(
+                "it replied with an unknown status byte {:#04x}, so the pipe is out of step; {}",
+                header[0],
+                self.death()
+            )));
+        }
         let length = u32::from_le_bytes(header[1..5].try_into().expect("4 bytes")) as usize;
         let mut reply = vec![0u8; length];
         if self.replies.read_exact(&mut reply).is_err() {
             return Err(Failure::Died(self.death()));
         }
-        match header[0] {
-            b'O' => Ok(reply),
-            b'E' => Err(Failure::Raised(String::from_utf8_lossy(&reply).into_owned())),
-            other => Err(Failure::Died(format!(
-                "it replied with an unknown status byte {other:#04x}, so the pipe is out of step; {}",
-                self.death()
-            ))),
+        if header[0] == b'O' {
+            Ok(reply)
+        } else {
+            Err(Failure::Raised(
+                String::from_utf8_lossy(&reply).into_owned(),
+            ))
         }
     }
 
@@ -250,11 +256,23 @@ pub fn describe_status(status: Option<ExitStatus>) -> String {
 }
 
 /// Copies the worker's stderr to this process's, line by line, keeping the
-/// last [`TAIL_LINES`] for a report.
+/// last [`TAIL_LINES`] for a report. It reads until the pipe closes, whatever
+/// the bytes (C libraries write there too) and whether or not this
+/// process's stderr can be written: a reader that stopped would leave the
+/// worker's writes failing.
 fn forward_stderr(stderr: impl Read, tail: &Mutex<VecDeque<String>>) {
-    for line in BufReader::new(stderr).lines() {
-        let Ok(line) = line else { break };
-        eprintln!("{line}");
+    let mut reader = BufReader::new(stderr);
+    let mut bytes = Vec::new();
+    loop {
+        bytes.clear();
+        match reader.read_until(b'\n', &mut bytes) {
+            Ok(0) | Err(_) => break,
+            Ok(_) => {}
+        }
+        let line = String::from_utf8_lossy(&bytes)
+            .trim_end_matches('\n')
+            .to_string();
+        let _ = writeln!(std::io::stderr(), "{line}");
         let mut tail = tail.lock().unwrap_or_else(PoisonError::into_inner);
         if tail.len() == TAIL_LINES {
             tail.pop_front();

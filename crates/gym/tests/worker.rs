@@ -144,7 +144,7 @@ fn an_exception_a_segfault_and_an_exit_are_errors_naming_the_env_and_the_step() 
         assert!(message.contains("gymnasium `AecFaulty-v0`"), "{message}");
         assert!(message.contains("after 6 steps of this env"), "{message}");
         assert!(message.contains(expected), "{mode}: {message}");
-        assert!(!env.may_restart());
+        assert_eq!(env.restarts(), None);
     }
 }
 
@@ -181,7 +181,7 @@ fn a_restarted_worker_ends_the_episode_and_resets_seeded() {
     let once = dir.path().join("crashed");
     let mut env =
         GymEnv::make(&faulty("segfault", 5, Some(&once)), info_cost(), worker(1)).unwrap();
-    assert!(env.may_restart());
+    assert_eq!(env.restarts(), Some(0));
     let first = env.worker_pid().unwrap();
     let error = step_until_error(&mut env, 20);
     let Error::EpisodeInterrupted(message) = &error else {
@@ -190,6 +190,7 @@ fn a_restarted_worker_ends_the_episode_and_resets_seeded() {
     assert!(message.contains("SIGSEGV"), "{message}");
     assert!(once.exists());
     assert_ne!(env.worker_pid().unwrap(), first, "a new worker");
+    assert_eq!(env.restarts(), Some(1));
     // The replacement is ready: a reset and a whole episode of 100 steps.
     assert_eq!(env.reset(None).unwrap(), vec![0.0; 3]);
     for t in 1..=100 {

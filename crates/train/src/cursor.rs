@@ -31,7 +31,8 @@ pub struct Cursor {
     pub env_seeds: Rng,
     /// Seeds of probe rollouts.
     pub probe_seeds: Rng,
-    /// Env workers replaced after a crash so far (`env.restart_on_crash`).
+    /// Times the training env's worker was replaced after a crash, in the
+    /// processes of this run before the current one (`env.restart_on_crash`).
     #[serde(default)]
     pub env_restarts: u64,
 }

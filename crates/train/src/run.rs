@@ -38,7 +38,7 @@ impl Run {
     /// and `env/restarts` when the env may restart its worker.
     pub fn extra_columns(&self) -> Vec<String> {
         let mut columns = self.agent.extra_metric_names();
-        if self.env.may_restart() {
+        if self.env.restarts().is_some() {
             columns.push(aec_core::metrics::names::ENV_RESTARTS.to_string());
         }
         columns

@@ -102,6 +102,8 @@ impl Run {
                 .is_some_and(|flag| flag.load(Ordering::SeqCst))
         };
 
+        // Restarts of the processes before this one; the env counts its own.
+        let restarts_before = cursor.env_restarts;
         for t in cursor.step..total {
             let warm = t as usize >= train.warmup_steps;
             if warm && options.profile.is_some() && !profile::recording() {
@@ -123,13 +125,11 @@ impl Run {
                     // The env's worker failed and was replaced: the episode
                     // ends here, as if truncated, and this step stores no
                     // transition (it has no next observation).
-                    cursor.env_restarts += 1;
                     eprintln!(
-                        "warning: at step {}: {message}
-the worker was restarted ({} so far in this run); \
+                        "warning: at step {}: {message}\nthe worker was restarted ({} so far in this run); \
                          the episode in progress ends here",
                         t + 1,
-                        cursor.env_restarts
+                        restarts_before + self.env.restarts().unwrap_or(0)
                     );
                     let obs = self.env.reset(None)?;
                     cursor.start_episode(obs);
@@ -232,8 +232,8 @@ the worker was restarted ({} so far in this run); \
                 if let Some(l) = &self.limit {
                     log.record(names::CONSTRAINT_LIMIT, l.bound.unwrap_or(l.limit))?;
                 }
-                if self.env.may_restart() {
-                    log.record(names::ENV_RESTARTS, cursor.env_restarts as f64)?;
+                if let Some(restarts) = self.env.restarts() {
+                    log.record(names::ENV_RESTARTS, (restarts_before + restarts) as f64)?;
                 }
                 let row = log.write_row(done)?;
                 log.flush()?;
@@ -254,6 +254,7 @@ the worker was restarted ({} so far in this run); \
             }
 
             cursor.step = done;
+            cursor.env_restarts = restarts_before + self.env.restarts().unwrap_or(0);
             if done < total {
                 let interrupted = stop_requested();
                 if interrupted {
