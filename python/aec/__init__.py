@@ -107,9 +107,14 @@ def _factory_overrides(config: Config, overrides: List[str], env_factory: Callab
         if by_value:
             cloudpickle.unregister_pickle_by_value(module)
     name = "factory:" + getattr(env_factory, "__qualname__", type(env_factory).__name__)
-    if resolve(config, overrides)["env"]["type"] == "gymnasium":
+    env = resolve(config, overrides)["env"]
+    if env["type"] == "gymnasium":
         return [f"env.id={json.dumps(name)}", f"env.factory={json.dumps(pickled)}"]
     block = {"type": "gymnasium", "id": name, "factory": pickled, "wrapper": {"type": "info", "key": "cost"}}
+    # The config's limit and time limit stay the run's.
+    for key in ("cost", "max_episode_steps"):
+        if env.get(key) is not None:
+            block[key] = env[key]
     return [f"env={json.dumps(block)}"]
 
 

@@ -19,7 +19,8 @@ fn default_wrapper() -> Box<dyn CostWrapperConfig> {
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GymnasiumConfig {
-    /// A registered gymnasium id, e.g. `Walker2d-v4`.
+    /// A registered gymnasium id (`Walker2d-v4`), `module:Env-v0`, or
+    /// `module:Name` for a `gymnasium.Env` class or a function that makes one.
     pub id: String,
     /// Keyword arguments of `gymnasium.make`.
     #[serde(default = "empty_mapping")]
@@ -255,7 +256,7 @@ impl GymnasiumConfig {
 
 aec_core::plugin! {
     name: "gymnasium",
-    summary: "Any gymnasium task (MuJoCo, classic control) through pyo3, with a cost wrapper.",
+    summary: "Any gymnasium task (MuJoCo, classic control) in an env worker, with a cost wrapper.",
     impl EnvConfig for GymnasiumConfig {
         fn build(&self, ctx: &BuildContext) -> Result<Box<dyn Env>> {
             let wrapper = self.wrapper.build(&ctx.child("wrapper"))?;
@@ -346,7 +347,7 @@ impl SafetyGymnasiumConfig {
 
 aec_core::plugin! {
     name: "safety_gymnasium",
-    summary: "A Safety-Gymnasium task (PointGoal1, CarGoal1, …) with its own cost, through pyo3.",
+    summary: "A Safety-Gymnasium task (PointGoal1, CarGoal1, …) with its own cost, in an env worker.",
     impl EnvConfig for SafetyGymnasiumConfig {
         fn build(&self, ctx: &BuildContext) -> Result<Box<dyn Env>> {
             self.shared()
