@@ -1,8 +1,8 @@
-//! Every preset of the paper's nine tasks, CVPO's on the circle tasks
-//! included (and the Pendulum smoke test),
-//! trains for 2 000 steps through the bridge without error: the config as
-//! shipped, with a warm-up that leaves 50 updates and one evaluation
-//! episode, so that CI stays short.
+//! Every SACLag and AECTQC preset of the paper's nine tasks, CVPO's on the
+//! circle tasks (and the Pendulum smoke test), trains for 2 000 steps
+//! through the bridge without error: the config as shipped, with a warm-up
+//! that leaves 50 updates and one evaluation episode, so that CI stays
+//! short. The AECSAC presets train from the Python package.
 
 use std::path::PathBuf;
 
@@ -52,9 +52,12 @@ fn trains_for_2000_steps(task: &str, algorithms: &[&str]) {
     }
 }
 
-const PAPER: &[&str] = &["aecsac", "saclag", "aectqc"];
+/// Every task's AECSAC preset trains from the Python package instead, in
+/// env workers started from its venv (`python/tests/test_gym.py`, through
+/// the same library): between the two, every preset trains once.
+const PAPER: &[&str] = &["saclag", "aectqc"];
 /// The circle tasks also have the CVPO baseline of the paper's Figure 3.
-const CIRCLE: &[&str] = &["aecsac", "saclag", "aectqc", "cvpo"];
+const CIRCLE: &[&str] = &["saclag", "aectqc", "cvpo"];
 
 // Each task runs in a process of its own, with its own interpreter, so that
 // the harness's threads run two tasks at once instead of taking turns at one
