@@ -237,27 +237,21 @@ impl GymEnv {
         }
     }
 
-    /// What it was made from.
-    pub fn spec(&self) -> &MakeSpec {
-        &self.spec
-    }
-
     /// One call to the backend; a worker's failure is reported with what
     /// was being done and how far the env had got, and when restarts are
     /// left, the worker is replaced first.
-    fn call(&mut self, what: &str, op: u8, payload: &[u8]) -> Result<Vec<u8>, Lost> {
+    fn call(&mut self, request: Request<'_>) -> Result<Vec<u8>, Lost> {
+        let what = request.what();
         let called = match &mut self.backend {
-            Backend::InProcess(stepper) => match op {
-                b'S' => stepper.step(payload),
-                b'V' => stepper.render(),
-                b'R' => {
-                    let (seed, place) =
-                        serde_json::from_slice(payload).expect("written by reset_call");
-                    stepper.reset(seed, place)
-                }
-                _ => unreachable!("no other request is made"),
+            Backend::InProcess(stepper) => match request {
+                Request::Step(action) => stepper.step(action),
+                Request::Reset { seed, place } => stepper.reset(seed, place),
+                Request::Render => stepper.render(),
             },
-            Backend::Worker(worker) => worker.call(op, payload),
+            Backend::Worker(worker) => {
+                let (op, payload) = request.encoded();
+                worker.call(op, &payload)
+            }
         };
         let failure = match called {
             Ok(reply) => return Ok(reply),
@@ -285,10 +279,42 @@ impl GymEnv {
         self.reseed = Some(self.start_rng.random());
         Err(Lost::Restarted(message))
     }
+}
 
-    fn reset_call(&mut self, seed: Option<u64>, place: Option<[f64; 2]>) -> Result<Vec<u8>, Lost> {
-        let payload = serde_json::to_vec(&(seed, place)).expect("numbers serialise");
-        self.call("reset", b'R', &payload)
+/// What a call asks of the Python side.
+#[derive(Clone, Copy)]
+enum Request<'a> {
+    /// A step with the action's `f32` bytes.
+    Step(&'a [u8]),
+    /// A reset, seeded or not, with the robot's root placed or not.
+    Reset {
+        seed: Option<u64>,
+        place: Option<[f64; 2]>,
+    },
+    /// The current frame.
+    Render,
+}
+
+impl Request<'_> {
+    /// The call's name in messages.
+    fn what(&self) -> &'static str {
+        match self {
+            Request::Step(_) => "step",
+            Request::Reset { .. } => "reset",
+            Request::Render => "render",
+        }
+    }
+
+    /// The worker's opcode and payload (the shim's `serve`).
+    fn encoded(&self) -> (u8, Vec<u8>) {
+        match self {
+            Request::Step(action) => (b'S', action.to_vec()),
+            Request::Reset { seed, place } => (
+                b'R',
+                serde_json::to_vec(&(seed, place)).expect("numbers serialise"),
+            ),
+            Request::Render => (b'V', Vec::new()),
+        }
     }
 }
 
@@ -326,7 +352,7 @@ impl Env for GymEnv {
         if !self.spec.render {
             return Ok(None);
         }
-        let reply = self.call("render", b'V', &[]).map_err(|lost| match lost {
+        let reply = self.call(Request::Render).map_err(|lost| match lost {
             Lost::Fatal(e) => e,
             Lost::Restarted(message) => Error::EpisodeInterrupted(message),
         })?;
@@ -336,18 +362,21 @@ impl Env for GymEnv {
     }
 
     fn reset(&mut self, seed: Option<u64>) -> Result<Vec<f32>> {
-        // Safety-Gymnasium (numpy's RandomState) takes seeds below 2^32
-        // only; both halves of the seed are folded into one.
         let seed = seed.or(self.reseed.take());
         if let Some(seed) = seed {
             self.start_rng = aec_core::rng::Rng::seed_from_u64(seed);
         }
+        // Safety-Gymnasium (numpy's RandomState) takes seeds below 2^32
+        // only; both halves of the seed are folded into one.
         let folded = seed.map(|seed| (seed ^ (seed >> 32)) & 0xFFFF_FFFF);
         let place = match &self.cost {
             CostSource::Wrapper(wrapper) => wrapper.start_position(self.start_rng.random()),
             CostSource::SafetyGymnasium(_) => None,
         };
-        let reply = match self.reset_call(folded, place) {
+        let reply = match self.call(Request::Reset {
+            seed: folded,
+            place,
+        }) {
             Ok(reply) => reply,
             Err(Lost::Fatal(e)) => return Err(e),
             // The replacement is reset once more, with the same seed (or,
@@ -374,7 +403,7 @@ impl Env for GymEnv {
         let mut bytes = std::mem::take(&mut self.action_bytes);
         bytes.clear();
         bytes.extend(action.iter().flat_map(|a| a.to_le_bytes()));
-        let reply = self.call("step", b'S', &bytes);
+        let reply = self.call(Request::Step(&bytes));
         self.action_bytes = bytes;
         let raw = match reply {
             Ok(reply) => self.layout.step(&reply)?,

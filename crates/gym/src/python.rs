@@ -48,7 +48,9 @@ pub fn forbid_in_process_here() -> Result<()> {
     }
 }
 
-const SHIM: &str = include_str!("../python/aec_gym_shim.py");
+/// The bridge's Python side, loaded into the embedded interpreter or run
+/// as an env worker's program.
+pub(crate) const SHIM: &str = include_str!("../python/aec_gym_shim.py");
 
 /// The helpers module, loaded once per process. pyo3's cell detaches from
 /// the interpreter while another thread initialises it; a plain `OnceLock`

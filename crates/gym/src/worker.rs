@@ -20,8 +20,6 @@ use std::time::{Duration, Instant};
 
 use crate::protocol::Description;
 
-const SHIM: &str = include_str!("../python/aec_gym_shim.py");
-
 /// How many of the worker's last stderr lines a report quotes.
 const TAIL_LINES: usize = 12;
 
@@ -51,7 +49,6 @@ pub struct Worker {
     requests: Option<ChildStdin>,
     replies: BufReader<ChildStdout>,
     stderr_tail: Arc<Mutex<VecDeque<String>>>,
-    interpreter: Interpreter,
     /// The request buffer, kept between calls.
     message: Vec<u8>,
 }
@@ -64,7 +61,7 @@ impl Worker {
         spec_json: &str,
         label: &str,
     ) -> aec_core::Result<(Self, Description)> {
-        let program = format!("{SHIM}\nserve()\n");
+        let program = format!("{}\nserve()\n", crate::python::SHIM);
         let mut command = Command::new(&interpreter.path);
         command
             .arg("-c")
@@ -96,7 +93,6 @@ impl Worker {
             replies: BufReader::new(child.stdout.take().expect("piped")),
             child,
             stderr_tail,
-            interpreter: interpreter.clone(),
             message: Vec::new(),
         };
         let described = worker.call(b'M', spec_json.as_bytes()).map_err(|failure| {
@@ -131,11 +127,6 @@ impl Worker {
     /// The worker's process id.
     pub fn pid(&self) -> u32 {
         self.child.id()
-    }
-
-    /// The interpreter it runs.
-    pub fn interpreter(&self) -> &Interpreter {
-        &self.interpreter
     }
 
     /// One request (`op`, `payload`) and its reply.

@@ -73,34 +73,40 @@ pub fn evaluate_policy(
         EvalPolicy::Deterministic => None,
     };
     let mut result = Evaluation::default();
-    let mut episode = 0;
-    while episode < plan.episodes {
-        let played = play_episode(
-            agent,
-            env,
-            plan,
-            episode,
-            noise.as_mut(),
-            recorder.as_deref_mut(),
-        );
-        let (ret, cost, discounted) = match played {
-            // A gymnasium worker that was replaced lost the episode; it is
-            // played again from its seed.
-            Err(Error::EpisodeInterrupted(message)) => {
-                eprintln!(
-                    "warning: {message}
-evaluation episode {episode} is played again"
-                );
-                continue;
-            }
-            other => other?,
-        };
+    for episode in 0..plan.episodes {
+        let (ret, cost, discounted) =
+            again_if_interrupted(&format!("evaluation episode {episode}"), || {
+                play_episode(
+                    agent,
+                    env,
+                    plan,
+                    episode,
+                    noise.as_mut(),
+                    recorder.as_deref_mut(),
+                )
+            })?;
         result.returns.push(ret);
         result.costs.push(cost);
         result.discounted_costs.push(discounted);
-        episode += 1;
     }
     Ok(result)
+}
+
+/// `play()` until it is not interrupted: a gymnasium worker that was
+/// replaced lost the episode (or rollout) `what`, which is played again from
+/// its seed.
+pub(crate) fn again_if_interrupted<T>(
+    what: &str,
+    mut play: impl FnMut() -> Result<T>,
+) -> Result<T> {
+    loop {
+        match play() {
+            Err(Error::EpisodeInterrupted(message)) => {
+                eprintln!("warning: {message}\n{what} is played again");
+            }
+            other => return other,
+        }
+    }
 }
 
 /// One evaluation episode: its return, cost and discounted cost.

@@ -188,19 +188,9 @@ fn probe_rollout(
 ) -> Result<Option<RolloutBias>> {
     let gamma = agent.gamma();
     let cost_gamma = agent.cost_gamma().unwrap_or(gamma);
-    let rollout = loop {
-        match roll_out(agent, env, seed, settings.horizon) {
-            // A gymnasium worker that was replaced lost the rollout; it is
-            // rolled out again from its seed.
-            Err(aec_core::Error::EpisodeInterrupted(message)) => {
-                eprintln!(
-                    "warning: {message}
-the probe's rollout is rolled out again"
-                );
-            }
-            other => break other?,
-        }
-    };
+    let rollout = crate::evaluation::again_if_interrupted("the probe's rollout", || {
+        roll_out(agent, env, seed, settings.horizon)
+    })?;
     let steps = rollout.rewards.len();
     if steps == 0 {
         return Ok(None);
