@@ -104,23 +104,30 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("run.lock");
         std::fs::write(&path, "somewhere 1").unwrap();
-        // `--close`: flock itself holds the lock, not the `sleep` it runs.
-        let mut child = std::process::Command::new("flock")
-            .args(["--exclusive", "--close"])
+        // The shell opens the file without truncating it, takes the lock on
+        // that descriptor with flock(1), says so, and becomes `sleep`, which
+        // keeps the descriptor: the lock lives exactly as long as the child.
+        let mut child = std::process::Command::new("sh")
+            .args([
+                "-c",
+                r#"exec 9>>"$0"; flock --exclusive 9; echo locked; exec sleep 20"#,
+            ])
             .arg(&path)
-            .args(["sleep", "20"])
-            .stdout(std::process::Stdio::null())
+            .stdout(std::process::Stdio::piped())
             .stderr(std::process::Stdio::null())
             .spawn()
-            .expect("flock(1) from util-linux");
-        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(10);
-        while PidLock::take(&path, "busy").is_ok() {
-            assert!(
-                std::time::Instant::now() < deadline,
-                "flock never took the lock"
-            );
-            std::thread::sleep(std::time::Duration::from_millis(20));
-        }
+            .expect("sh and flock(1) from util-linux");
+        let mut said = String::new();
+        std::io::BufRead::read_line(
+            &mut std::io::BufReader::new(child.stdout.take().unwrap()),
+            &mut said,
+        )
+        .unwrap();
+        assert_eq!(said.trim(), "locked");
+        assert!(
+            PidLock::take(&path, "busy").is_err(),
+            "the child holds the lock"
+        );
         child.kill().unwrap();
         child.wait().unwrap();
         let lock = PidLock::take(&path, "busy").unwrap();
