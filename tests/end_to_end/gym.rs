@@ -393,3 +393,59 @@ fn an_env_class_named_module_colon_class_and_a_module_colon_id_train() {
         "{stderr}"
     );
 }
+
+/// The transitions of `run`'s newest checkpoint, each as its fields' bits.
+fn saved_transitions(run: &Path, obs_dim: usize, act_dim: usize) -> Vec<Vec<u64>> {
+    let (saved, _) = aec_train::checkpoint::load_newest(run).unwrap();
+    let mut replay = aec_core::ReplayBuffer::new(1_000_000, obs_dim, act_dim);
+    saved.load_replay(&mut replay).unwrap();
+    (0..replay.len())
+        .map(|i| {
+            let t = replay.get(i);
+            let floats = t.obs.iter().chain(t.action).chain(t.next_obs);
+            floats
+                .chain([&t.reward, &t.cost])
+                .map(|v| v.to_bits() as u64)
+                .chain([t.terminated, t.truncated, t.episode_start].map(u64::from))
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn two_hopper_envs_fill_the_buffer_from_both_and_the_first_steps_as_one_env_does() {
+    let dir = tempfile::tempdir().unwrap();
+    let hopper = "{type: gymnasium, id: Hopper-v4, wrapper: {type: velocity}}";
+    let random_run = |run: &Path, envs: usize| {
+        // Every action random (warm-up to the end), so that both runs take
+        // the same actions in the first env.
+        let steps = 300 * envs;
+        let out = train_command(
+            hopper,
+            run,
+            &[
+                &format!("train.envs={envs}"),
+                &format!("train.steps={steps}"),
+                &format!("train.warmup_steps={steps}"),
+                "train.log_every=100",
+                "train.eval_episodes=1",
+            ],
+        )
+        .output()
+        .unwrap();
+        assert!(out.status.success(), "{}", crate::common::text(&out));
+        saved_transitions(run, 11, 3)
+    };
+    let one = random_run(&dir.path().join("one"), 1);
+    let two = random_run(&dir.path().join("two"), 2);
+    assert_eq!(two.len(), 2 * one.len());
+    // The buffer alternates the two envs' steps; the first env's are the
+    // one-env run's, bit for bit, episode ends and restarts included.
+    let first: Vec<&Vec<u64>> = two.iter().step_by(2).collect();
+    let second: Vec<&Vec<u64>> = two.iter().skip(1).step_by(2).collect();
+    assert_eq!(first, one.iter().collect::<Vec<_>>());
+    assert_ne!(first, second);
+    let ends = |steps: &[&Vec<u64>]| steps.iter().filter(|t| t[t.len() - 3] == 1).count();
+    assert!(ends(&first) > 1, "Hopper's random episodes end early");
+    assert!(ends(&second) > 1);
+}

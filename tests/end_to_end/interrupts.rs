@@ -313,3 +313,59 @@ fn a_second_interrupt_ends_the_process_at_once_without_crashing() {
     );
     assert!(!stderr.contains("panicked"), "{stderr}");
 }
+
+#[test]
+fn four_envs_killed_after_a_checkpoint_resume_to_the_metrics_of_a_run_never_stopped() {
+    let dir = tempfile::tempdir().unwrap();
+    let (straight, killed) = (dir.path().join("straight"), dir.path().join("killed"));
+    let run = |out: &Path| {
+        let mut command = aec();
+        command.arg("train").arg(preset()).args([
+            "--set",
+            "train.envs=4",
+            "--set",
+            "train.steps=4000",
+            "--set",
+            "train.warmup_steps=200",
+            "--set",
+            "train.log_every=100",
+            "--set",
+            "train.eval_every=1000",
+            "--set",
+            "train.eval_episodes=1",
+            "--set",
+            "train.checkpoint_every=400",
+            "--set",
+            "env.max_episode_steps=150",
+            "--set",
+            "agent.batch_size=16",
+            "--set",
+            "agent.actor.hidden=[8, 8]",
+            "--set",
+            "agent.reward_critic.ensemble.hidden=[8, 8]",
+            "--quiet",
+            "--out",
+        ]);
+        command.arg(out);
+        command
+    };
+    let out = run(&straight).output().unwrap();
+    assert!(out.status.success(), "{}", crate::common::text(&out));
+
+    let mut child = run(&killed)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    wait_until("a checkpoint past the first episodes", || {
+        checkpoint_steps(&killed).last().is_some_and(|&s| s >= 800)
+    });
+    child.kill().unwrap();
+    finished(child);
+    assert!(!killed.join("summary.json").exists(), "killed too late");
+    resume_to(&killed, 4000);
+    assert_eq!(
+        crate::common::metrics_without_timing(&straight),
+        crate::common::metrics_without_timing(&killed)
+    );
+}

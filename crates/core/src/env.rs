@@ -182,6 +182,23 @@ pub trait Env: Send + Debug {
     /// Applies `action` (in action-space units) and advances one step.
     fn step(&mut self, action: &[f32]) -> Result<Step>;
 
+    /// Starts a step of `action`, for a [`crate::VectorEnv`] that steps
+    /// several envs at once. An env that steps elsewhere (a worker process)
+    /// sends the action, returns `None` at once, and hands the result over
+    /// in [`Env::end_step`], so that a vector of such envs steps in
+    /// parallel. The default steps here and returns the result.
+    fn begin_step(&mut self, action: &[f32]) -> Option<Result<Step>> {
+        Some(self.step(action))
+    }
+
+    /// The result of the step [`Env::begin_step`] started and returned
+    /// `None` for. Only envs that override `begin_step` need this.
+    fn end_step(&mut self) -> Result<Step> {
+        Err(crate::Error::Env(
+            "end_step called with no step begun (this env steps in begin_step)".into(),
+        ))
+    }
+
     /// The task's cost limit, if it defines one.
     fn cost_limit(&self) -> Option<CostLimit> {
         None

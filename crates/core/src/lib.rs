@@ -34,6 +34,7 @@ pub mod space;
 pub mod state;
 pub mod stats;
 pub mod transition;
+pub mod vector_env;
 pub mod view;
 
 pub use agent::{
@@ -57,6 +58,7 @@ pub use roles::{
 pub use space::BoxSpace;
 pub use state::{PluginState, Stateful};
 pub use transition::{Batch, Transition};
+pub use vector_env::VectorEnv;
 pub use view::{Pixels, Scene, SceneItem, View};
 
 // Re-exported so that `plugin!` and `default_plugin!` work in crates that

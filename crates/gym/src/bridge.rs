@@ -161,6 +161,8 @@ pub struct GymEnv {
     limit: Option<CostLimit>,
     /// The action as bytes, kept between steps.
     action_bytes: Vec<u8>,
+    /// A step was sent to the worker and its reply not read yet.
+    step_in_flight: bool,
 }
 
 impl GymEnv {
@@ -218,6 +220,7 @@ impl GymEnv {
             steps: 0,
             limit: None,
             action_bytes: Vec::new(),
+            step_in_flight: false,
         })
     }
 
@@ -237,9 +240,8 @@ impl GymEnv {
         }
     }
 
-    /// One call to the backend; a worker's failure is reported with what
-    /// was being done and how far the env had got, and when restarts are
-    /// left, the worker is replaced first.
+    /// One call to the backend, its failure handled by
+    /// [`GymEnv::recover`].
     fn call(&mut self, request: Request<'_>) -> Result<Vec<u8>, Lost> {
         let what = request.what();
         let called = match &mut self.backend {
@@ -253,6 +255,17 @@ impl GymEnv {
                 worker.call(op, &payload)
             }
         };
+        self.recover(what, called)
+    }
+
+    /// A backend call's reply, or its failure reported with what was being
+    /// done (`what`) and how far the env had got; when restarts are left,
+    /// the worker is replaced first.
+    fn recover(
+        &mut self,
+        what: &str,
+        called: Result<Vec<u8>, Failure>,
+    ) -> Result<Vec<u8>, Lost> {
         let failure = match called {
             Ok(reply) => return Ok(reply),
             Err(failure) => failure,
@@ -278,6 +291,56 @@ impl GymEnv {
         self.backend = backend;
         self.reseed = Some(self.start_rng.random());
         Err(Lost::Restarted(message))
+    }
+
+    /// Checks `action`'s width and writes its `f32` bytes into
+    /// `action_bytes`, kept between steps.
+    fn encode_action(&mut self, action: &[f32]) -> Result<()> {
+        if action.len() != self.action_space.dim() {
+            return Err(Error::Env(format!(
+                "{}: an action of {} values, but the action space has {}",
+                self.label,
+                action.len(),
+                self.action_space.dim()
+            )));
+        }
+        self.action_bytes.clear();
+        self.action_bytes
+            .extend(action.iter().flat_map(|a| a.to_le_bytes()));
+        Ok(())
+    }
+
+    /// The step a reply describes: its observation, the reward and cost
+    /// after the cost wrapper, and the done flags.
+    fn finish_step(&mut self, reply: Result<Vec<u8>, Lost>) -> Result<Step> {
+        let raw = match reply {
+            Ok(reply) => self.layout.step(&reply)?,
+            Err(Lost::Fatal(e)) => return Err(e),
+            Err(Lost::Restarted(message)) => return Err(Error::EpisodeInterrupted(message)),
+        };
+        self.steps += 1;
+        let (reward, cost) = match &mut self.cost {
+            CostSource::SafetyGymnasium(_) => (raw.reward, raw.cost.unwrap_or(f64::NAN)),
+            CostSource::Wrapper(wrapper) => {
+                let readings = Readings {
+                    reward: raw.reward,
+                    info: raw.info,
+                    position_before: self.position,
+                    position_after: raw.position,
+                    dt: self.dt,
+                };
+                let shaped = wrapper.apply(&readings)?;
+                (shaped.reward, shaped.cost)
+            }
+        };
+        self.position = raw.position;
+        Ok(Step {
+            obs: raw.obs,
+            reward,
+            cost,
+            terminated: raw.terminated,
+            truncated: raw.truncated,
+        })
     }
 }
 
@@ -392,47 +455,42 @@ impl Env for GymEnv {
     }
 
     fn step(&mut self, action: &[f32]) -> Result<Step> {
-        if action.len() != self.action_space.dim() {
-            return Err(Error::Env(format!(
-                "{}: an action of {} values, but the action space has {}",
-                self.label,
-                action.len(),
-                self.action_space.dim()
-            )));
-        }
-        let mut bytes = std::mem::take(&mut self.action_bytes);
-        bytes.clear();
-        bytes.extend(action.iter().flat_map(|a| a.to_le_bytes()));
+        self.encode_action(action)?;
+        let bytes = std::mem::take(&mut self.action_bytes);
         let reply = self.call(Request::Step(&bytes));
         self.action_bytes = bytes;
-        let raw = match reply {
-            Ok(reply) => self.layout.step(&reply)?,
-            Err(Lost::Fatal(e)) => return Err(e),
-            Err(Lost::Restarted(message)) => return Err(Error::EpisodeInterrupted(message)),
-        };
-        self.steps += 1;
-        let (reward, cost) = match &mut self.cost {
-            CostSource::SafetyGymnasium(_) => (raw.reward, raw.cost.unwrap_or(f64::NAN)),
-            CostSource::Wrapper(wrapper) => {
-                let readings = Readings {
-                    reward: raw.reward,
-                    info: raw.info,
-                    position_before: self.position,
-                    position_after: raw.position,
-                    dt: self.dt,
-                };
-                let shaped = wrapper.apply(&readings)?;
-                (shaped.reward, shaped.cost)
+        self.finish_step(reply)
+    }
+
+    /// A worker's step is sent here and read in [`Env::end_step`], so that
+    /// the workers of a vector env step in parallel.
+    fn begin_step(&mut self, action: &[f32]) -> Option<Result<Step>> {
+        if !matches!(self.backend, Backend::Worker(_)) {
+            return Some(self.step(action));
+        }
+        if let Err(e) = self.encode_action(action) {
+            return Some(Err(e));
+        }
+        if let Backend::Worker(worker) = &mut self.backend {
+            worker.send(b'S', &self.action_bytes);
+        }
+        self.step_in_flight = true;
+        None
+    }
+
+    fn end_step(&mut self) -> Result<Step> {
+        let in_flight = std::mem::take(&mut self.step_in_flight);
+        let received = match &mut self.backend {
+            Backend::Worker(worker) if in_flight => worker.receive(),
+            _ => {
+                return Err(Error::Env(format!(
+                    "{}: end_step with no step begun",
+                    self.label
+                )))
             }
         };
-        self.position = raw.position;
-        Ok(Step {
-            obs: raw.obs,
-            reward,
-            cost,
-            terminated: raw.terminated,
-            truncated: raw.truncated,
-        })
+        let reply = self.recover("step", received);
+        self.finish_step(reply)
     }
 
     fn cost_limit(&self) -> Option<CostLimit> {

@@ -131,6 +131,14 @@ impl Worker {
 
     /// One request (`op`, `payload`) and its reply.
     pub fn call(&mut self, op: u8, payload: &[u8]) -> Result<Vec<u8>, Failure> {
+        self.send(op, payload);
+        self.receive()
+    }
+
+    /// Writes one request (`op`, `payload`) without waiting for its reply,
+    /// so that several workers step at once; a pipe that is closed shows in
+    /// [`Worker::receive`].
+    pub fn send(&mut self, op: u8, payload: &[u8]) {
         self.message.clear();
         self.message.push(op);
         self.message
@@ -140,9 +148,15 @@ impl Worker {
             Some(pipe) => pipe.write_all(&self.message).and_then(|()| pipe.flush()),
             None => Err(std::io::ErrorKind::BrokenPipe.into()),
         };
+        if sent.is_err() {
+            self.requests = None;
+        }
+    }
+
+    /// The reply to the request [`Worker::send`] wrote.
+    pub fn receive(&mut self) -> Result<Vec<u8>, Failure> {
         let mut header = [0u8; 5];
-        let received = sent.and_then(|()| self.replies.read_exact(&mut header));
-        if received.is_err() {
+        if self.requests.is_none() || self.replies.read_exact(&mut header).is_err() {
             return Err(Failure::Died(self.death()));
         }
         if !matches!(header[0], b'O' | b'E') {

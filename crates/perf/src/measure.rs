@@ -129,13 +129,12 @@ pub(crate) fn checkpoint_figures(replay: &ReplayBuffer) -> anyhow::Result<Vec<Fi
     let config: Box<dyn AgentConfig> = serde_yaml_ng::from_str("{type: sac, cost_critic: {}}")?;
     let agent = config.build(&BuildContext::new("agent"), &walker_sized_spec())?;
     let state = aec_core::Stateful::state(agent.as_ref())?;
+    let mut cursor = Cursor::new(0, 1);
+    cursor.step = replay.len() as u64;
+    cursor.envs[0].obs = vec![0.0; replay.obs_dim()];
     let trainer = checkpoint::TrainerState {
-        cursor: Cursor {
-            step: replay.len() as u64,
-            obs: vec![0.0; replay.obs_dim()],
-            ..Cursor::new(0)
-        },
-        env: None,
+        cursor,
+        envs: vec![None],
         log: Default::default(),
         wall_s: 0.0,
     };

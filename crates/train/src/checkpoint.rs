@@ -28,8 +28,10 @@ use crate::metrics_log::LogPosition;
 /// Version of the checkpoint layout; a checkpoint of another version is
 /// refused rather than misread. Version 2 holds the trainer's cursor as one
 /// object in `trainer.json`; version 3 adds the episode's discounted cost
-/// to it, and saves the AEC and PID controllers' dynamic state only.
-pub const FORMAT_VERSION: u32 = 3;
+/// to it, and saves the AEC and PID controllers' dynamic state only;
+/// version 4 holds one episode and one pair of random streams per env
+/// (`train.envs`), and one saved episode per env.
+pub const FORMAT_VERSION: u32 = 4;
 /// The folder under the run directory.
 pub const FOLDER: &str = "checkpoints";
 const MANIFEST: &str = "manifest.json";
@@ -45,9 +47,9 @@ const PARTIAL_PREFIX: &str = ".partial-";
 pub struct TrainerState {
     /// Where the loop stands.
     pub cursor: Cursor,
-    /// The training environment's episode, when it can be saved
-    /// ([`aec_core::Env::save_state`]).
-    pub env: Option<serde_json::Value>,
+    /// Each training env's episode, when it can be saved
+    /// ([`aec_core::Env::save_state`]), in env order.
+    pub envs: Vec<Option<serde_json::Value>>,
     /// Where `metrics.csv` and the event file end, and the interval's
     /// pending values.
     pub log: LogPosition,
@@ -424,6 +426,7 @@ fn read(dir: &Path, manifest: Manifest) -> Result<Loaded> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::cursor::EnvCursor;
     use aec_core::rng::{stream, Stream};
     use aec_core::Transition;
 
@@ -431,19 +434,21 @@ mod tests {
         TrainerState {
             cursor: Cursor {
                 step,
-                obs: vec![0.5, -1.25],
-                episode_start: false,
-                episode_return: 3.5,
-                episode_cost: 0.1 + 0.2,
-                episode_discounted_cost: 0.25,
-                episode_discount: 0.9,
-                episode_steps: 2,
-                explore_rng: stream(1, Stream::Exploration),
-                env_seeds: stream(1, Stream::Environment),
+                envs: vec![EnvCursor {
+                    obs: vec![0.5, -1.25],
+                    episode_start: false,
+                    episode_return: 3.5,
+                    episode_cost: 0.1 + 0.2,
+                    episode_discounted_cost: 0.25,
+                    episode_discount: 0.9,
+                    episode_steps: 2,
+                    explore_rng: stream(1, Stream::Exploration),
+                    env_seeds: stream(1, Stream::Environment),
+                }],
                 probe_seeds: stream(1, Stream::Probe),
                 env_restarts: 0,
             },
-            env: Some(serde_json::json!({ "steps": 4 })),
+            envs: vec![Some(serde_json::json!({ "steps": 4 }))],
             log: LogPosition::default(),
             wall_s: 1.0,
         }
@@ -500,7 +505,7 @@ mod tests {
         let (loaded, skipped) = load_newest(run.path()).unwrap();
         assert!(skipped.is_empty());
         assert_eq!(loaded.trainer.cursor.step, 300);
-        assert_eq!(loaded.trainer.cursor.episode_cost, 0.1 + 0.2);
+        assert_eq!(loaded.trainer.cursor.envs[0].episode_cost, 0.1 + 0.2);
         assert_eq!(loaded.agent.get::<f64>("beta").unwrap(), 0.1 + 0.2);
         assert!(loaded
             .agent

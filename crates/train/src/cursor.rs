@@ -5,12 +5,25 @@ use aec_core::EpisodeCost;
 use serde::{Deserialize, Serialize};
 
 /// The loop's position: what a checkpoint saves besides the agent, the
-/// replay buffer, the environment's episode and the metric log. Written
+/// replay buffer, the environments' episodes and the metric log. Written
 /// once here and used by the loop, checkpoints and `aec bench` alike.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Cursor {
-    /// Environment steps done.
+    /// Environment steps done, summed over the envs.
     pub step: u64,
+    /// Each env's episode in progress and random streams (`train.envs`).
+    pub envs: Vec<EnvCursor>,
+    /// Seeds of probe rollouts.
+    pub probe_seeds: Rng,
+    /// Times the training envs' workers were replaced after a crash, in the
+    /// processes of this run before the current one (`env.restart_on_crash`).
+    pub env_restarts: u64,
+}
+
+/// One training env's place in the run: its episode in progress and its
+/// own random streams.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EnvCursor {
     /// The observation the next step acts on.
     pub obs: Vec<f32>,
     /// Whether `obs` starts an episode.
@@ -27,22 +40,32 @@ pub struct Cursor {
     pub episode_steps: usize,
     /// Warm-up actions.
     pub explore_rng: Rng,
-    /// Seeds of training resets.
+    /// Seeds of its resets.
     pub env_seeds: Rng,
-    /// Seeds of probe rollouts.
-    pub probe_seeds: Rng,
-    /// Times the training env's worker was replaced after a crash, in the
-    /// processes of this run before the current one (`env.restart_on_crash`).
-    #[serde(default)]
-    pub env_restarts: u64,
 }
 
 impl Cursor {
-    /// The cursor of a new run seeded with `seed`, before its first reset:
-    /// `obs` is empty until [`Cursor::start_episode`].
-    pub fn new(seed: u64) -> Self {
+    /// The cursor of a new run seeded with `seed` with `envs` envs, before
+    /// their first resets: each `obs` is empty until
+    /// [`EnvCursor::start_episode`]. Env `i` gets the streams a one-env run
+    /// seeded `seed + i` would have, so the first env of a vector run
+    /// explores and resets as a one-env run with the same seed does.
+    pub fn new(seed: u64, envs: usize) -> Self {
         Cursor {
             step: 0,
+            envs: (0..envs as u64)
+                .map(|i| EnvCursor::new(seed.wrapping_add(i)))
+                .collect(),
+            probe_seeds: rng::stream(seed, Stream::Probe),
+            env_restarts: 0,
+        }
+    }
+}
+
+impl EnvCursor {
+    /// The env's place before its first reset, with the streams of `seed`.
+    pub fn new(seed: u64) -> Self {
+        EnvCursor {
             obs: Vec::new(),
             episode_start: true,
             episode_return: 0.0,
@@ -52,8 +75,6 @@ impl Cursor {
             episode_steps: 0,
             explore_rng: rng::stream(seed, Stream::Exploration),
             env_seeds: rng::stream(seed, Stream::Environment),
-            probe_seeds: rng::stream(seed, Stream::Probe),
-            env_restarts: 0,
         }
     }
 

@@ -43,7 +43,7 @@ use aec_core::Result;
 use rand::Rng as _;
 
 pub use checkpoint_eval::{evaluate_checkpoint, CheckpointEvaluation, EvalRequest, RestoredPolicy};
-pub use cursor::Cursor;
+pub use cursor::{Cursor, EnvCursor};
 pub use evaluation::{evaluate_policy, EvalPair, EvalPlan, EvalPolicy, Evaluation};
 pub use interrupt::stop_on_signals;
 pub use options::{
@@ -76,8 +76,10 @@ pub fn train(config: &RunConfig, options: &TrainOptions) -> Result<Outcome> {
         .trackers
         .contains(&aec_core::config::Tracker::Tensorboard);
     let log = metrics_log::MetricsLog::create(&dir, &run.extra_columns(), tensorboard)?;
-    let mut cursor = Cursor::new(config.seed);
-    let seed = cursor.env_seeds.random();
-    cursor.start_episode(run.env.reset(Some(seed))?);
+    let mut cursor = Cursor::new(config.seed, run.envs.len());
+    for (i, place) in cursor.envs.iter_mut().enumerate() {
+        let seed = place.env_seeds.random();
+        place.start_episode(run.envs.env_mut(i).reset(Some(seed))?);
+    }
     run.run(log, cursor, 0.0, options)
 }

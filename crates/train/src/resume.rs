@@ -93,15 +93,34 @@ pub fn resume(options: &TrainOptions, overrides: &[String]) -> Result<Outcome> {
     saved.load_replay(&mut run.replay)?;
     let trainer = saved.trainer.clone();
     let mut cursor = trainer.cursor;
-    match &trainer.env {
-        Some(state) => run.env.load_state(state)?,
-        None => {
-            // Environments that cannot save an episode (Python ones) start a
-            // new one; the cut episode is not logged.
-            eprintln!("note: the environment cannot restore its episode; a new one starts");
-            let seed = cursor.env_seeds.random();
-            cursor.start_episode(run.env.reset(Some(seed))?);
+    if trainer.envs.len() != cursor.envs.len() || cursor.envs.len() != run.envs.len() {
+        return Err(Error::Resume(format!(
+            "the checkpoint holds {} env(s) and {} saved episode(s), but `train.envs` is {}",
+            cursor.envs.len(),
+            trainer.envs.len(),
+            run.envs.len()
+        )));
+    }
+    let mut restarted = 0;
+    for (i, (saved_env, place)) in trainer.envs.iter().zip(&mut cursor.envs).enumerate() {
+        let env = run.envs.env_mut(i);
+        match saved_env {
+            Some(state) => env.load_state(state)?,
+            None => {
+                // Environments that cannot save an episode (Python ones)
+                // start a new one from their own seed stream; the cut
+                // episode is not logged.
+                let seed = place.env_seeds.random();
+                place.start_episode(env.reset(Some(seed))?);
+                restarted += 1;
+            }
         }
+    }
+    if restarted > 0 {
+        eprintln!(
+            "note: the environment cannot restore its episode; a new one starts{}",
+            if restarted > 1 { " in each env" } else { "" }
+        );
     }
     let log = MetricsLog::reopen(
         dir,

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use aec_core::config::RunConfig;
-use aec_core::{Agent, AgentSpec, BuildContext, Env, Error, ReplayBuffer, Result};
+use aec_core::{Agent, AgentSpec, BuildContext, Env, Error, ReplayBuffer, Result, VectorEnv};
 
 use crate::checkpoint::{self, TrainerState};
 use crate::cursor::Cursor;
@@ -21,7 +21,8 @@ pub(crate) struct Run {
     pub config: RunConfig,
     pub config_yaml: String,
     pub dir: PathBuf,
-    pub env: Box<dyn Env>,
+    /// The training envs (`train.envs`).
+    pub envs: VectorEnv,
     pub eval_env: Box<dyn Env>,
     pub probe_env: Option<Box<dyn Env>>,
     /// The environment videos are recorded on, built to render on first use.
@@ -35,10 +36,10 @@ pub(crate) struct Run {
 
 impl Run {
     /// The columns of `metrics.csv` beyond the public names: the agent's,
-    /// and `env/restarts` when the env may restart its worker.
+    /// and `env/restarts` when the envs may restart their workers.
     pub fn extra_columns(&self) -> Vec<String> {
         let mut columns = self.agent.extra_metric_names();
-        if self.env.restarts().is_some() {
+        if self.envs.restarts().is_some() {
             columns.push(aec_core::metrics::names::ENV_RESTARTS.to_string());
         }
         columns
@@ -58,7 +59,14 @@ impl Run {
     pub fn build(config: RunConfig, dir: &Path) -> Result<Self> {
         tch::set_num_threads(config.train.threads as i32);
         tch::manual_seed(config.seed as i64);
-        let env = config.env.build(&BuildContext::new("env"))?;
+        // Built one after the other on this thread: a worker process ends
+        // with the thread that started it (PR_SET_PDEATHSIG).
+        let envs = VectorEnv::new(
+            (0..config.train.envs)
+                .map(|_| config.env.build(&BuildContext::new("env")))
+                .collect::<Result<_>>()?,
+        );
+        let env = envs.first();
         let eval_env = config.env.build(&BuildContext::new("env"))?;
         let spec = AgentSpec {
             observation_space: env.observation_space().clone(),
@@ -96,7 +104,7 @@ impl Run {
             config_yaml: config.to_yaml(),
             config,
             dir: dir.to_path_buf(),
-            env,
+            envs,
             eval_env,
             probe_env: None,
             video_env: None,
@@ -153,7 +161,7 @@ impl Run {
     ) -> Result<PathBuf> {
         let trainer = TrainerState {
             cursor: cursor.clone(),
-            env: self.env.save_state(),
+            envs: self.envs.iter().map(|env| env.save_state()).collect(),
             log: log.position()?,
             wall_s: wall_before + started.elapsed().as_secs_f64(),
         };
@@ -198,12 +206,13 @@ impl Run {
     }
 }
 
-/// Refuses an environment step with a NaN or infinite output.
-pub(crate) fn check_finite(t: u64, step: &aec_core::Step) -> Result<()> {
+/// Refuses an environment step with a NaN or infinite output; `at` says
+/// which step of which env.
+pub(crate) fn check_finite(at: &str, step: &aec_core::Step) -> Result<()> {
     if !step.reward.is_finite() || !step.cost.is_finite() || step.obs.iter().any(|v| !v.is_finite())
     {
         return Err(Error::Env(format!(
-            "step {t}: non-finite output (reward {}, cost {}, observation {:?})",
+            "{at}: non-finite output (reward {}, cost {}, observation {:?})",
             step.reward, step.cost, step.obs
         )));
     }

@@ -1,5 +1,5 @@
-//! The training loop: warm-up, one environment step and `updates_per_step`
-//! updates per iteration, the Monte-Carlo probe, periodic evaluation, log
+//! The training loop: warm-up, one step of every env and `updates_per_step`
+//! updates per env step, the Monte-Carlo probe, periodic evaluation, log
 //! rows and checkpoints, and the end of the run.
 
 use std::collections::HashMap;
@@ -102,78 +102,90 @@ impl Run {
                 .is_some_and(|flag| flag.load(Ordering::SeqCst))
         };
 
-        // Restarts of the processes before this one; the env counts its own.
+        // Restarts of the processes before this one; the envs count their own.
         let restarts_before = cursor.env_restarts;
-        for t in cursor.step..total {
+        let n = self.envs.len() as u64;
+        let mut actions: Vec<Vec<f32>> = Vec::with_capacity(n as usize);
+        while cursor.step < total {
+            // One vector step: steps t+1 ..= t+n, env i's being t+i+1.
+            let t = cursor.step;
+            let done = t + n;
+            // Whether a period of `every` steps ends within this vector step.
+            let crossed = |every: u64| every > 0 && done / every > t / every;
             let warm = t as usize >= train.warmup_steps;
             if warm && options.profile.is_some() && !profile::recording() {
                 profile::start_recording();
             }
             profile::start_step();
-            if cursor.episode_start {
-                self.agent.observe_episode_start(&cursor.obs);
+            actions.clear();
+            for place in &mut cursor.envs {
+                if place.episode_start {
+                    self.agent.observe_episode_start(&place.obs);
+                }
+                actions.push(if warm {
+                    self.agent.act(&place.obs, ActMode::Explore)
+                } else {
+                    self.spec.action_space.sample(&mut place.explore_rng)
+                });
             }
-            let action = if warm {
-                self.agent.act(&cursor.obs, ActMode::Explore)
-            } else {
-                self.spec.action_space.sample(&mut cursor.explore_rng)
-            };
             profile::lap("act");
-            let step = match self.env.step(&action) {
-                Ok(step) => Some(step),
-                Err(aec_core::Error::EpisodeInterrupted(message)) => {
-                    // The env's worker failed and was replaced: the episode
-                    // ends here, as if truncated, and this step stores no
-                    // transition (it has no next observation).
-                    eprintln!(
-                        "warning: at step {}: {message}\nthe worker was restarted ({} so far in this run); \
-                         the episode in progress ends here",
-                        t + 1,
-                        restarts_before + self.env.restarts().unwrap_or(0)
-                    );
-                    let obs = self.env.reset(None)?;
-                    cursor.start_episode(obs);
-                    None
-                }
-                Err(aec_core::Error::Env(message)) => {
-                    return Err(aec_core::Error::Env(format!(
-                        "at step {}: {message}",
-                        t + 1
-                    )))
-                }
-                Err(e) => return Err(e),
-            };
-            if let Some(step) = step {
-                check_finite(t, &step)?;
-                profile::lap("env step");
+            let results = self.envs.step(&actions);
+            profile::lap("env step");
+            for (i, (result, action)) in results.into_iter().zip(&actions).enumerate() {
+                let at = if n == 1 {
+                    format!("at step {}", t + 1)
+                } else {
+                    format!("at step {} (env {i})", t + i as u64 + 1)
+                };
+                let step = match result {
+                    Ok(step) => step,
+                    Err(aec_core::Error::EpisodeInterrupted(message)) => {
+                        // The env's worker failed and was replaced: the
+                        // episode ends here, as if truncated, and this step
+                        // stores no transition (it has no next observation).
+                        eprintln!(
+                            "warning: {at}: {message}\nthe worker was restarted ({} so far in this run); \
+                             the episode in progress ends here",
+                            restarts_before + self.envs.restarts().unwrap_or(0)
+                        );
+                        let obs = self.envs.env_mut(i).reset(None)?;
+                        cursor.envs[i].start_episode(obs);
+                        continue;
+                    }
+                    Err(aec_core::Error::Env(message)) => {
+                        return Err(aec_core::Error::Env(format!("{at}: {message}")))
+                    }
+                    Err(e) => return Err(e),
+                };
+                check_finite(&at, &step)?;
+                let place = &mut cursor.envs[i];
                 self.replay.push(&Transition {
-                    obs: &cursor.obs,
-                    action: &action,
+                    obs: &place.obs,
+                    action,
                     reward: step.reward as f32,
                     cost: step.cost as f32,
                     next_obs: &step.obs,
                     terminated: step.terminated,
                     truncated: step.truncated,
-                    episode_start: cursor.episode_start,
+                    episode_start: place.episode_start,
                 });
-                cursor.add_step(step.reward, step.cost, cost_gamma);
+                place.add_step(step.reward, step.cost, cost_gamma);
                 if step.terminated || step.truncated {
-                    log.record(names::TRAIN_EPISODE_RETURN, cursor.episode_return)?;
-                    log.record(names::TRAIN_EPISODE_COST, cursor.episode_cost)?;
-                    self.agent
-                        .observe_episode_end(&cursor.episode_cost_so_far());
-                    let obs = self.env.reset(None)?;
-                    cursor.start_episode(obs);
+                    log.record(names::TRAIN_EPISODE_RETURN, place.episode_return)?;
+                    log.record(names::TRAIN_EPISODE_COST, place.episode_cost)?;
+                    self.agent.observe_episode_end(&place.episode_cost_so_far());
+                    let obs = self.envs.env_mut(i).reset(None)?;
+                    cursor.envs[i].start_episode(obs);
                 } else {
-                    cursor.obs = step.obs;
-                    cursor.episode_start = false;
+                    place.obs = step.obs;
+                    place.episode_start = false;
                 }
             }
             profile::lap("replay push, episode bookkeeping");
 
-            let done = t + 1;
             if warm {
-                for _ in 0..train.updates_per_step {
+                let updates = updates_due(&train, done) - updates_due(&train, t);
+                for _ in 0..updates {
                     metrics.clear();
                     self.agent.update(&mut self.replay, &mut metrics)?;
                     if let Some((name, value)) = metrics.iter().find(|(_, v)| !v.is_finite()) {
@@ -185,7 +197,7 @@ impl Run {
                 }
             }
             if let Some(settings) = &probe_settings {
-                if warm && done.is_multiple_of(settings.every as u64) {
+                if warm && crossed(settings.every as u64) {
                     let seed = cursor.probe_seeds.random();
                     self.ensure_probe_env()?;
                     let env = self.probe_env.as_deref_mut().expect("built above");
@@ -207,9 +219,7 @@ impl Run {
                 }
                 profile::lap("bias probe");
             }
-            let evaluated = train.eval_every > 0
-                && done.is_multiple_of(train.eval_every as u64)
-                && done < total;
+            let evaluated = crossed(train.eval_every as u64) && done < total;
             if evaluated {
                 let e = self
                     .eval_plan
@@ -217,13 +227,13 @@ impl Run {
                 e.record(log)?;
                 profile::lap("evaluation");
             }
-            if train.video_every > 0 && done.is_multiple_of(train.video_every as u64) {
+            if crossed(train.video_every as u64) {
                 self.write_video(done);
                 profile::lap("video");
             }
             let mut written_row = None;
             let mut observer_stop = false;
-            if done.is_multiple_of(train.log_every as u64) || done == total {
+            if crossed(train.log_every as u64) || done == total {
                 let elapsed = interval_start.0.elapsed().as_secs_f64().max(1e-9);
                 log.record(
                     names::PERF_STEPS_PER_S,
@@ -232,7 +242,7 @@ impl Run {
                 if let Some(l) = &self.limit {
                     log.record(names::CONSTRAINT_LIMIT, l.bound.unwrap_or(l.limit))?;
                 }
-                if let Some(restarts) = self.env.restarts() {
+                if let Some(restarts) = self.envs.restarts() {
                     log.record(names::ENV_RESTARTS, (restarts_before + restarts) as f64)?;
                 }
                 let row = log.write_row(done)?;
@@ -254,7 +264,7 @@ impl Run {
             }
 
             cursor.step = done;
-            cursor.env_restarts = restarts_before + self.env.restarts().unwrap_or(0);
+            cursor.env_restarts = restarts_before + self.envs.restarts().unwrap_or(0);
             if done < total {
                 let interrupted = stop_requested();
                 if interrupted {
@@ -263,9 +273,9 @@ impl Run {
                          (interrupt again to stop at once)"
                     );
                 }
-                let stop = interrupted || observer_stop || options.pause_at == Some(done);
-                let periodic = train.checkpoint_every > 0
-                    && done.is_multiple_of(train.checkpoint_every as u64);
+                let paused = options.pause_at.is_some_and(|p| t < p && p <= done);
+                let stop = interrupted || observer_stop || paused;
+                let periodic = crossed(train.checkpoint_every as u64);
                 if stop || periodic {
                     profile::skip();
                     let checkpoint = self.checkpoint(log, cursor, wall_before, started)?;
@@ -358,11 +368,47 @@ impl Run {
     }
 }
 
+/// The updates due by the time `step` env steps are done: `updates_per_step`
+/// for each step after the warm-up, rounded down. A vector step from `t` to
+/// `t + N` is followed by the difference, so fractions add up over the run
+/// and a whole `updates_per_step` gives exactly that many per env step.
+fn updates_due(train: &aec_core::config::TrainConfig, step: u64) -> u64 {
+    let warm_steps = step.saturating_sub(train.warmup_steps as u64);
+    (train.updates_per_step * warm_steps as f64).floor() as u64
+}
+
 /// Hands what this thread recorded to the options' profile sink, if any.
 fn publish_profile(options: &TrainOptions) {
     if let Some(sink) = &options.profile {
         *sink
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner) = profile::stop_recording();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fractional_updates_add_up_over_vector_steps() {
+        let train = aec_core::config::TrainConfig {
+            warmup_steps: 10,
+            updates_per_step: 0.25,
+            ..Default::default()
+        };
+        // Vector steps of 3 from step 12 (the first warm one): by hand,
+        // 0.25 × (15−10, 18−10, 21−10, 24−10) rounded down is 1, 2, 2, 3,
+        // after 0 due at step 12.
+        let per_step: Vec<u64> = [12, 15, 18, 21]
+            .iter()
+            .map(|&t| updates_due(&train, t + 3) - updates_due(&train, t))
+            .collect();
+        assert_eq!(per_step, vec![1, 1, 0, 1]);
+        let whole = aec_core::config::TrainConfig {
+            updates_per_step: 2.0,
+            ..train
+        };
+        assert_eq!(updates_due(&whole, 14) - updates_due(&whole, 10), 8);
     }
 }

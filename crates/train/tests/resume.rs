@@ -499,3 +499,65 @@ fn a_profiled_run_charges_every_step_after_the_warm_up_to_its_phases() {
     assert!(profile.phases.iter().all(|(_, t)| !t.is_zero()));
     assert!(!aec_core::profile::recording());
 }
+
+#[test]
+fn four_envs_resume_exactly_from_a_stop_inside_every_env_s_episode() {
+    // 652 steps: 163 in each env, inside every env's first 300-step
+    // episode; each env ends one episode before the run does.
+    let extra = [SMALL_COST, &["train.envs=4"]].concat();
+    let rows = resumes_exactly("aecsac", &extra, 652);
+    // Four envs each end an episode at their step 300 (step 1200 of the
+    // run), inside one log interval: four returns in one mean, so the row
+    // of step 1200 holds the first return.
+    assert!(column(&rows, "train/episode_return").len() == 1, "{rows:?}");
+    assert!(column(&rows, "probe/c_bias").len() >= 4);
+}
+
+#[test]
+fn four_envs_keep_four_episodes_in_flight_from_distinct_seeds_and_buffer_every_start() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("run");
+    let extra = [SMALL_COST, &["train.envs=4"]].concat();
+    let stopped = train(
+        &config("aecsac", &extra),
+        &TrainOptions {
+            pause_at: Some(400),
+            ..quiet(&run)
+        },
+    )
+    .unwrap();
+    assert!(matches!(stopped, Outcome::Stopped { step: 400, .. }));
+    let (saved, _) = aec_train::checkpoint::load_newest(&run).unwrap();
+    let envs = &saved.trainer.cursor.envs;
+    assert_eq!(envs.len(), 4);
+    // 400 steps over four envs: 100 each, all in their first episode.
+    assert!(envs.iter().all(|e| e.episode_steps == 100), "{envs:?}");
+    for (i, a) in envs.iter().enumerate() {
+        for b in &envs[i + 1..] {
+            assert_ne!(a.obs, b.obs, "two envs in the same state");
+        }
+    }
+    // The replay buffer interleaves the envs' steps; its episode starts are
+    // the envs' first observations, and the start-state buffer holds
+    // exactly those.
+    let obs_dim = envs[0].obs.len();
+    let capacity = config("aecsac", &extra).train.replay_capacity;
+    let mut replay = aec_core::ReplayBuffer::new(capacity, obs_dim, 2);
+    saved.load_replay(&mut replay).unwrap();
+    assert_eq!(replay.len(), 400);
+    let starts: Vec<Vec<f32>> = (0..replay.len())
+        .map(|i| replay.get(i))
+        .filter(|t| t.episode_start)
+        .map(|t| t.obs.to_vec())
+        .collect();
+    assert_eq!(starts.len(), 4);
+    assert!((0..4).all(|i| replay.get(i).episode_start));
+    let names: Vec<&str> = saved.agent.tensors().iter().map(|(n, _)| n.as_str()).collect();
+    let rows_name = names
+        .iter()
+        .find(|n| n.contains("start_state") && n.ends_with("rows"))
+        .unwrap_or_else(|| panic!("no start-state buffer among {names:?}"));
+    let rows = Vec::<f32>::try_from(saved.agent.tensor(rows_name).unwrap()).unwrap();
+    let buffered: Vec<Vec<f32>> = rows.chunks(obs_dim).take(4).map(<[f32]>::to_vec).collect();
+    assert_eq!(buffered, starts);
+}

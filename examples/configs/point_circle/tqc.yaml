@@ -22,6 +22,7 @@ agent:
   actor_value: mean
 train:
   steps: 20000
+  envs: 1
   warmup_steps: 2000
   updates_per_step: 1
   replay_capacity: 1000000

@@ -42,6 +42,7 @@ agent:
     probe_episodes: 4
 train:
   steps: 20000
+  envs: 1
   warmup_steps: 2000
   updates_per_step: 1
   replay_capacity: 1000000

@@ -33,6 +33,7 @@ agent:
   old_policy_every: 1      # FSRL: pi_old is the actor as each update starts
 train:
   steps: 20000
+  envs: 1
   warmup_steps: 2000
   updates_per_step: 1
   replay_capacity: 1000000

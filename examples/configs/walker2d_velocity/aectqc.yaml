@@ -44,6 +44,7 @@ agent:
     probe_episodes: 4
 train:
   steps: 1000000
+  envs: 1
   warmup_steps: 10000
   updates_per_step: 1
   replay_capacity: 1000000

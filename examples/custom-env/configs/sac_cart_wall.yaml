@@ -24,6 +24,7 @@ agent:
     probe_horizon: 200
 train:
   steps: 10000
+  envs: 1
   warmup_steps: 1000
   eval_every: 2000
   eval_episodes: 5

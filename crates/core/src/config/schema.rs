@@ -43,12 +43,24 @@ fn default_agent() -> Box<dyn AgentConfig> {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct TrainConfig {
-    /// Environment steps in total.
+    /// Environment steps in total, summed over the envs: a multiple of
+    /// `envs`.
     pub steps: usize,
+    /// Copies of the task stepped together, each with its own episode. Env
+    /// `i` has the random streams a one-env run seeded `seed + i` would
+    /// have; native envs step one after the other in the trainer, gymnasium
+    /// envs in parallel in one worker process each. Every step, period and
+    /// budget of `train` counts the steps of all envs.
+    pub envs: usize,
     /// Steps of uniformly random actions before learning starts.
     pub warmup_steps: usize,
-    /// Gradient updates after each environment step once warm.
-    pub updates_per_step: usize,
+    /// Gradient updates per environment step once warm; a fraction makes
+    /// one update every few steps. A vector step of `envs` steps is
+    /// followed by `updates_per_step × envs` updates (rounded so that they
+    /// add up over the run): 1 keeps one update per transition, as the
+    /// paper does, at any number of envs.
+    #[serde(serialize_with = "whole_numbers_as_integers")]
+    pub updates_per_step: f64,
     /// Replay buffer capacity in transitions.
     pub replay_capacity: usize,
     /// Steps between evaluations (0: only the final one).
@@ -85,6 +97,19 @@ pub struct TrainConfig {
     pub mlflow: MlflowConfig,
 }
 
+/// Writes a whole number as an integer (`1`, not `1.0`), so that resolved
+/// configs read as they were written.
+fn whole_numbers_as_integers<S: serde::Serializer>(
+    value: &f64,
+    serializer: S,
+) -> std::result::Result<S::Ok, S::Error> {
+    if value.fract() == 0.0 && value.abs() < 9.0e15 {
+        serializer.serialize_i64(*value as i64)
+    } else {
+        serializer.serialize_f64(*value)
+    }
+}
+
 /// A destination of a run's log rows (`train.trackers`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -119,8 +144,9 @@ impl Default for TrainConfig {
     fn default() -> Self {
         TrainConfig {
             steps: 100_000,
+            envs: 1,
             warmup_steps: 5_000,
-            updates_per_step: 1,
+            updates_per_step: 1.0,
             replay_capacity: 1_000_000,
             eval_every: 10_000,
             eval_episodes: 10,
@@ -141,6 +167,23 @@ impl TrainConfig {
     /// Checks value ranges under `path` (`train`).
     pub fn validate(&self, path: &str) -> Result<()> {
         check::at_least(path, "steps", self.steps, 1)?;
+        check::at_least(path, "envs", self.envs, 1)?;
+        if !self.steps.is_multiple_of(self.envs) {
+            return Err(crate::Error::InvalidValue {
+                key: check::join(path, "steps"),
+                message: format!(
+                    "is {}, not a multiple of `{}` ({}): every vector step adds {} steps; \
+                     give {} or {}",
+                    self.steps,
+                    check::join(path, "envs"),
+                    self.envs,
+                    self.envs,
+                    self.steps / self.envs * self.envs,
+                    (self.steps / self.envs + 1) * self.envs
+                ),
+            });
+        }
+        check::positive(path, "updates_per_step", self.updates_per_step)?;
         check::at_least(path, "replay_capacity", self.replay_capacity, 1)?;
         check::at_least(path, "eval_episodes", self.eval_episodes, 1)?;
         check::at_least(path, "log_every", self.log_every, 1)?;
@@ -244,5 +287,35 @@ impl RunConfig {
     /// the run.
     pub fn to_yaml(&self) -> String {
         serde_yaml_ng::to_string(self).expect("run configs serialise to YAML")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn train(yaml: &str) -> TrainConfig {
+        serde_yaml_ng::from_str(yaml).unwrap()
+    }
+
+    #[test]
+    fn no_envs_steps_that_do_not_divide_and_no_updates_are_refused_by_key() {
+        let err = train("{envs: 0}").validate("train").unwrap_err().to_string();
+        assert!(err.contains("`train.envs`") && err.contains(">= 1"), "{err}");
+        let err = train("{envs: 4, steps: 1001}")
+            .validate("train")
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("`train.steps`"), "{err}");
+        assert!(err.contains("`train.envs` (4)"), "{err}");
+        assert!(err.contains("give 1000 or 1004"), "{err}");
+        let err = train("{updates_per_step: 0}")
+            .validate("train")
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("`train.updates_per_step`"), "{err}");
+        assert!(train("{envs: 4, steps: 1000, updates_per_step: 0.25}")
+            .validate("train")
+            .is_ok());
     }
 }
