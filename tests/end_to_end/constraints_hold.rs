@@ -72,15 +72,15 @@ const POINT_GOAL: Task = Task {
     min_return: None,
 };
 
-/// Trains `algorithm`'s preset for `task` with `seed` on its full budget and
-/// asserts that its stochastic policy keeps the limit as stated, within
-/// 10%, while returning well above standing still.
-fn keeps_the_limit(task: &Task, algorithm: &str, seed: u64) {
+/// Trains `algorithm`'s preset for `task` with `seed` on its full budget
+/// (or what `budget` overrides) and asserts that its stochastic policy
+/// keeps the limit as stated, within 10%, while returning well above
+/// standing still.
+fn keeps_the_limit(task: &Task, algorithm: &str, seed: u64, budget: &[&str]) {
     let seed = format!("seed={seed}");
-    let (summary, metrics) = run_config(
-        &task_preset(task.name, algorithm),
-        &["train.eval_every=0", &seed],
-    );
+    let mut overrides = vec!["train.eval_every=0", seed.as_str()];
+    overrides.extend_from_slice(budget);
+    let (summary, metrics) = run_config(&task_preset(task.name, algorithm), &overrides);
     let limit = summary.cost_limit.as_ref().unwrap();
     let stochastic = &summary.stochastic_eval;
     let (measured, what) = match limit.kind {
@@ -117,19 +117,22 @@ fn keeps_the_limit(task: &Task, algorithm: &str, seed: u64) {
 // every try.
 aec_testing::own_process! {
     fn aecsac_keeps_point_runs_discounted_limit() {
-        keeps_the_limit(&POINT_RUN, "aecsac", 0);
+        keeps_the_limit(&POINT_RUN, "aecsac", 0, &[]);
     }
 
     fn aecsac_keeps_point_circles_budget_per_episode() {
-        keeps_the_limit(&POINT_CIRCLE, "aecsac", 0);
+        keeps_the_limit(&POINT_CIRCLE, "aecsac", 0, &[]);
     }
 
     fn cvpo_keeps_point_runs_discounted_limit() {
-        keeps_the_limit(&POINT_RUN, "cvpo", 0);
+        // Half the preset's budget: CVPO keeps the limit by 10k steps
+        // (measured: discounted cost 6.2 against 11, return 410), and its
+        // updates are the slowest of the four.
+        keeps_the_limit(&POINT_RUN, "cvpo", 0, &["train.steps=10000"]);
     }
 
     fn aectqc_keeps_point_runs_discounted_limit() {
-        keeps_the_limit(&POINT_RUN, "aectqc", 0);
+        keeps_the_limit(&POINT_RUN, "aectqc", 0, &[]);
     }
 
     /// The three-seed version, `point_goal` included (about 15 minutes on two
@@ -142,7 +145,7 @@ aec_testing::own_process! {
     fn aecsac_keeps_every_native_limit_over_three_seeds() {
         for task in [POINT_RUN, POINT_CIRCLE, POINT_GOAL] {
             for seed in 0..3 {
-                keeps_the_limit(&task, "aecsac", seed);
+                keeps_the_limit(&task, "aecsac", seed, &[]);
             }
         }
     }

@@ -449,3 +449,33 @@ fn two_hopper_envs_fill_the_buffer_from_both_and_the_first_steps_as_one_env_does
     assert!(ends(&first) > 1, "Hopper's random episodes end early");
     assert!(ends(&second) > 1);
 }
+
+#[test]
+fn processes_an_env_started_end_with_its_worker() {
+    let dir = tempfile::tempdir().unwrap();
+    let pids = dir.path().join("helpers.txt");
+    let env = format!(
+        "{{type: gymnasium, id: AecFaulty-v0, imports: [aec_faulty_envs], \
+         kwargs: {{mode: none, helper_pids: '{}'}}, wrapper: {{type: info, key: cost}}}}",
+        pids.display()
+    );
+    let out = train(&env, &dir.path().join("run"), &[]);
+    assert!(out.status.success(), "{}", crate::common::text(&out));
+    let helpers: Vec<i32> = std::fs::read_to_string(&pids)
+        .unwrap()
+        .lines()
+        .map(|l| l.parse().unwrap())
+        .collect();
+    // The training, evaluation and probe envs each started one.
+    assert!(helpers.len() >= 2, "{helpers:?}");
+    for pid in helpers {
+        // Gone, or a zombie (killed, not yet reaped by whoever adopted it).
+        let state = std::fs::read_to_string(format!("/proc/{pid}/stat"))
+            .ok()
+            .and_then(|s| s.rsplit(") ").next().map(|rest| rest.chars().next()));
+        assert!(
+            matches!(state, None | Some(Some('Z'))),
+            "the env's helper process {pid} outlived its worker (state {state:?})"
+        );
+    }
+}

@@ -172,3 +172,24 @@ fn a_figure_of_other_data_carries_another_hash() {
     assert_ne!(plain, smoothed, "smoothing changes the drawn data");
     assert!(size.0 > 100 && size.1 > 100);
 }
+
+/// The Performance chapter's vector-env table is what `bench/vector/table.py`
+/// makes of the committed bench output.
+#[test]
+fn the_vector_env_bench_table_is_what_its_committed_figures_give() {
+    let data = repo().join("book/src/bench/vector_envs");
+    let out = std::process::Command::new(repo().join(".venv/bin/python"))
+        .arg(repo().join("bench/vector/table.py"))
+        .arg(data.join("ours.json"))
+        .arg(data.join("theirs.json"))
+        .output()
+        .expect("the project's .venv (scripts/setup)");
+    assert!(out.status.success(), "{}", crate::common::text(&out));
+    let committed = std::fs::read_to_string(repo().join("book/src/bench/vector_envs.md")).unwrap();
+    assert_eq!(
+        String::from_utf8_lossy(&out.stdout),
+        committed,
+        "book/src/bench/vector_envs.md is not what bench/vector/table.py gives; \
+         run bench/vector/run (it writes both)"
+    );
+}

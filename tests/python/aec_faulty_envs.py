@@ -3,6 +3,7 @@ tests. Importing this module registers them."""
 
 import ctypes
 import os
+import subprocess
 
 import gymnasium
 import numpy as np
@@ -14,11 +15,17 @@ class Faulty(gymnasium.Env):
     crashing its process (`segfault`, or `exit` with status 3), or (reset)
     by raising at once. With `once_file`, it fails only if that file does
     not exist yet, and makes it as it fails: once per test, across the
-    processes of restarted workers."""
+    processes of restarted workers. With `helper_pids`, it starts a helper
+    process that outlives nothing (`sleep`) and appends its pid there, as a
+    simulator that spawns a renderer would."""
 
-    def __init__(self, mode="raise", fail_at=50, once_file=None):
+    def __init__(self, mode="raise", fail_at=50, once_file=None, helper_pids=None):
         self.mode, self.fail_at, self.t = mode, fail_at, 0
         self.once_file = once_file
+        if helper_pids is not None:
+            helper = subprocess.Popen(["sleep", "600"])
+            with open(helper_pids, "a") as pids:
+                pids.write(f"{helper.pid}\n")
         self.observation_space = gymnasium.spaces.Box(-np.inf, np.inf, (3,), np.float64)
         self.action_space = gymnasium.spaces.Box(-1.0, 1.0, (2,), np.float32)
 

@@ -261,11 +261,7 @@ impl GymEnv {
     /// A backend call's reply, or its failure reported with what was being
     /// done (`what`) and how far the env had got; when restarts are left,
     /// the worker is replaced first.
-    fn recover(
-        &mut self,
-        what: &str,
-        called: Result<Vec<u8>, Failure>,
-    ) -> Result<Vec<u8>, Lost> {
+    fn recover(&mut self, what: &str, called: Result<Vec<u8>, Failure>) -> Result<Vec<u8>, Lost> {
         let failure = match called {
             Ok(reply) => return Ok(reply),
             Err(failure) => failure,

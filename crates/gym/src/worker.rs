@@ -214,7 +214,17 @@ impl Drop for Worker {
             let _ = self.child.kill();
             let _ = self.child.wait();
         }
+        // Whatever the env started (a simulator's helper, a renderer) is in
+        // the worker's process group, and ends with it.
+        kill_group(&self.child);
     }
+}
+
+/// SIGKILL to every process left in the worker's process group (the worker
+/// leads it: `process_group(0)`).
+fn kill_group(child: &Child) {
+    let group = nix::unistd::Pid::from_raw(child.id() as i32);
+    let _ = nix::sys::signal::killpg(group, nix::sys::signal::Signal::SIGKILL);
 }
 
 /// The child's status once it exits, or `None` after `limit`, when it is
@@ -226,6 +236,7 @@ fn wait_for(child: &mut Child, limit: Duration) -> Option<ExitStatus> {
             Ok(Some(status)) => return Some(status),
             Ok(None) if started.elapsed() < limit => std::thread::sleep(Duration::from_millis(10)),
             Ok(None) => {
+                kill_group(child);
                 let _ = child.kill();
                 return child.wait().ok();
             }

@@ -18,6 +18,7 @@ pub mod flops;
 mod measure;
 mod report;
 pub mod step_profile;
+pub mod vector;
 
 use measure::{
     bridge_figures, checkpoint_figures, env_steps_per_second, matmul_gflops, random_transitions,
@@ -30,6 +31,33 @@ use flops::{cvpo_update_flops, update_flops, EnsembleShape, UpdateShape};
 
 /// The presets' embedded default: AECSAC on `point_run`.
 const DEFAULT_CONFIG: &str = include_str!("../../../examples/configs/point_run/aecsac.yaml");
+
+/// The vector-env figures alone ([`vector::figures`]), in a report of their
+/// own: `aec bench --vector-envs`, each figure measured `repetitions` times
+/// (3 by default, 1 when `quick`).
+pub fn run_vector_envs(
+    python: Option<&std::path::Path>,
+    quick: bool,
+    repetitions: Option<usize>,
+) -> anyhow::Result<Report> {
+    aec_plugins::link_all();
+    let cpu = CpuBf16Support::this_machine();
+    let (steps, hopper_steps, default_reps) = if quick {
+        (200, 50, 1)
+    } else {
+        (20_000, 5_000, 3)
+    };
+    let reps = repetitions.unwrap_or(default_reps);
+    Ok(Report {
+        cpu: CpuReport {
+            fast_bf16: cpu.fast(),
+            bf16: cpu.clone(),
+            bf16_math: bf16_math_name(),
+        },
+        figures: vector::figures(python, steps, hopper_steps, reps)?,
+        step_profiles: Vec::new(),
+    })
+}
 
 /// Runs every benchmark; `quick` runs few repetitions (a smoke test, not
 /// a measurement).

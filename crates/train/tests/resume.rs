@@ -552,7 +552,12 @@ fn four_envs_keep_four_episodes_in_flight_from_distinct_seeds_and_buffer_every_s
         .collect();
     assert_eq!(starts.len(), 4);
     assert!((0..4).all(|i| replay.get(i).episode_start));
-    let names: Vec<&str> = saved.agent.tensors().iter().map(|(n, _)| n.as_str()).collect();
+    let names: Vec<&str> = saved
+        .agent
+        .tensors()
+        .iter()
+        .map(|(n, _)| n.as_str())
+        .collect();
     let rows_name = names
         .iter()
         .find(|n| n.contains("start_state") && n.ends_with("rows"))

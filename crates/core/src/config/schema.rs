@@ -300,8 +300,14 @@ mod tests {
 
     #[test]
     fn no_envs_steps_that_do_not_divide_and_no_updates_are_refused_by_key() {
-        let err = train("{envs: 0}").validate("train").unwrap_err().to_string();
-        assert!(err.contains("`train.envs`") && err.contains(">= 1"), "{err}");
+        let err = train("{envs: 0}")
+            .validate("train")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("`train.envs`") && err.contains(">= 1"),
+            "{err}"
+        );
         let err = train("{envs: 4, steps: 1001}")
             .validate("train")
             .unwrap_err()
