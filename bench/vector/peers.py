@@ -3,7 +3,9 @@ at N = 1, 2, 4, 8 on Hopper-v4 and on the toolkit's native point_goal
 (`aec/PointGoal-v0`, the Rust env through the Python package), with random
 actions, as JSON figures in the shape `aec bench --json` prints.
 
-    python bench/vector/peers.py STEPS HOPPER_STEPS REPS
+    python bench/vector/peers.py STEPS HOPPER_STEPS REPS [N ...]
+
+with N the numbers of envs to measure (default 1 2 4 8).
 
 Each env resets on its own when its episode ends (both vector envs do this
 themselves). Run by bench/vector/run in the project's .venv.
@@ -63,13 +65,14 @@ def steps_per_second(kind, task, n, vector_steps):
 
 def main():
     steps, hopper_steps, reps = (int(a) for a in sys.argv[1:4])
+    counts = [int(a) for a in sys.argv[4:]] or ENV_COUNTS
     figures = []
     for task, label, count in (
         ("aec/PointGoal-v0", "point_goal (aec/PointGoal-v0)", steps),
         ("Hopper-v4", "Hopper-v4", hopper_steps),
     ):
         for kind, name in ((async_vector, "gymnasium AsyncVectorEnv"), (subproc_vector, "SB3 SubprocVecEnv")):
-            for n in ENV_COUNTS:
+            for n in counts:
                 samples = [steps_per_second(kind, task, n, count) for _ in range(reps)]
                 figures.append(
                     {

@@ -154,10 +154,9 @@ fn nan_or_inf_in_an_observation_a_reward_or_a_cost_is_an_error_naming_the_step()
             &dir.path().join("run"),
             &[],
         ));
-        // Steps count from 0 in the message: the 30th step is step 29.
-        let step = fail_at - 1;
+        // Steps count from 1 in the message, as in every "at step N".
         assert!(
-            stderr.contains(&format!("step {step}: non-finite output")),
+            stderr.contains(&format!("at step {fail_at}: non-finite output")),
             "{mode}: {stderr}"
         );
         assert!(stderr.contains(shown), "{mode}: {stderr}");

@@ -32,11 +32,13 @@ use flops::{cvpo_update_flops, update_flops, EnsembleShape, UpdateShape};
 /// The presets' embedded default: AECSAC on `point_run`.
 const DEFAULT_CONFIG: &str = include_str!("../../../examples/configs/point_run/aecsac.yaml");
 
-/// The vector-env figures alone ([`vector::figures`]), in a report of their
-/// own: `aec bench --vector-envs`, each figure measured `repetitions` times
-/// (3 by default, 1 when `quick`).
+/// The vector-env figures alone ([`vector::figures`]) for `counts` envs
+/// (all of [`vector::ENV_COUNTS`] when empty), in a report of their own:
+/// `aec bench --vector-envs`, each figure measured `repetitions` times (3
+/// by default, 1 when `quick`).
 pub fn run_vector_envs(
     python: Option<&std::path::Path>,
+    counts: &[usize],
     quick: bool,
     repetitions: Option<usize>,
 ) -> anyhow::Result<Report> {
@@ -48,13 +50,18 @@ pub fn run_vector_envs(
         (20_000, 5_000, 3)
     };
     let reps = repetitions.unwrap_or(default_reps);
+    let counts = if counts.is_empty() {
+        &vector::ENV_COUNTS[..]
+    } else {
+        counts
+    };
     Ok(Report {
         cpu: CpuReport {
             fast_bf16: cpu.fast(),
             bf16: cpu.clone(),
             bf16_math: bf16_math_name(),
         },
-        figures: vector::figures(python, steps, hopper_steps, reps)?,
+        figures: vector::figures(python, counts, steps, hopper_steps, reps)?,
         step_profiles: Vec::new(),
     })
 }

@@ -15,11 +15,13 @@ use crate::report::{figure, Figure};
 /// The numbers of envs measured.
 pub const ENV_COUNTS: [usize; 4] = [1, 2, 4, 8];
 
-/// Steps/s summed over the envs, for each of [`ENV_COUNTS`]: `steps`
-/// vector steps of native `point_goal` and `hopper_steps` of Hopper-v4
-/// (workers running `python`, or the gym venv's), `reps` times each.
+/// Steps/s summed over the envs, for each of `counts` (by default
+/// [`ENV_COUNTS`]): `steps` vector steps of native `point_goal` and
+/// `hopper_steps` of Hopper-v4 (workers running `python`, or the gym
+/// venv's), `reps` times each.
 pub fn figures(
     python: Option<&Path>,
+    counts: &[usize],
     steps: usize,
     hopper_steps: usize,
     reps: usize,
@@ -41,7 +43,7 @@ pub fn figures(
         ("point_goal (native, one thread)", &native, steps),
         ("Hopper-v4 (one worker each)", &hopper, hopper_steps),
     ] {
-        for n in ENV_COUNTS {
+        for &n in counts {
             let samples = (0..reps)
                 .map(|_| steps_per_second(config.as_ref(), n, steps))
                 .collect::<anyhow::Result<Vec<_>>>()?;

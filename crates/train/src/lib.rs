@@ -54,7 +54,7 @@ pub use summary::{EvalSummary, LimitSummary, Policy, Summary, SummaryError};
 
 /// Trains the agent of `config` on its task in a new run directory.
 pub fn train(config: &RunConfig, options: &TrainOptions) -> Result<Outcome> {
-    options.check_pause(0)?;
+    options.check_pause(0, config.train.envs)?;
     let mut run = run::Run::build(config::clone_via_yaml(config), &options.run_dir)?;
     // A tracker without a server is refused before the folder exists.
     tracking::tracking_uri(config)?;

@@ -104,12 +104,21 @@ impl TrainOptions {
         }
     }
 
-    /// Refuses a pause that could never happen, before anything is written.
-    pub(crate) fn check_pause(&self, step: u64) -> Result<()> {
+    /// Refuses a pause that could never happen, before anything is written:
+    /// one not after the run's `step`, or not at the end of a vector step
+    /// of `envs` envs.
+    pub(crate) fn check_pause(&self, step: u64, envs: usize) -> Result<()> {
         match self.pause_at {
             Some(pause) if pause <= step => Err(Error::InvalidValue {
                 key: "--pause-at".into(),
                 message: format!("{pause} is not after the run's step {step}"),
+            }),
+            Some(pause) if !pause.is_multiple_of(envs as u64) => Err(Error::InvalidValue {
+                key: "--pause-at".into(),
+                message: format!(
+                    "{pause} is not a multiple of `train.envs` ({envs}): a run of {envs} envs \
+                     stops only between vector steps"
+                ),
             }),
             _ => Ok(()),
         }
@@ -159,5 +168,27 @@ impl Outcome {
             Outcome::Finished(summary) => Ok(summary),
             Outcome::Stopped { step, checkpoint } => Err(Error::Stopped { step, checkpoint }),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_pause_before_the_step_or_inside_a_vector_step_is_refused() {
+        let options = TrainOptions {
+            pause_at: Some(650),
+            ..TrainOptions::new("run")
+        };
+        assert!(options.check_pause(0, 1).is_ok());
+        assert!(options.check_pause(0, 2).is_ok());
+        let err = options.check_pause(0, 4).unwrap_err().to_string();
+        assert!(
+            err.contains("--pause-at") && err.contains("`train.envs` (4)"),
+            "{err}"
+        );
+        let err = options.check_pause(650, 1).unwrap_err().to_string();
+        assert!(err.contains("not after the run's step 650"), "{err}");
     }
 }

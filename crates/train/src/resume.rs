@@ -85,7 +85,7 @@ pub fn resume(options: &TrainOptions, overrides: &[String]) -> Result<Outcome> {
             config.train.steps
         )));
     }
-    options.check_pause(step)?;
+    options.check_pause(step, config.train.envs)?;
     // A tracker without a server is refused before the log is cut back.
     crate::tracking::tracking_uri(&config)?;
     let mut run = Run::build(config, dir)?;

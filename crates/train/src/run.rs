@@ -208,12 +208,15 @@ impl Run {
 
 /// Refuses an environment step with a NaN or infinite output; `at` says
 /// which step of which env.
-pub(crate) fn check_finite(at: &str, step: &aec_core::Step) -> Result<()> {
+pub(crate) fn check_finite(at: impl Fn() -> String, step: &aec_core::Step) -> Result<()> {
     if !step.reward.is_finite() || !step.cost.is_finite() || step.obs.iter().any(|v| !v.is_finite())
     {
         return Err(Error::Env(format!(
-            "{at}: non-finite output (reward {}, cost {}, observation {:?})",
-            step.reward, step.cost, step.obs
+            "{}: non-finite output (reward {}, cost {}, observation {:?})",
+            at(),
+            step.reward,
+            step.cost,
+            step.obs
         )));
     }
     Ok(())

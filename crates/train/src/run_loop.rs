@@ -132,10 +132,13 @@ impl Run {
             let results = self.envs.step(&actions);
             profile::lap("env step");
             for (i, (result, action)) in results.into_iter().zip(&actions).enumerate() {
-                let at = if n == 1 {
-                    format!("at step {}", t + 1)
-                } else {
-                    format!("at step {} (env {i})", t + i as u64 + 1)
+                // Where this step is, for messages: built only when needed.
+                let at = || {
+                    if n == 1 {
+                        format!("at step {}", t + 1)
+                    } else {
+                        format!("at step {} (env {i})", t + i as u64 + 1)
+                    }
                 };
                 let step = match result {
                     Ok(step) => step,
@@ -144,8 +147,9 @@ impl Run {
                         // episode ends here, as if truncated, and this step
                         // stores no transition (it has no next observation).
                         eprintln!(
-                            "warning: {at}: {message}\nthe worker was restarted ({} so far in this run); \
+                            "warning: {}: {message}\nthe worker was restarted ({} so far in this run); \
                              the episode in progress ends here",
+                            at(),
                             restarts_before + self.envs.restarts().unwrap_or(0)
                         );
                         let obs = self.envs.env_mut(i).reset(None)?;
@@ -153,11 +157,11 @@ impl Run {
                         continue;
                     }
                     Err(aec_core::Error::Env(message)) => {
-                        return Err(aec_core::Error::Env(format!("{at}: {message}")))
+                        return Err(aec_core::Error::Env(format!("{}: {message}", at())))
                     }
                     Err(e) => return Err(e),
                 };
-                check_finite(&at, &step)?;
+                check_finite(at, &step)?;
                 let place = &mut cursor.envs[i];
                 self.replay.push(&Transition {
                     obs: &place.obs,
@@ -183,7 +187,10 @@ impl Run {
             }
             profile::lap("replay push, episode bookkeeping");
 
-            if warm {
+            // The updates due for the env steps past the warm-up (none
+            // before it; with N envs, a vector step across the warm-up's
+            // end makes those of its steps after it).
+            {
                 let updates = updates_due(&train, done) - updates_due(&train, t);
                 for _ in 0..updates {
                     metrics.clear();
@@ -405,6 +412,16 @@ mod tests {
             .map(|&t| updates_due(&train, t + 3) - updates_due(&train, t))
             .collect();
         assert_eq!(per_step, vec![1, 1, 0, 1]);
+        // A vector step across the warm-up's end (steps 9 to 12, warm-up
+        // 10) makes the updates of its two steps after it: 0.25 × 2 → 0;
+        // at 1 per step, 2.
+        assert_eq!(updates_due(&train, 12) - updates_due(&train, 8), 0);
+        let one = aec_core::config::TrainConfig {
+            updates_per_step: 1.0,
+            ..train.clone()
+        };
+        assert_eq!(updates_due(&one, 12) - updates_due(&one, 8), 2);
+        assert_eq!(updates_due(&one, 10), 0);
         let whole = aec_core::config::TrainConfig {
             updates_per_step: 2.0,
             ..train

@@ -19,6 +19,10 @@ pub struct BenchArgs {
     /// the gym venv's by default.
     #[arg(long, value_name = "PYTHON", requires = "vector_envs")]
     pub python: Option<std::path::PathBuf>,
+    /// With --vector-envs: the numbers of envs to measure, comma-separated
+    /// (default 1,2,4,8).
+    #[arg(long, value_name = "N,...", requires = "vector_envs", value_delimiter = ',', value_parser = clap::value_parser!(u64).range(1..))]
+    pub env_counts: Vec<u64>,
     /// With --vector-envs: how many times each figure is measured
     /// (default 3; 1 with --quick).
     #[arg(long, value_name = "N", requires = "vector_envs", value_parser = clap::value_parser!(u64).range(1..))]
@@ -28,8 +32,10 @@ pub struct BenchArgs {
 /// Runs every benchmark and prints the report.
 pub fn run(args: BenchArgs) -> anyhow::Result<()> {
     let report = if args.vector_envs {
+        let counts: Vec<usize> = args.env_counts.iter().map(|&n| n as usize).collect();
         aec_perf::run_vector_envs(
             args.python.as_deref(),
+            &counts,
             args.quick,
             args.repetitions.map(|r| r as usize),
         )?
