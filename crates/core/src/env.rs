@@ -199,6 +199,22 @@ pub trait Env: Send + Debug {
         ))
     }
 
+    /// Starts a reset, as [`Env::begin_step`] starts a step: an env that
+    /// resets elsewhere sends the request, returns `None` at once and hands
+    /// the first observation over in [`Env::end_reset`]. The default resets
+    /// here.
+    fn begin_reset(&mut self, seed: Option<u64>) -> Option<Result<Vec<f32>>> {
+        Some(self.reset(seed))
+    }
+
+    /// The first observation of the reset [`Env::begin_reset`] started and
+    /// returned `None` for.
+    fn end_reset(&mut self) -> Result<Vec<f32>> {
+        Err(crate::Error::Env(
+            "end_reset called with no reset begun (this env resets in begin_reset)".into(),
+        ))
+    }
+
     /// The task's cost limit, if it defines one.
     fn cost_limit(&self) -> Option<CostLimit> {
         None

@@ -67,6 +67,21 @@ impl VectorEnv {
             .collect()
     }
 
+    /// Resets the envs at `indices` (unseeded: each continues its own
+    /// stream), all requests sent before any reply is read; their first
+    /// observations, in the order of `indices`.
+    pub fn reset_each(&mut self, indices: &[usize]) -> Vec<Result<Vec<f32>>> {
+        let begun: Vec<Option<Result<Vec<f32>>>> = indices
+            .iter()
+            .map(|&i| self.envs[i].begin_reset(None))
+            .collect();
+        begun
+            .into_iter()
+            .zip(indices)
+            .map(|(done, &i)| done.unwrap_or_else(|| self.envs[i].end_reset()))
+            .collect()
+    }
+
     /// The restarts of every env's worker after crashes, summed; `None`
     /// when the envs never restart ([`Env::restarts`]).
     pub fn restarts(&self) -> Option<u64> {
@@ -135,6 +150,20 @@ mod tests {
             let action = self.pending.take().expect("a step was begun");
             self.step(&[action])
         }
+        fn begin_reset(&mut self, seed: Option<u64>) -> Option<Result<Vec<f32>>> {
+            if !self.deferred {
+                return Some(self.reset(seed));
+            }
+            self.pending = Some(f32::NAN);
+            None
+        }
+        fn end_reset(&mut self) -> Result<Vec<f32>> {
+            assert!(
+                self.pending.take().is_some_and(f32::is_nan),
+                "a reset was begun"
+            );
+            self.reset(None)
+        }
     }
 
     #[test]
@@ -152,6 +181,14 @@ mod tests {
         let states: Vec<f32> = steps.into_iter().map(|s| s.unwrap().obs[0]).collect();
         // Two steps of each env's action, by hand.
         assert_eq!(states, vec![1.0, -0.5, 2.0]);
+        let firsts = vector.reset_each(&[2, 1]);
+        assert!(firsts
+            .iter()
+            .all(|f| f.as_ref().is_ok_and(|o| o == &vec![0.0])));
+        let steps = vector.step(&[vec![0.0], vec![0.0], vec![0.0]]);
+        let states: Vec<f32> = steps.into_iter().map(|s| s.unwrap().obs[0]).collect();
+        // Env 0 kept its state; envs 1 and 2 started again.
+        assert_eq!(states, vec![1.0, 0.0, 0.0]);
         assert_eq!(vector.len(), 3);
         assert_eq!(vector.restarts(), None);
     }

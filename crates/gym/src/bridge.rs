@@ -163,6 +163,9 @@ pub struct GymEnv {
     action_bytes: Vec<u8>,
     /// A step was sent to the worker and its reply not read yet.
     step_in_flight: bool,
+    /// A reset was sent to the worker (with the seed it resolved to) and
+    /// its reply not read yet.
+    reset_in_flight: Option<Option<u64>>,
 }
 
 impl GymEnv {
@@ -221,6 +224,7 @@ impl GymEnv {
             limit: None,
             action_bytes: Vec::new(),
             step_in_flight: false,
+            reset_in_flight: None,
         })
     }
 
@@ -287,6 +291,50 @@ impl GymEnv {
         self.backend = backend;
         self.reseed = Some(self.start_rng.random());
         Err(Lost::Restarted(message))
+    }
+
+    /// The reset of `seed`, or of the seed a restarted worker left
+    /// (`reseed`): the seed it resolves to, and the request, with the start
+    /// position the wrapper draws from the reseeded generator.
+    fn reset_request(&mut self, seed: Option<u64>) -> (Option<u64>, Request<'static>) {
+        let seed = seed.or(self.reseed.take());
+        if let Some(seed) = seed {
+            self.start_rng = aec_core::rng::Rng::seed_from_u64(seed);
+        }
+        // Safety-Gymnasium (numpy's RandomState) takes seeds below 2^32
+        // only; both halves of the seed are folded into one.
+        let folded = seed.map(|seed| (seed ^ (seed >> 32)) & 0xFFFF_FFFF);
+        let place = match &self.cost {
+            CostSource::Wrapper(wrapper) => wrapper.start_position(self.start_rng.random()),
+            CostSource::SafetyGymnasium(_) => None,
+        };
+        (
+            seed,
+            Request::Reset {
+                seed: folded,
+                place,
+            },
+        )
+    }
+
+    /// The first observation a reset's reply holds.
+    fn finish_reset(&mut self, reply: &[u8]) -> Result<Vec<f32>> {
+        let (obs, position) = self.layout.reset(reply)?;
+        self.position = position;
+        Ok(obs)
+    }
+
+    /// A reset whose worker failed: the error, or, with the worker
+    /// replaced, the same reset once more (with the same seed, or for an
+    /// unseeded reset, the seed drawn when the replacement was started).
+    fn reset_lost(&mut self, seed: Option<u64>, lost: Lost) -> Result<Vec<f32>> {
+        match lost {
+            Lost::Fatal(e) => Err(e),
+            Lost::Restarted(message) => {
+                eprintln!("warning: {message}\nthe worker was restarted");
+                self.reset(seed)
+            }
+        }
     }
 
     /// Checks `action`'s width and writes its `f32` bytes into
@@ -421,33 +469,43 @@ impl Env for GymEnv {
     }
 
     fn reset(&mut self, seed: Option<u64>) -> Result<Vec<f32>> {
-        let seed = seed.or(self.reseed.take());
-        if let Some(seed) = seed {
-            self.start_rng = aec_core::rng::Rng::seed_from_u64(seed);
+        let (seed, request) = self.reset_request(seed);
+        match self.call(request) {
+            Ok(reply) => self.finish_reset(&reply),
+            Err(lost) => self.reset_lost(seed, lost),
         }
-        // Safety-Gymnasium (numpy's RandomState) takes seeds below 2^32
-        // only; both halves of the seed are folded into one.
-        let folded = seed.map(|seed| (seed ^ (seed >> 32)) & 0xFFFF_FFFF);
-        let place = match &self.cost {
-            CostSource::Wrapper(wrapper) => wrapper.start_position(self.start_rng.random()),
-            CostSource::SafetyGymnasium(_) => None,
-        };
-        let reply = match self.call(Request::Reset {
-            seed: folded,
-            place,
-        }) {
-            Ok(reply) => reply,
-            Err(Lost::Fatal(e)) => return Err(e),
-            // The replacement is reset once more, with the same seed (or,
-            // for an unseeded reset, the seed drawn when it was started).
-            Err(Lost::Restarted(message)) => {
-                eprintln!("warning: {message}\nthe worker was restarted");
-                return self.reset(seed);
+    }
+
+    /// A worker's reset is sent here and read in [`Env::end_reset`], so that
+    /// the workers of a vector env reset in parallel.
+    fn begin_reset(&mut self, seed: Option<u64>) -> Option<Result<Vec<f32>>> {
+        if !matches!(self.backend, Backend::Worker(_)) {
+            return Some(self.reset(seed));
+        }
+        let (seed, request) = self.reset_request(seed);
+        let (op, payload) = request.encoded();
+        if let Backend::Worker(worker) = &mut self.backend {
+            worker.send(op, &payload);
+        }
+        self.reset_in_flight = Some(seed);
+        None
+    }
+
+    fn end_reset(&mut self) -> Result<Vec<f32>> {
+        let received = match (&mut self.backend, self.reset_in_flight.take()) {
+            (Backend::Worker(worker), Some(seed)) => (worker.receive(), seed),
+            _ => {
+                return Err(Error::Env(format!(
+                    "{}: end_reset with no reset begun",
+                    self.label
+                )))
             }
         };
-        let (obs, position) = self.layout.reset(&reply)?;
-        self.position = position;
-        Ok(obs)
+        let (reply, seed) = received;
+        match self.recover("reset", reply) {
+            Ok(reply) => self.finish_reset(&reply),
+            Err(lost) => self.reset_lost(seed, lost),
+        }
     }
 
     fn step(&mut self, action: &[f32]) -> Result<Step> {

@@ -59,7 +59,8 @@ pub fn figures(
 }
 
 /// Env steps per second (summed over `n` envs) of `vector_steps` random
-/// vector steps, each env resetting when its episode ends.
+/// vector steps, each env resetting when its episode ends (the envs whose
+/// episodes ended in one vector step together, as the training loop does).
 fn steps_per_second(config: &dyn EnvConfig, n: usize, vector_steps: usize) -> anyhow::Result<f64> {
     let envs = (0..n)
         .map(|_| config.build(&BuildContext::new("env")))
@@ -76,11 +77,15 @@ fn steps_per_second(config: &dyn EnvConfig, n: usize, vector_steps: usize) -> an
     let started = Instant::now();
     for t in 0..vector_steps {
         let results = vector.step(&actions[t % actions.len()]);
+        let mut ended = Vec::new();
         for (i, result) in results.into_iter().enumerate() {
             let step = result?;
             if step.terminated || step.truncated {
-                vector.env_mut(i).reset(None)?;
+                ended.push(i);
             }
+        }
+        for first in vector.reset_each(&ended) {
+            first?;
         }
     }
     Ok((vector_steps * n) as f64 / started.elapsed().as_secs_f64())

@@ -106,6 +106,7 @@ impl Run {
         let restarts_before = cursor.env_restarts;
         let n = self.envs.len() as u64;
         let mut actions: Vec<Vec<f32>> = Vec::with_capacity(n as usize);
+        let mut resets: Vec<usize> = Vec::with_capacity(n as usize);
         while cursor.step < total {
             // One vector step: steps t+1 ..= t+n, env i's being t+i+1.
             let t = cursor.step;
@@ -131,6 +132,8 @@ impl Run {
             profile::lap("act");
             let results = self.envs.step(&actions);
             profile::lap("env step");
+            // Envs whose episode ended, reset together after the step.
+            resets.clear();
             for (i, (result, action)) in results.into_iter().zip(&actions).enumerate() {
                 // Where this step is, for messages: built only when needed.
                 let at = || {
@@ -152,8 +155,7 @@ impl Run {
                             at(),
                             restarts_before + self.envs.restarts().unwrap_or(0)
                         );
-                        let obs = self.envs.env_mut(i).reset(None)?;
-                        cursor.envs[i].start_episode(obs);
+                        resets.push(i);
                         continue;
                     }
                     Err(aec_core::Error::Env(message)) => {
@@ -178,12 +180,14 @@ impl Run {
                     log.record(names::TRAIN_EPISODE_RETURN, place.episode_return)?;
                     log.record(names::TRAIN_EPISODE_COST, place.episode_cost)?;
                     self.agent.observe_episode_end(&place.episode_cost_so_far());
-                    let obs = self.envs.env_mut(i).reset(None)?;
-                    cursor.envs[i].start_episode(obs);
+                    resets.push(i);
                 } else {
                     place.obs = step.obs;
                     place.episode_start = false;
                 }
+            }
+            for (&i, first) in resets.iter().zip(self.envs.reset_each(&resets)) {
+                cursor.envs[i].start_episode(first?);
             }
             profile::lap("replay push, episode bookkeeping");
 
