@@ -20,6 +20,7 @@ mod gym;
 mod gym_presets;
 mod interrupts;
 mod messages;
+mod on_policy;
 mod precision;
 mod results;
 mod table_plot;

@@ -14,6 +14,8 @@ fn spec() -> AgentSpec {
         max_episode_steps: Some(50),
         seed: 4,
         precision: aec_core::Precision::Fp32,
+        train_steps: 100_000,
+        envs: 1,
     }
 }
 

@@ -13,6 +13,8 @@ fn spec(limit: CostLimit, episode_steps: usize) -> AgentSpec {
         max_episode_steps: Some(episode_steps),
         seed: 0,
         precision: aec_core::Precision::Fp32,
+        train_steps: 100_000,
+        envs: 1,
     }
 }
 

@@ -13,6 +13,7 @@ use crate::replay::ReplayBuffer;
 use crate::rng::Rng;
 use crate::space::BoxSpace;
 use crate::state::Stateful;
+use crate::transition::Transition;
 
 /// What an agent is built for.
 #[derive(Clone, Debug, PartialEq)]
@@ -29,6 +30,12 @@ pub struct AgentSpec {
     pub seed: u64,
     /// The hidden layers' matmuls, for every network the agent builds.
     pub precision: Precision,
+    /// The run's budget `train.steps`, in env steps: on-policy agents
+    /// anneal their learning rate over it.
+    pub train_steps: usize,
+    /// The envs stepped together (`train.envs`): an on-policy agent's
+    /// rollout holds `rollout_steps` steps of each.
+    pub envs: usize,
 }
 
 /// Config of an [`Agent`]: the YAML `agent:` block with a registered `type`.
@@ -138,7 +145,21 @@ pub struct CriticValues {
     pub cost: Option<Tensor>,
 }
 
-/// An off-policy learner driven by the trainer.
+/// How an agent learns from the transitions the envs give it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Learning {
+    /// From the replay buffer the trainer fills: after the warm-up,
+    /// [`Agent::update`] runs `train.updates_per_step` times per env step.
+    OffPolicy,
+    /// From the agent's own rollout: the trainer hands it every transition
+    /// ([`Agent::observe_step`]) and calls [`Agent::update`] when
+    /// [`Agent::rollout_full`] says so. The trainer keeps no replay buffer,
+    /// and there is no warm-up: every action comes from the policy.
+    OnPolicy,
+}
+
+/// A learner driven by the trainer: off-policy (SAC, TQC, TD3, CVPO) or
+/// on-policy (PPO-Lagrangian, CPO, …), as [`Agent::learning`] says.
 pub trait Agent: Stateful + Send + Debug {
     /// An action for `obs`, in action-space units.
     fn act(&mut self, obs: &[f32], mode: ActMode) -> Vec<f32>;
@@ -155,13 +176,39 @@ pub trait Agent: Stateful + Send + Debug {
         EstimatedPolicy::Stochastic
     }
 
+    /// How the trainer feeds this agent.
+    fn learning(&self) -> Learning {
+        Learning::OffPolicy
+    }
+
+    /// Training actions for every env of a vector step, `obs[i]` env i's
+    /// observation. The default asks [`Agent::act`] for each env in turn;
+    /// an on-policy agent acts for all of them in one forward pass and
+    /// remembers what it sampled until [`Agent::observe_step`].
+    fn act_vector(&mut self, obs: &[&[f32]]) -> Vec<Vec<f32>> {
+        obs.iter().map(|o| self.act(o, ActMode::Explore)).collect()
+    }
+
+    /// Env `env`'s transition of the vector step just acted on, for an
+    /// on-policy agent's rollout; off-policy agents learn from the replay
+    /// buffer instead and ignore it.
+    fn observe_step(&mut self, _env: usize, _transition: &Transition<'_>) {}
+
+    /// Whether an on-policy agent's rollout is complete, so that the
+    /// trainer calls [`Agent::update`] after this vector step.
+    fn rollout_full(&self) -> bool {
+        false
+    }
+
     /// Called when a training episode ends.
     fn observe_episode_end(&mut self, _episode: &EpisodeCost) {}
 
     /// Called with the first observation of every training episode.
     fn observe_episode_start(&mut self, _obs: &[f32]) {}
 
-    /// One gradient update from `replay`; reports losses and coefficients.
+    /// One gradient update from `replay` (an off-policy agent), or the
+    /// update from the completed rollout (an on-policy one, which leaves
+    /// `replay` empty); reports losses and coefficients.
     fn update(&mut self, replay: &mut ReplayBuffer, metrics: &mut Metrics) -> Result<()>;
 
     /// The discount γ of the agent's critics; evaluation discounts the cost

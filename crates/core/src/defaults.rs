@@ -44,6 +44,12 @@ pub mod slots {
     pub const CVPO_COST_REDUCER: &str = "cvpo.cost_critic.reducer";
     /// The cost wrapper of a `gymnasium` env that names none.
     pub const GYMNASIUM_WRAPPER: &str = "gymnasium.wrapper";
+    /// The Lagrange multiplier of PPO-Lagrangian, FOCOPS and CUP.
+    pub const ON_POLICY_LAGRANGIAN: &str = "on_policy.multiplier";
+    /// The bounded Lagrange multiplier of FOCOPS and CUP.
+    pub const ON_POLICY_BOUNDED_LAGRANGIAN: &str = "on_policy.bounded_multiplier";
+    /// The PID multiplier of PPO-PID.
+    pub const ON_POLICY_PID: &str = "on_policy.pid";
 }
 
 /// One slot's default: a YAML block with a registered `type`.

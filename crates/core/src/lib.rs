@@ -39,7 +39,7 @@ pub mod view;
 
 pub use agent::{
     ActMode, Agent, AgentConfig, AgentSpec, ConstraintInfo, CriticValues, EpisodeCost,
-    EstimatedPolicy, ProbeReport, ProbeSettings,
+    EstimatedPolicy, Learning, ProbeReport, ProbeSettings,
 };
 pub use cost_wrapper::{CostWrapper, CostWrapperConfig, Needs, Readings, Shaped};
 pub use env::{CostLimit, Env, EnvConfig, LimitKind, Step};

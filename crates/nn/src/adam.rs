@@ -60,6 +60,16 @@ impl Adam {
         self.config
     }
 
+    /// Sets the learning rate of the next steps (a schedule's).
+    pub fn set_lr(&mut self, lr: f64) {
+        self.config.lr = lr;
+    }
+
+    /// The parameters it steps.
+    pub fn params(&self) -> &[Tensor] {
+        &self.params
+    }
+
     /// Completed steps.
     pub fn steps(&self) -> i64 {
         self.steps
@@ -112,6 +122,31 @@ impl Adam {
             }
         });
     }
+}
+
+/// Scales the gradients of `params` so that their joint L2 norm is at most
+/// `max_norm` (PyTorch's `clip_grad_norm_`), and returns the norm before
+/// clipping. Parameters without a gradient are left out.
+pub fn clip_grad_norm(params: &[Tensor], max_norm: f64) -> f64 {
+    tch::no_grad(|| {
+        let grads: Vec<Tensor> = params
+            .iter()
+            .map(Tensor::grad)
+            .filter(Tensor::defined)
+            .collect();
+        let total = grads
+            .iter()
+            .map(|g| g.square().sum(tch::Kind::Double).double_value(&[]))
+            .sum::<f64>()
+            .sqrt();
+        let scale = max_norm / (total + 1e-6);
+        if scale < 1.0 {
+            for mut g in grads {
+                let _ = g.g_mul_scalar_(scale);
+            }
+        }
+        total
+    })
 }
 
 impl Stateful for Adam {

@@ -27,13 +27,13 @@ pub mod quantile;
 pub mod squashed_gaussian_actor;
 pub mod store_state;
 
-pub use adam::{Adam, AdamConfig};
+pub use adam::{clip_grad_norm, Adam, AdamConfig};
 pub use critic::{EnsembleCritic, EnsembleCriticShape};
 pub use deterministic_actor::DeterministicActor;
 pub use ensemble::EnsembleMlp;
 pub use gaussian_actor::{decoupled_gaussian_kl, Gaussian, GaussianActor};
 pub use hidden_math::HiddenMath;
-pub use mlp::Mlp;
+pub use mlp::{Activation, Mlp};
 pub use polyak::polyak_update;
 pub use quantile::{quantile_huber_loss, quantile_huber_loss_pairwise, quantile_midpoints};
 pub use squashed_gaussian_actor::{ActorSample, SquashedGaussianActor};

@@ -1,11 +1,22 @@
-//! A ReLU multilayer perceptron.
+//! A multilayer perceptron: ReLU between layers (the off-policy agents'),
+//! or tanh (the on-policy ones', as OmniSafe and SB3 build them).
 
 use aec_core::Precision;
 use tch::{nn, Tensor};
 
 use crate::HiddenMath;
 
-/// `input → hidden[0] → … → output`, ReLU between layers, none after the last.
+/// The nonlinearity between an [`Mlp`]'s layers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Activation {
+    /// `max(0, x)`, the default.
+    Relu,
+    /// `tanh(x)`.
+    Tanh,
+}
+
+/// `input → hidden[0] → … → output`, ReLU (or [`Activation::Tanh`]) between
+/// layers, none after the last.
 /// Parameters are named by path: `p / "l0" / "weight"`, `p / "l1" / …`.
 ///
 /// In [`Precision::Bf16`] the hidden layers compute in bf16 (input, weight
@@ -16,6 +27,7 @@ use crate::HiddenMath;
 pub struct Mlp {
     layers: Vec<nn::Linear>,
     math: HiddenMath,
+    activation: Activation,
 }
 
 impl Mlp {
@@ -40,7 +52,14 @@ impl Mlp {
         Mlp {
             layers,
             math: HiddenMath::Fp32,
+            activation: Activation::Relu,
         }
+    }
+
+    /// The same network with `activation` between its layers.
+    pub fn with_activation(mut self, activation: Activation) -> Self {
+        self.activation = activation;
+        self
     }
 
     /// The same network computing its hidden layers in `precision`.
@@ -59,7 +78,10 @@ impl Mlp {
             let out = math
                 .operand(&h)
                 .linear(&math.operand(&layer.ws), bias.as_ref());
-            h = math.result(out).relu();
+            h = match self.activation {
+                Activation::Relu => math.result(out).relu(),
+                Activation::Tanh => math.result(out).tanh(),
+            };
         }
         math.to_fp32(h).apply(&self.layers[last])
     }
@@ -109,7 +131,11 @@ mod tests {
                 bs: l.bs.as_ref().map(Tensor::shallow_clone),
             })
             .collect();
-        Mlp { layers, math }
+        Mlp {
+            layers,
+            math,
+            activation: Activation::Relu,
+        }
     }
 
     /// Both bf16 arithmetics, against fp32 and against each other.

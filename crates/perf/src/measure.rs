@@ -170,6 +170,8 @@ pub(crate) fn walker_sized_spec() -> AgentSpec {
         max_episode_steps: Some(1000),
         seed: 0,
         precision: aec_core::Precision::Fp32,
+        train_steps: 100_000,
+        envs: 1,
     }
 }
 

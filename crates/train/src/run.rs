@@ -6,7 +6,9 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use aec_core::config::RunConfig;
-use aec_core::{Agent, AgentSpec, BuildContext, Env, Error, ReplayBuffer, Result, VectorEnv};
+use aec_core::{
+    Agent, AgentSpec, BuildContext, Env, Error, Learning, ReplayBuffer, Result, VectorEnv,
+};
 
 use crate::checkpoint::{self, TrainerState};
 use crate::cursor::Cursor;
@@ -75,13 +77,24 @@ impl Run {
             max_episode_steps: env.max_episode_steps(),
             seed: config.seed,
             precision: config.train.precision,
+            train_steps: config.train.steps,
+            envs: config.train.envs,
         };
         if !spec.action_space.is_bounded() {
             return Err(Error::Env("the task's action space is unbounded".into()));
         }
         let agent = config.agent.build(&BuildContext::new("agent"), &spec)?;
         let (obs_dim, act_dim) = (spec.observation_space.dim(), spec.action_space.dim());
-        let replay = ReplayBuffer::new(config.train.replay_capacity, obs_dim, act_dim);
+        let capacity = match agent.learning() {
+            Learning::OffPolicy => config.train.replay_capacity,
+            Learning::OnPolicy => {
+                check_on_policy_train(&config.train)?;
+                // The agent keeps its own rollout; the checkpoint's replay
+                // file stays empty.
+                1
+            }
+        };
+        let replay = ReplayBuffer::new(capacity, obs_dim, act_dim);
         let constraint = agent.constraint();
         let limit = spec
             .cost_limit
@@ -204,6 +217,33 @@ impl Run {
             ),
         }
     }
+}
+
+/// Refuses the off-policy keys of `train` that an on-policy agent cannot
+/// honour: random warm-up actions would not come from its policy, and it
+/// updates once per rollout.
+fn check_on_policy_train(train: &aec_core::config::TrainConfig) -> Result<()> {
+    if train.warmup_steps > 0 {
+        return Err(Error::InvalidValue {
+            key: "train.warmup_steps".into(),
+            message: format!(
+                "is {}, but an on-policy agent takes no warm-up (its rollout must come from \
+                 its own policy): set it to 0",
+                train.warmup_steps
+            ),
+        });
+    }
+    if train.updates_per_step != 1.0 {
+        return Err(Error::InvalidValue {
+            key: "train.updates_per_step".into(),
+            message: format!(
+                "is {}, but an on-policy agent updates once per rollout (`agent.rollout_steps` \
+                 steps of every env): leave it at 1",
+                train.updates_per_step
+            ),
+        });
+    }
+    Ok(())
 }
 
 /// Refuses an environment step with a NaN or infinite output; `at` says

@@ -1,5 +1,6 @@
 //! The training loop: warm-up, one step of every env and `updates_per_step`
-//! updates per env step, the Monte-Carlo probe, periodic evaluation, log
+//! updates per env step (an on-policy agent: its update when its rollout is
+//! full), the Monte-Carlo probe, periodic evaluation, log
 //! rows and checkpoints, and the end of the run.
 
 use std::collections::HashMap;
@@ -7,7 +8,7 @@ use std::sync::atomic::Ordering;
 use std::time::Instant;
 
 use aec_core::metrics::names;
-use aec_core::{profile, ActMode, Metrics, Result, Transition};
+use aec_core::{profile, Learning, Metrics, Result, Transition};
 use rand::Rng as _;
 
 use crate::cursor::Cursor;
@@ -105,6 +106,7 @@ impl Run {
         // Restarts of the processes before this one; the envs count their own.
         let restarts_before = cursor.env_restarts;
         let n = self.envs.len() as u64;
+        let learning = self.agent.learning();
         let mut actions: Vec<Vec<f32>> = Vec::with_capacity(n as usize);
         let mut resets: Vec<usize> = Vec::with_capacity(n as usize);
         while cursor.step < total {
@@ -119,15 +121,18 @@ impl Run {
             }
             profile::start_step();
             actions.clear();
-            for place in &mut cursor.envs {
+            for place in &cursor.envs {
                 if place.episode_start {
                     self.agent.observe_episode_start(&place.obs);
                 }
-                actions.push(if warm {
-                    self.agent.act(&place.obs, ActMode::Explore)
-                } else {
-                    self.spec.action_space.sample(&mut place.explore_rng)
-                });
+            }
+            if warm {
+                let obs: Vec<&[f32]> = cursor.envs.iter().map(|p| p.obs.as_slice()).collect();
+                actions = self.agent.act_vector(&obs);
+            } else {
+                for place in &mut cursor.envs {
+                    actions.push(self.spec.action_space.sample(&mut place.explore_rng));
+                }
             }
             profile::lap("act");
             let results = self.envs.step(&actions);
@@ -165,7 +170,7 @@ impl Run {
                 };
                 check_finite(at, &step)?;
                 let place = &mut cursor.envs[i];
-                self.replay.push(&Transition {
+                let transition = Transition {
                     obs: &place.obs,
                     action,
                     reward: step.reward as f32,
@@ -174,7 +179,11 @@ impl Run {
                     terminated: step.terminated,
                     truncated: step.truncated,
                     episode_start: place.episode_start,
-                });
+                };
+                match learning {
+                    Learning::OffPolicy => self.replay.push(&transition),
+                    Learning::OnPolicy => self.agent.observe_step(i, &transition),
+                }
                 place.add_step(step.reward, step.cost, cost_gamma);
                 if step.terminated || step.truncated {
                     log.record(names::TRAIN_EPISODE_RETURN, place.episode_return)?;
@@ -195,7 +204,10 @@ impl Run {
             // before it; with N envs, a vector step across the warm-up's
             // end makes those of its steps after it).
             {
-                let updates = updates_due(&train, done) - updates_due(&train, t);
+                let updates = match learning {
+                    Learning::OffPolicy => updates_due(&train, done) - updates_due(&train, t),
+                    Learning::OnPolicy => u64::from(self.agent.rollout_full()),
+                };
                 for _ in 0..updates {
                     metrics.clear();
                     self.agent.update(&mut self.replay, &mut metrics)?;

@@ -27,6 +27,8 @@ fn agent_and_env(
         max_episode_steps: env.max_episode_steps(),
         seed: 0,
         precision: aec_core::Precision::Fp32,
+        train_steps: 100_000,
+        envs: 1,
     };
     let _generator = torch_generator();
     tch::manual_seed(0);

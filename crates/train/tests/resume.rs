@@ -87,15 +87,24 @@ fn column(rows: &[Vec<String>], name: &str) -> Vec<f64> {
 /// Trains `algorithm` straight through, and again stopped at `pause_at` and
 /// resumed; asserts both runs logged the same rows and evaluated the same.
 fn resumes_exactly(algorithm: &str, extra: &[&str], pause_at: u64) -> Vec<Vec<String>> {
+    resumes_exactly_from(algorithm, || config(algorithm, extra), pause_at)
+}
+
+/// [`resumes_exactly`] for the runs `make` configures.
+fn resumes_exactly_from(
+    algorithm: &str,
+    make: impl Fn() -> RunConfig,
+    pause_at: u64,
+) -> Vec<Vec<String>> {
     let dir = tempfile::tempdir().unwrap();
     let (straight, split) = (dir.path().join("straight"), dir.path().join("split"));
-    let full = train(&config(algorithm, extra), &quiet(&straight))
+    let full = train(&make(), &quiet(&straight))
         .unwrap()
         .into_summary()
         .unwrap();
 
     let stopped = train(
-        &config(algorithm, extra),
+        &make(),
         &TrainOptions {
             pause_at: Some(pause_at),
             observer: None,
@@ -498,6 +507,60 @@ fn a_profiled_run_charges_every_step_after_the_warm_up_to_its_phases() {
     // Every phase took some time, and the recording ended with the run.
     assert!(profile.phases.iter().all(|(_, t)| !t.is_zero()));
     assert!(!aec_core::profile::recording());
+}
+
+/// A small on-policy run on point_run: 2 envs, 300-step episodes,
+/// rollouts of 512 steps (256 per env), two epochs, a limit the first
+/// policies exceed.
+fn on_policy_config(algorithm: &str) -> RunConfig {
+    link_plugins();
+    let overrides: Vec<String> = [
+        "env.max_episode_steps=300",
+        // Below what the first policies spend, so that λ moves.
+        "env.cost.limit=1.0",
+        "train.steps=3072",
+        "train.envs=2",
+        "train.log_every=256",
+        "train.eval_every=1024",
+        "train.eval_episodes=2",
+        "train.checkpoint_every=1024",
+        "train.checkpoint_keep=3",
+        "agent.rollout_steps=512",
+        "agent.epochs=2",
+        "agent.actor.hidden=[16, 16]",
+        "agent.critic.hidden=[16, 16]",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    load(Source::File(&preset(algorithm)), &overrides).unwrap()
+}
+
+#[test]
+fn ppolag_and_cpo_resume_exactly_from_a_stop_inside_a_rollout_and_an_episode() {
+    // 1300 steps: 650 in each env, 50 into its third episode; 276 steps
+    // into the third rollout, after the first periodic checkpoint. The
+    // rollout in flight, the normaliser, Adam's moments and the multiplier
+    // (PPO-Lagrangian's Adam on λ) all come back.
+    for algorithm in ["ppolag", "cpo"] {
+        let rows = resumes_exactly_from(algorithm, || on_policy_config(algorithm), 1300);
+        let jc = column(&rows, "constraint/jc_estimate");
+        assert!(jc.len() >= 4, "{algorithm}: {jc:?}");
+        assert!(column(&rows, "on_policy/kl")
+            .iter()
+            .all(|kl| kl.is_finite()));
+        let beta = column(&rows, "constraint/beta");
+        assert!(
+            beta.windows(2).any(|w| w[0] != w[1]),
+            "{algorithm}: β never moved: {beta:?}"
+        );
+        if algorithm == "cpo" {
+            assert!(
+                column(&rows, "cpo/case").iter().any(|&c| c <= 2.0),
+                "{rows:?}"
+            );
+        }
+    }
 }
 
 #[test]

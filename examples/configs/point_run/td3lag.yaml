@@ -27,7 +27,7 @@ agent:
     recent_episodes: 10
     ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3, bootstrap: 1.0, prior_scale: 0.0 }
     reducer: { type: mean }
-    multiplier: { type: lagrangian, lr: 0.001, beta_init: 0.0, parametrization: beta, beta_max: 100.0 }
+    multiplier: { type: lagrangian, lr: 0.001, beta_init: 0.0, parametrization: beta, beta_max: 100.0, optimizer: sgd }
     start_states: { type: replay }
     jc_every: 100
     jc_batch: 256

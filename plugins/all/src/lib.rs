@@ -20,6 +20,9 @@
 //! | `cost_critic.start_states` | `first_c_buffer` |
 //! | `cvpo.cost_critic.ensemble`, `cvpo.cost_critic.reducer` | `mlp` (2 members), `min`: CVPO's cost critic pair |
 //! | `gymnasium.cost` | `velocity` |
+//! | `on_policy.multiplier` | `lagrangian` (Adam at rate 0.035, from 0.001): PPO-Lagrangian's λ |
+//! | `on_policy.bounded_multiplier` | `lagrangian` as above, at most 2: FOCOPS' ν and CUP's λ |
+//! | `on_policy.pid` | `pid` (from 0.001): PPO-PID's λ |
 //!
 //! The gymnasium bridge (`aec-gym`) embeds Python, so it is linked by the
 //! binaries that want it (the `aec` CLI) rather than by this crate.
@@ -44,6 +47,17 @@ default_plugin!(slots::COST_START_STATES, "{type: first_c_buffer}");
 default_plugin!(slots::CVPO_COST_ENSEMBLE, "{type: mlp}");
 default_plugin!(slots::CVPO_COST_REDUCER, "{type: min}");
 default_plugin!(slots::GYMNASIUM_WRAPPER, "{type: velocity}");
+// OmniSafe's Lagrange settings for its on-policy agents: λ from 0.001,
+// Adam at rate 0.035; FOCOPS and CUP bound it by 2.
+default_plugin!(
+    slots::ON_POLICY_LAGRANGIAN,
+    "{type: lagrangian, lr: 0.035, beta_init: 0.001, optimizer: adam}"
+);
+default_plugin!(
+    slots::ON_POLICY_BOUNDED_LAGRANGIAN,
+    "{type: lagrangian, lr: 0.035, beta_init: 0.001, beta_max: 2.0, optimizer: adam}"
+);
+default_plugin!(slots::ON_POLICY_PID, "{type: pid, beta_init: 0.001}");
 
 /// References every built-in plugin crate, so that the linker keeps their
 /// registrations. Call it once from a binary or a test before loading
@@ -57,6 +71,7 @@ pub fn link_all() {
     aec_plugin_costs::link();
     aec_envs::link();
     aec_agents::link();
+    aec_on_policy::link();
 }
 
 #[cfg(test)]
@@ -67,7 +82,7 @@ mod tests {
     fn every_default_names_a_registered_plugin_of_its_role() {
         super::link_all();
         let all = aec_core::defaults::all();
-        assert_eq!(all.len(), 13, "{all:?}");
+        assert_eq!(all.len(), 16, "{all:?}");
         for default in all {
             let yaml: serde_yaml_ng::Value = serde_yaml_ng::from_str(default.yaml).unwrap();
             let name = yaml["type"].as_str().unwrap();

@@ -63,6 +63,18 @@ pub enum Parametrization {
     LogBeta,
 }
 
+/// How the `lagrangian` controller turns the gradient `Ĵc − b` into a step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MultiplierOptimizer {
+    /// `lr (Ĵc − b)`: a step in proportion to the violation.
+    Sgd,
+    /// Adam (β₁ 0.9, β₂ 0.999, ε 1e-8) on the loss `−β (Ĵc − b)`, as
+    /// OmniSafe's Lagrange multipliers step: each step is about `lr`
+    /// whatever the violation's scale, then β is clamped to [0, β_max].
+    Adam,
+}
+
 /// `type: lagrangian`: gradient ascent of the Lagrangian in β, the usual
 /// SAC-Lagrangian update.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -76,6 +88,8 @@ pub struct LagrangianMultiplierConfig {
     pub parametrization: Parametrization,
     /// Upper bound of β.
     pub beta_max: f64,
+    /// How the gradient becomes a step.
+    pub optimizer: MultiplierOptimizer,
 }
 
 impl Default for LagrangianMultiplierConfig {
@@ -85,6 +99,7 @@ impl Default for LagrangianMultiplierConfig {
             beta_init: 0.0,
             parametrization: Parametrization::Beta,
             beta_max: 100.0,
+            optimizer: MultiplierOptimizer::Sgd,
         }
     }
 }
@@ -97,6 +112,7 @@ aec_core::plugin! {
             Ok(Box::new(LagrangianMultiplier {
                 config: self.clone(),
                 beta: self.beta_init.min(self.beta_max),
+                adam: AdamMoments::default(),
             }))
         }
     }
@@ -117,6 +133,29 @@ aec_core::plugin! {
 pub struct LagrangianMultiplier {
     config: LagrangianMultiplierConfig,
     beta: f64,
+    adam: AdamMoments,
+}
+
+/// Adam's moments of the one variable the controller steps.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+struct AdamMoments {
+    first: f64,
+    second: f64,
+    steps: i32,
+}
+
+impl AdamMoments {
+    /// The step that descends `gradient` (of the loss −β(Ĵc − b), i.e.
+    /// −(Ĵc − b)) at rate `lr`, with bias correction.
+    fn step(&mut self, gradient: f64, lr: f64) -> f64 {
+        let (beta1, beta2, eps) = (0.9, 0.999, 1e-8);
+        self.steps += 1;
+        self.first = beta1 * self.first + (1.0 - beta1) * gradient;
+        self.second = beta2 * self.second + (1.0 - beta2) * gradient * gradient;
+        let first = self.first / (1.0 - beta1.powi(self.steps));
+        let second = self.second / (1.0 - beta2.powi(self.steps));
+        -lr * first / (second.sqrt() + eps)
+    }
 }
 
 impl MultiplierController for LagrangianMultiplier {
@@ -125,7 +164,11 @@ impl MultiplierController for LagrangianMultiplier {
     }
 
     fn update(&mut self, jc_estimate: f64, limit: f64) -> f64 {
-        let step = self.config.lr * (jc_estimate - limit);
+        let violation = jc_estimate - limit;
+        let step = match self.config.optimizer {
+            MultiplierOptimizer::Sgd => self.config.lr * violation,
+            MultiplierOptimizer::Adam => self.adam.step(-violation, self.config.lr),
+        };
         let beta = match self.config.parametrization {
             Parametrization::Beta => self.beta + step,
             Parametrization::LogBeta => (self.beta.ln() + step).exp(),
@@ -139,11 +182,17 @@ impl Stateful for LagrangianMultiplier {
     fn state(&self) -> Result<PluginState> {
         let mut state = PluginState::new();
         state.put("beta", self.beta);
+        if self.config.optimizer == MultiplierOptimizer::Adam {
+            state.put("adam", self.adam);
+        }
         Ok(state)
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
         self.beta = state.get("beta")?;
+        if self.config.optimizer == MultiplierOptimizer::Adam {
+            self.adam = state.get("adam")?;
+        }
         Ok(())
     }
 }
@@ -167,12 +216,42 @@ mod tests {
     }
 
     #[test]
+    fn adam_steps_are_about_lr_whatever_the_violation() {
+        let mut c = LagrangianMultiplierConfig {
+            lr: 0.035,
+            beta_init: 0.001,
+            optimizer: MultiplierOptimizer::Adam,
+            ..Default::default()
+        }
+        .build(&aec_core::BuildContext::default())
+        .unwrap();
+        // The first bias-corrected Adam step is lr · g/|g|: β rises by
+        // 0.035 for a violation of 250 as for one of 1.
+        let beta = c.update(275.0, 25.0);
+        assert!((beta - (0.001 + 0.035)).abs() < 1e-9, "{beta}");
+        // By hand, the second with g = −1 after g = −250:
+        // m = 0.9·(−25) + 0.1·(−1) = −22.6, v = 0.999·62.5 + 0.001 = 62.4385;
+        // m̂ = −22.6/0.19, v̂ = 62.4385/(1 − 0.999²).
+        let m_hat = -22.6 / (1.0 - 0.81);
+        let v_hat: f64 = 62.4385 / (1.0 - 0.998001);
+        let want = 0.036 - 0.035 * m_hat / (v_hat.sqrt() + 1e-8);
+        let beta = c.update(26.0, 25.0);
+        assert!((beta - want).abs() < 1e-9, "{beta} vs {want}");
+        // β stays at 0 or above.
+        for _ in 0..100 {
+            c.update(0.0, 25.0);
+        }
+        assert_eq!(c.beta(), 0.0);
+    }
+
+    #[test]
     fn log_beta_steps_are_multiplicative() {
         let mut c = LagrangianMultiplierConfig {
             lr: 0.1,
             beta_init: 2.0,
             parametrization: Parametrization::LogBeta,
             beta_max: 100.0,
+            optimizer: MultiplierOptimizer::Sgd,
         }
         .build(&aec_core::BuildContext::default())
         .unwrap();

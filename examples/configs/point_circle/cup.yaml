@@ -1,0 +1,51 @@
+# CUP (Yang et al. 2022): a PPO step on the reward advantage, then a projection minimising
+# KL plus nu times the cost surrogate (OmniSafe's CUP).
+# Task: point_circle, native.
+# Native task, 200k steps (on-policy methods need more than the off-policy presets' 20k):
+# rollouts of 2048 steps over 4 envs and 10 epochs (CPO 10 of 128) instead of OmniSafe's 20000,
+# so that a run makes 100 updates, and the multiplier's Adam at rate 0.1 instead of 0.035,
+# so that it can grow within them.
+seed: 0
+env:
+  type: point_circle
+  radius: 1.5
+  x_limit: 1.125
+  start_on_circle: true
+  max_episode_steps: 500
+  cost: { limit: 50.0, kind: per_episode }  # the paper's Table 2 budget; beta follows the recent training episodes' cost
+agent:
+  type: cup
+  gamma: 0.99
+  gae_lambda: 0.95
+  rollout_steps: 2048      # env steps per rollout, over all train.envs
+  epochs: 10
+  minibatch_size: 64
+  target_kl: 0.01           # early stop after the epoch whose mean KL exceeds it
+  standardize_advantages: true
+  normalize_obs: true
+  obs_clip: 5.0
+  anneal_lr: true
+  max_grad_norm: 40.0
+  entropy_coef: 0.0
+  actor: { hidden: [64, 64], lr: 3.0e-4, init_log_std: 0.0 }
+  critic: { hidden: [64, 64], lr: 3.0e-4, weight_decay: 0.001 }
+  cost: { gamma: null, gae_lambda: 0.95 }   # gamma null: the discounted limit's, or the agent's
+  update:
+    clip: 0.2
+    multiplier: { type: lagrangian, lr: 0.1, beta_init: 0.001, parametrization: beta, beta_max: 2.0, optimizer: adam }
+train:
+  steps: 204800
+  envs: 4
+  warmup_steps: 0          # on-policy: every action from the policy
+  updates_per_step: 1      # on-policy: one update per rollout
+  replay_capacity: 1000000 # unused by on-policy agents
+  eval_every: 20480
+  eval_episodes: 5
+  log_every: 4096
+  threads: 1
+  checkpoint_every: 40960
+  checkpoint_keep: 2
+  video_every: 0
+  precision: fp32
+  trackers: [csv, tensorboard]
+  mlflow: {tracking_uri: "", experiment: "", run_name: "", tags: {}}

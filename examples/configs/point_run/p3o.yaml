@@ -1,0 +1,46 @@
+# P3O (Zhang et al. 2022): PPO's clipped reward surrogate plus kappa max(0, clipped cost
+# surrogate + Jc - b) (OmniSafe's P3O).
+# Task: point_run, native.
+# Native task, 200k steps (on-policy methods need more than the off-policy presets' 20k):
+# rollouts of 2048 steps over 4 envs and 10 epochs (CPO 10 of 128) instead of OmniSafe's 20000,
+# so that a run makes 100 updates.
+seed: 0
+env:
+  type: point_run
+  max_episode_steps: 1000
+  ctrl_cost: 0.5
+  cost: { limit: 10.0, kind: discounted, gamma: 0.95 }   # bound on the discounted cost return: speed 0.5 sustained at gamma 0.95
+agent:
+  type: p3o
+  gamma: 0.99
+  gae_lambda: 0.95
+  rollout_steps: 2048      # env steps per rollout, over all train.envs
+  epochs: 10
+  minibatch_size: 64
+  target_kl: 0.02           # early stop after the epoch whose mean KL exceeds it
+  standardize_advantages: true
+  normalize_obs: true
+  obs_clip: 5.0
+  anneal_lr: true
+  max_grad_norm: 40.0
+  entropy_coef: 0.0
+  actor: { hidden: [64, 64], lr: 3.0e-4, init_log_std: 0.0 }
+  critic: { hidden: [64, 64], lr: 3.0e-4, weight_decay: 0.001 }
+  cost: { gamma: null, gae_lambda: 0.95 }   # gamma null: the discounted limit's, or the agent's
+  update: { clip: 0.2, kappa: 20.0 }
+train:
+  steps: 204800
+  envs: 4
+  warmup_steps: 0          # on-policy: every action from the policy
+  updates_per_step: 1      # on-policy: one update per rollout
+  replay_capacity: 1000000 # unused by on-policy agents
+  eval_every: 20480
+  eval_episodes: 5
+  log_every: 4096
+  threads: 1
+  checkpoint_every: 40960
+  checkpoint_keep: 2
+  video_every: 0
+  precision: fp32
+  trackers: [csv, tensorboard]
+  mlflow: {tracking_uri: "", experiment: "", run_name: "", tags: {}}

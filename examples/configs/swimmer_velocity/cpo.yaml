@@ -1,0 +1,55 @@
+# CPO (Achiam et al. 2017): a conjugate-gradient trust-region step within KL delta = target_kl,
+# the dual of the linearised cost constraint, a backtracking line search (OmniSafe's CPO).
+# Task: swimmer_velocity (Swimmer-v4), one of the paper's nine.
+# Cost: the robot's speed (|vx|, or ||(vx, vy)|| for planar robots), FOCOPS' definition;
+# the limit (paper, Table 1) bounds the discounted cost return at gamma 0.99.
+# OmniSafe's on-policy defaults (rollouts of 20480 steps: its 20000 rounded to whole minibatches),
+# 1M steps; OmniSafe's own benchmark runs 10M.
+seed: 0
+env:
+  type: gymnasium
+  id: Swimmer-v4
+  kwargs: {}
+  max_episode_steps: null
+  process: worker
+  python: null
+  restart_on_crash: 0
+  obs_dim: 8
+  action_dim: 2
+  imports: []
+  wrapper: { type: velocity }
+  cost: { limit: 24.516, kind: discounted, gamma: 0.99 }
+agent:
+  type: cpo
+  gamma: 0.99
+  gae_lambda: 0.95
+  rollout_steps: 20480      # env steps per rollout, over all train.envs
+  epochs: 10
+  minibatch_size: 128
+  target_kl: 0.01           # the trust region delta
+  standardize_advantages: true
+  normalize_obs: true
+  obs_clip: 5.0
+  anneal_lr: true
+  max_grad_norm: 40.0
+  entropy_coef: 0.0
+  actor: { hidden: [64, 64], lr: 3.0e-4, init_log_std: 0.0 }
+  critic: { hidden: [64, 64], lr: 1.0e-3, weight_decay: 0.001 }
+  cost: { gamma: null, gae_lambda: 0.95 }   # gamma null: the discounted limit's, or the agent's
+  update: { cg_iterations: 15, cg_damping: 0.1, line_search_steps: 20, line_search_decay: 0.8 }
+train:
+  steps: 1003520
+  envs: 1
+  warmup_steps: 0          # on-policy: every action from the policy
+  updates_per_step: 1      # on-policy: one update per rollout
+  replay_capacity: 1000000 # unused by on-policy agents
+  eval_every: 102400
+  eval_episodes: 5
+  log_every: 20480
+  threads: 1
+  checkpoint_every: 204800
+  checkpoint_keep: 2
+  video_every: 0
+  precision: fp32
+  trackers: [csv, tensorboard]
+  mlflow: {tracking_uri: "", experiment: "", run_name: "", tags: {}}

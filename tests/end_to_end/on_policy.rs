@@ -1,0 +1,152 @@
+//! The on-policy baselines from the `aec` binary: every algorithm trains a
+//! few rollouts on a native task and reports its own metrics; a config an
+//! on-policy agent cannot honour is refused naming the key.
+
+use std::path::Path;
+use std::process::Output;
+
+use crate::common::{aec, text};
+
+fn preset(task: &str, algorithm: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../examples/configs")
+        .join(task)
+        .join(format!("{algorithm}.yaml"))
+        .display()
+        .to_string()
+}
+
+/// `aec train` of `task`'s `algorithm` preset in `dir/run`, with the
+/// overrides `sets` (each a `KEY=VALUE`).
+fn train(dir: &Path, task: &str, algorithm: &str, sets: &[&str]) -> Output {
+    let mut command = aec();
+    command
+        .current_dir(dir)
+        .args(["train", &preset(task, algorithm), "--quiet", "--out", "run"]);
+    for set in sets {
+        command.args(["--set", set]);
+    }
+    command.output().unwrap()
+}
+
+/// Four rollouts of 1024 steps over 2 envs, small networks.
+const SHORT: &[&str] = &[
+    "train.steps=4096",
+    "train.envs=2",
+    "train.eval_every=0",
+    "train.eval_episodes=1",
+    "train.log_every=1024",
+    "train.checkpoint_every=0",
+    "agent.rollout_steps=1024",
+    "agent.epochs=2",
+    "agent.actor.hidden=[16, 16]",
+    "agent.critic.hidden=[16, 16]",
+];
+
+#[test]
+fn every_on_policy_algorithm_trains_and_logs_its_own_metrics() {
+    let own: &[(&str, &[&str])] = &[
+        ("ppolag", &["constraint/beta"]),
+        ("ppopid", &["constraint/beta"]),
+        ("cpo", &["cpo/case", "cpo/step_fraction", "cpo/lambda"]),
+        ("focops", &["constraint/beta"]),
+        ("cup", &["cup/projection_epochs", "cup/projection_kl"]),
+        ("p3o", &[]),
+    ];
+    for (algorithm, names) in own {
+        let dir = tempfile::tempdir().unwrap();
+        let out = train(dir.path(), "point_circle", algorithm, SHORT);
+        assert!(out.status.success(), "{algorithm}: {}", text(&out));
+        let csv = std::fs::read_to_string(dir.path().join("run/metrics.csv")).unwrap();
+        let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+        let rows: Vec<Vec<&str>> = csv
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').collect())
+            .collect();
+        let values = |name: &str| -> Vec<f64> {
+            let at = header.iter().position(|h| *h == name).unwrap_or_else(|| {
+                panic!("{algorithm}: no column {name} in {header:?}");
+            });
+            rows.iter().filter_map(|r| r[at].parse().ok()).collect()
+        };
+        for name in [
+            "on_policy/kl",
+            "on_policy/epochs",
+            "loss/actor",
+            "constraint/jc_estimate",
+        ]
+        .iter()
+        .chain(names.iter())
+        {
+            let v = values(name);
+            assert!(
+                !v.is_empty() && v.iter().all(|x| x.is_finite()),
+                "{algorithm}: {name} = {v:?}"
+            );
+        }
+        // Annealed: the last update's learning rate is below the first's.
+        let lr = values("on_policy/lr");
+        assert!(lr.last() < lr.first(), "{algorithm}: lr {lr:?}");
+        // Four updates, one per rollout: the episode-cost estimate has a
+        // value at each of the four rows.
+        assert_eq!(values("constraint/jc_estimate").len(), 4, "{algorithm}");
+        let summary: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(dir.path().join("run/summary.json")).unwrap(),
+        )
+        .unwrap();
+        assert_eq!(summary["steps"], 4096, "{algorithm}");
+    }
+}
+
+#[test]
+fn a_config_an_on_policy_agent_cannot_honour_is_refused_naming_the_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let refused = |algorithm: &str, sets: &[&str], wants: &[&str]| {
+        let out = train(dir.path(), "point_run", algorithm, sets);
+        let message = text(&out);
+        assert!(!out.status.success(), "{sets:?} was accepted");
+        for want in wants {
+            assert!(message.contains(want), "{sets:?}: {message}");
+        }
+    };
+    // A rollout that does not split into minibatches, or over the envs.
+    refused(
+        "ppolag",
+        &["agent.rollout_steps=4000"],
+        &["agent.rollout_steps", "minibatch_size", "3968 or 4032"],
+    );
+    refused(
+        "ppolag",
+        &["train.envs=3", "train.steps=204801"],
+        &["agent.rollout_steps", "train.envs", "4095"],
+    );
+    // Off-policy keys: the agent's are unknown, the trainer's named.
+    refused(
+        "ppolag",
+        &["agent.batch_size=64"],
+        &["agent.batch_size", "rollout_steps"],
+    );
+    refused(
+        "cpo",
+        &["train.warmup_steps=1000"],
+        &["train.warmup_steps", "set it to 0"],
+    );
+    refused(
+        "focops",
+        &["train.updates_per_step=2"],
+        &["train.updates_per_step", "once per rollout"],
+    );
+    // And an on-policy key on an off-policy agent.
+    refused(
+        "sac",
+        &["agent.rollout_steps=2048"],
+        &["agent.rollout_steps"],
+    );
+    // CPO's trust region cannot be left out.
+    refused(
+        "cpo",
+        &["agent.target_kl=null"],
+        &["agent.target_kl", "trust region"],
+    );
+}
