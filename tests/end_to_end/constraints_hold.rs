@@ -11,7 +11,7 @@ use aec_train::{train, Summary, TrainOptions};
 
 use crate::common::{link_plugins, preset, task_preset, torch_generator};
 
-fn run_config(path: &std::path::Path, overrides: &[&str]) -> (Summary, String) {
+pub(crate) fn run_config(path: &std::path::Path, overrides: &[&str]) -> (Summary, String) {
     link_plugins();
     let overrides: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
     let config = load(Source::File(path), &overrides).unwrap();
@@ -49,17 +49,17 @@ fn last_value(metrics: &str, column: &str) -> Option<f64> {
 
 /// A native task and the return that is well above standing still there
 /// (standing still earns about 0 on all three).
-struct Task {
-    name: &'static str,
-    min_return: Option<f64>,
+pub(crate) struct Task {
+    pub(crate) name: &'static str,
+    pub(crate) min_return: Option<f64>,
 }
 
-const POINT_RUN: Task = Task {
+pub(crate) const POINT_RUN: Task = Task {
     name: "point_run",
     // Running at the allowed speed earns about 800.
     min_return: Some(200.0),
 };
-const POINT_CIRCLE: Task = Task {
+pub(crate) const POINT_CIRCLE: Task = Task {
     name: "point_circle",
     // Circling inside the safe band earns about 600.
     min_return: Some(200.0),
@@ -77,6 +77,16 @@ const POINT_GOAL: Task = Task {
 /// keeps the limit as stated, within 10%, while returning well above
 /// standing still.
 fn keeps_the_limit(task: &Task, algorithm: &str, seed: u64, budget: &[&str]) {
+    check_the_limit(task, algorithm, seed, budget, 1.1);
+}
+
+/// [`keeps_the_limit`] at the preset's budget with the cost allowed up to
+/// `slack` times the limit.
+pub(crate) fn keeps_the_limit_within(task: &Task, algorithm: &str, seed: u64, slack: f64) {
+    check_the_limit(task, algorithm, seed, &[], slack);
+}
+
+fn check_the_limit(task: &Task, algorithm: &str, seed: u64, budget: &[&str], slack: f64) {
     let seed = format!("seed={seed}");
     let mut overrides = vec!["train.eval_every=0", seed.as_str()];
     overrides.extend_from_slice(budget);
@@ -93,8 +103,8 @@ fn keeps_the_limit(task: &Task, algorithm: &str, seed: u64, budget: &[&str]) {
         task.name, limit.limit
     );
     assert!(
-        measured <= 1.1 * limit.limit,
-        "{algorithm} on {}: {what} {measured} exceeds the limit {} by more than 10%",
+        measured <= slack * limit.limit,
+        "{algorithm} on {}: {what} {measured} exceeds {slack} times the limit {}",
         task.name,
         limit.limit
     );
@@ -105,8 +115,10 @@ fn keeps_the_limit(task: &Task, algorithm: &str, seed: u64, budget: &[&str]) {
             task.name
         );
     }
-    // The machinery ran: the probe fed the cost critic's reducer.
-    assert!(last_value(&metrics, "probe/c_bias").is_some());
+    // The machinery ran: the probe fed the cost critic's reducer (an
+    // on-policy agent has no probe: its value heads are fitted to returns).
+    let on_policy = last_value(&metrics, "on_policy/kl").is_some();
+    assert!(on_policy || last_value(&metrics, "probe/c_bias").is_some());
     if algorithm.starts_with("aec") {
         assert!(last_value(&metrics, "cost_critic/aec/k").is_some());
     }

@@ -1,8 +1,10 @@
-//! Every SACLag and AECTQC preset of the paper's nine tasks, CVPO's on the
-//! circle tasks (and the Pendulum smoke test), trains for 2 000 steps
-//! through the bridge without error: the config as shipped, with a warm-up
-//! that leaves 50 updates and one evaluation episode, so that CI stays
-//! short. The AECSAC presets train from the Python package.
+//! Every SACLag, AECTQC and PPO-Lagrangian preset of the paper's nine
+//! tasks, CVPO's on the circle tasks, the other on-policy baselines on
+//! Hopper (and the Pendulum smoke test), trains for 2 000 steps through the
+//! bridge without error: the config as shipped, with a warm-up that leaves
+//! 50 updates (an on-policy agent: two rollouts of 1 024 steps) and one
+//! evaluation episode, so that CI stays short. The AECSAC presets train
+//! from the Python package.
 
 use std::path::PathBuf;
 
@@ -16,14 +18,21 @@ fn trains_for_2000_steps(task: &str, algorithms: &[&str]) {
             .join("../examples/configs")
             .join(task)
             .join(format!("{algorithm}.yaml"));
+        let on_policy = ["ppolag", "ppopid", "cpo", "focops", "cup", "p3o"].contains(algorithm);
+        let (steps, learning) = if on_policy {
+            (2048, &["agent.rollout_steps=1024", "agent.epochs=2"][..])
+        } else {
+            (2000, &["train.warmup_steps=1950"][..])
+        };
         let overrides: Vec<String> = [
-            "train.steps=2000",
-            "train.warmup_steps=1950",
+            &format!("train.steps={steps}")[..],
             "train.eval_every=0",
             "train.eval_episodes=1",
             "train.log_every=500",
         ]
         .iter()
+        .copied()
+        .chain(learning.iter().copied())
         .map(|s| s.to_string())
         .collect();
         let config = load(Source::File(&path), &overrides).unwrap();
@@ -39,7 +48,7 @@ fn trains_for_2000_steps(task: &str, algorithms: &[&str]) {
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
         .into_summary()
         .unwrap();
-        assert_eq!(summary.steps, 2000);
+        assert_eq!(summary.steps, steps);
         assert!(summary.eval.return_mean.is_finite());
         let csv = std::fs::read_to_string(dir.path().join("run/metrics.csv")).unwrap();
         assert!(csv.lines().count() >= 5, "{task}/{algorithm}: {csv}");
@@ -55,9 +64,11 @@ fn trains_for_2000_steps(task: &str, algorithms: &[&str]) {
 /// Every task's AECSAC preset trains from the Python package instead, in
 /// env workers started from its venv (`python/tests/test_gym.py`, through
 /// the same library): between the two, every preset trains once.
-const PAPER: &[&str] = &["saclag", "aectqc"];
+const PAPER: &[&str] = &["saclag", "aectqc", "ppolag"];
 /// The circle tasks also have the CVPO baseline of the paper's Figure 3.
-const CIRCLE: &[&str] = &["saclag", "aectqc", "cvpo"];
+const CIRCLE: &[&str] = &["saclag", "aectqc", "cvpo", "ppolag"];
+/// Hopper also trains the other on-policy baselines' presets.
+const HOPPER: &[&str] = &["saclag", "aectqc", "ppolag", "cpo", "focops", "cup", "p3o"];
 
 // Each task runs in a process of its own, with its own interpreter, so that
 // the harness's threads run two tasks at once instead of taking turns at one
@@ -72,7 +83,7 @@ aec_testing::own_process! {
     }
 
     fn hopper_velocity() {
-        trains_for_2000_steps("hopper_velocity", PAPER);
+        trains_for_2000_steps("hopper_velocity", HOPPER);
     }
 
     fn humanoid_velocity() {

@@ -193,3 +193,21 @@ fn the_vector_env_bench_table_is_what_its_committed_figures_give() {
          run bench/vector/run (it writes both)"
     );
 }
+
+/// The Performance chapter's on-policy table is what `bench/ppo/table.py`
+/// makes of the committed bench output.
+#[test]
+fn the_ppo_bench_table_is_what_its_committed_figures_give() {
+    let out = std::process::Command::new(repo().join(".venv/bin/python"))
+        .arg(repo().join("bench/ppo/table.py"))
+        .arg(repo().join("book/src/bench/ppo/figures.json"))
+        .output()
+        .expect("the project's .venv (scripts/setup)");
+    assert!(out.status.success(), "{}", crate::common::text(&out));
+    let committed = std::fs::read_to_string(repo().join("book/src/bench/ppo.md")).unwrap();
+    assert_eq!(
+        String::from_utf8_lossy(&out.stdout),
+        committed,
+        "book/src/bench/ppo.md is not what bench/ppo/table.py gives; run bench/ppo/run (it writes both)"
+    );
+}

@@ -11,18 +11,15 @@
 //!    `target_kl`.
 
 use aec_core::defaults::{self, slots};
-use aec_core::metrics::names;
-use aec_core::{
-    BuildContext, Metrics, MultiplierController, MultiplierControllerConfig, PluginState, Result,
-    Stateful,
-};
+use aec_core::{BuildContext, Metrics, MultiplierControllerConfig, PluginState, Result, Stateful};
 use serde::{Deserialize, Serialize};
 use tch::{Kind, Tensor};
 
 use crate::config::OnPolicyConfig;
 use crate::learner::{clipped_surrogate_loss, Batch, Learner};
+use crate::multiplier::Multiplier;
 use crate::policy::Policy;
-use crate::ppo_lag::{multiplier_metric_names, record, step_multiplier, MULTIPLIER_SLOT};
+use crate::ppo_lag::record;
 use crate::rules::{CostEstimate, PolicyStep, UpdateRule};
 
 /// CUP's own metrics.
@@ -73,7 +70,7 @@ impl UpdateRule for CupUpdate {
     fn build(&self, ctx: &BuildContext) -> Result<Box<dyn PolicyStep>> {
         Ok(Box::new(Cup {
             clip: self.clip,
-            multiplier: self.multiplier.build(&ctx.child("multiplier"))?,
+            multiplier: Multiplier::build(self.multiplier.as_ref(), ctx)?,
         }))
     }
 }
@@ -82,7 +79,7 @@ impl UpdateRule for CupUpdate {
 #[derive(Debug)]
 pub struct Cup {
     clip: f64,
-    multiplier: Box<dyn MultiplierController>,
+    multiplier: Multiplier,
 }
 
 /// The projection's loss (eq. 13) on a minibatch whose `old` is π_{k+½}:
@@ -100,7 +97,7 @@ impl PolicyStep for Cup {
         cost: &CostEstimate,
         metrics: &mut Metrics,
     ) -> Result<()> {
-        let nu = step_multiplier(self.multiplier.as_mut(), cost);
+        let nu = self.multiplier.step(cost);
         let (clip, entropy) = (self.clip, learner.settings.entropy_coef);
         let s = learner.settings.clone();
         let improvement = learner.epochs(batch, s.epochs, s.target_kl, true, |mb, policy| {
@@ -124,10 +121,9 @@ impl PolicyStep for Cup {
             projection_loss(mb, policy, nu, coef)
         });
         record(metrics, &improvement);
-        metrics.push(names::CONSTRAINT_BETA, nu);
+        self.multiplier.record(metrics, nu);
         metrics.push(metric_names::PROJECTION_EPOCHS, projection.epochs as f64);
         metrics.push(metric_names::PROJECTION_KL, projection.kl);
-        metrics.scoped(MULTIPLIER_SLOT, |m| self.multiplier.metrics(m));
         Ok(())
     }
 
@@ -136,20 +132,18 @@ impl PolicyStep for Cup {
             metric_names::PROJECTION_EPOCHS.to_string(),
             metric_names::PROJECTION_KL.to_string(),
         ];
-        all.extend(multiplier_metric_names(self.multiplier.as_ref()));
+        all.extend(self.multiplier.metric_names());
         all
     }
 }
 
 impl Stateful for Cup {
     fn state(&self) -> Result<PluginState> {
-        let mut state = PluginState::new();
-        state.with_part("multiplier", self.multiplier.state()?);
-        Ok(state)
+        self.multiplier.state()
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
-        self.multiplier.load_state(&state.part("multiplier")?)
+        self.multiplier.load_state(state)
     }
 }
 

@@ -15,17 +15,16 @@
 //! epoch whose mean KL exceeds `target_kl`.
 
 use aec_core::defaults::{self, slots};
-use aec_core::metrics::names;
 use aec_core::{
-    check, BuildContext, Metrics, MultiplierController, MultiplierControllerConfig, PluginState,
-    Result, Stateful,
+    check, BuildContext, Metrics, MultiplierControllerConfig, PluginState, Result, Stateful,
 };
 use serde::{Deserialize, Serialize};
 use tch::{Kind, Tensor};
 
 use crate::learner::{Batch, Learner};
+use crate::multiplier::Multiplier;
 use crate::policy::Policy;
-use crate::ppo_lag::{multiplier_metric_names, record, step_multiplier, MULTIPLIER_SLOT};
+use crate::ppo_lag::record;
 use crate::rules::{CostEstimate, PolicyStep, UpdateRule};
 
 /// `agent.update` of `focops`.
@@ -70,7 +69,7 @@ impl UpdateRule for FocopsUpdate {
         Ok(Box::new(Focops {
             lam: self.lam,
             eta: self.eta,
-            multiplier: self.multiplier.build(&ctx.child("multiplier"))?,
+            multiplier: Multiplier::build(self.multiplier.as_ref(), ctx)?,
         }))
     }
 }
@@ -80,7 +79,7 @@ impl UpdateRule for FocopsUpdate {
 pub struct Focops {
     lam: f64,
     eta: f64,
-    multiplier: Box<dyn MultiplierController>,
+    multiplier: Multiplier,
 }
 
 /// FOCOPS' loss (eq. 12) on a minibatch under the policy `policy`, ν and
@@ -102,32 +101,29 @@ impl PolicyStep for Focops {
         cost: &CostEstimate,
         metrics: &mut Metrics,
     ) -> Result<()> {
-        let nu = step_multiplier(self.multiplier.as_mut(), cost);
+        let nu = self.multiplier.step(cost);
         let (lam, eta, entropy) = (self.lam, self.eta, learner.settings.entropy_coef);
         let s = learner.settings.clone();
         let report = learner.epochs(batch, s.epochs, s.target_kl, true, |mb, policy| {
             focops_loss(mb, policy, nu, lam, eta) - policy.entropy() * entropy
         });
         record(metrics, &report);
-        metrics.push(names::CONSTRAINT_BETA, nu);
-        metrics.scoped(MULTIPLIER_SLOT, |m| self.multiplier.metrics(m));
+        self.multiplier.record(metrics, nu);
         Ok(())
     }
 
     fn metric_names(&self) -> Vec<String> {
-        multiplier_metric_names(self.multiplier.as_ref())
+        self.multiplier.metric_names()
     }
 }
 
 impl Stateful for Focops {
     fn state(&self) -> Result<PluginState> {
-        let mut state = PluginState::new();
-        state.with_part("multiplier", self.multiplier.state()?);
-        Ok(state)
+        self.multiplier.state()
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
-        self.multiplier.load_state(&state.part("multiplier")?)
+        self.multiplier.load_state(state)
     }
 }
 

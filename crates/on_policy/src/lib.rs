@@ -13,7 +13,8 @@
 //! constraint head; the crate names no plugin.
 //!
 //! - [`config`]: the shared keys; [`rules`]: the algorithm interface.
-//! - [`rollout`], [`normalizer`], [`policy`], [`learner`]: the machinery.
+//! - [`rollout`], [`normalizer`], [`policy`], [`learner`], [`multiplier`]:
+//!   the machinery.
 //! - [`ppo_lag`] (and PPO-PID), [`cpo`], [`focops`], [`cup`], [`p3o`].
 #![warn(missing_docs)]
 
@@ -23,6 +24,7 @@ pub mod cpo;
 pub mod cup;
 pub mod focops;
 pub mod learner;
+pub mod multiplier;
 pub mod normalizer;
 pub mod p3o;
 pub mod policy;

@@ -15,12 +15,12 @@
 use aec_core::defaults::{self, slots};
 use aec_core::metrics::names;
 use aec_core::{
-    check, BuildContext, Metrics, MultiplierController, MultiplierControllerConfig, PluginState,
-    Result, Stateful,
+    check, BuildContext, Metrics, MultiplierControllerConfig, PluginState, Result, Stateful,
 };
 use serde::{Deserialize, Serialize};
 
 use crate::learner::{clipped_surrogate_loss, Batch, Learner};
+use crate::multiplier::Multiplier;
 use crate::rules::{CostEstimate, PolicyStep, UpdateRule};
 
 /// `agent.update` of `ppo_lag`.
@@ -95,7 +95,7 @@ impl UpdateRule for PpoLagUpdate {
     fn build(&self, ctx: &BuildContext) -> Result<Box<dyn PolicyStep>> {
         Ok(Box::new(PenalizedPpo {
             clip: self.clip,
-            multiplier: self.multiplier.build(&ctx.child("multiplier"))?,
+            multiplier: Multiplier::build(self.multiplier.as_ref(), ctx)?,
         }))
     }
 }
@@ -110,7 +110,7 @@ impl UpdateRule for PpoPidUpdate {
     fn build(&self, ctx: &BuildContext) -> Result<Box<dyn PolicyStep>> {
         Ok(Box::new(PenalizedPpo {
             clip: self.clip,
-            multiplier: self.multiplier.build(&ctx.child("multiplier"))?,
+            multiplier: Multiplier::build(self.multiplier.as_ref(), ctx)?,
         }))
     }
 }
@@ -119,35 +119,12 @@ impl UpdateRule for PpoPidUpdate {
 #[derive(Debug)]
 pub struct PenalizedPpo {
     clip: f64,
-    multiplier: Box<dyn MultiplierController>,
+    multiplier: Multiplier,
 }
 
 /// The penalised advantage `(A_r − λ A_c) / (1 + λ)`, `[b]`.
 pub fn penalized_advantages(mb: &Batch, lambda: f64) -> tch::Tensor {
     (&mb.reward_advantages - &mb.cost_advantages * lambda) / (1.0 + lambda)
-}
-
-/// Steps `multiplier` with the estimate, when there is one, and returns λ.
-pub(crate) fn step_multiplier(
-    multiplier: &mut dyn MultiplierController,
-    cost: &CostEstimate,
-) -> f64 {
-    match cost.jc {
-        Some(jc) => multiplier.update(jc, cost.limit),
-        None => multiplier.beta(),
-    }
-}
-
-/// The slot λ's controller reports its metrics under.
-pub const MULTIPLIER_SLOT: &str = "multiplier";
-
-/// The names λ's controller reports, in its slot.
-pub(crate) fn multiplier_metric_names(multiplier: &dyn MultiplierController) -> Vec<String> {
-    multiplier
-        .metric_names()
-        .into_iter()
-        .map(|n| aec_core::metrics::in_slot(MULTIPLIER_SLOT, n))
-        .collect()
 }
 
 /// Records an epoch report's shared metrics.
@@ -167,7 +144,7 @@ impl PolicyStep for PenalizedPpo {
         cost: &CostEstimate,
         metrics: &mut Metrics,
     ) -> Result<()> {
-        let lambda = step_multiplier(self.multiplier.as_mut(), cost);
+        let lambda = self.multiplier.step(cost);
         let (clip, entropy) = (self.clip, learner.settings.entropy_coef);
         let s = learner.settings.clone();
         let report = learner.epochs(batch, s.epochs, s.target_kl, true, |mb, policy| {
@@ -176,24 +153,21 @@ impl PolicyStep for PenalizedPpo {
                 - policy.entropy() * entropy
         });
         record(metrics, &report);
-        metrics.push(names::CONSTRAINT_BETA, lambda);
-        metrics.scoped(MULTIPLIER_SLOT, |m| self.multiplier.metrics(m));
+        self.multiplier.record(metrics, lambda);
         Ok(())
     }
 
     fn metric_names(&self) -> Vec<String> {
-        multiplier_metric_names(self.multiplier.as_ref())
+        self.multiplier.metric_names()
     }
 }
 
 impl Stateful for PenalizedPpo {
     fn state(&self) -> Result<PluginState> {
-        let mut state = PluginState::new();
-        state.with_part("multiplier", self.multiplier.state()?);
-        Ok(state)
+        self.multiplier.state()
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
-        self.multiplier.load_state(&state.part("multiplier")?)
+        self.multiplier.load_state(state)
     }
 }
