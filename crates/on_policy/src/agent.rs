@@ -17,7 +17,7 @@ use crate::rollout::{Rollout, StepEnd};
 use crate::rules::{CostEstimate, PolicyStep, UpdateRule};
 
 /// What the agent sampled for one env, until the env's step comes back.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 struct Pending {
     /// The normalised observation the action was taken in.
     obs: Vec<f32>,
@@ -143,8 +143,8 @@ impl OnPolicyAgent {
         &self.normalizer
     }
 
-    /// The policy's mean at normalised `obs: [B, O]`, clipped to (−1, 1)
-    /// and mapped to env units.
+    /// A unit action (the actor's units) clipped to (−1, 1) and mapped to
+    /// env units.
     fn env_action(&self, unit: &[f32]) -> Vec<f32> {
         self.action_space.from_unit(unit)
     }
@@ -374,7 +374,10 @@ impl Stateful for OnPolicyAgent {
             .put("exploration_rng", &self.exploration_rng)
             .put("episode_costs", &self.episode_costs)
             .put("last_jc", self.last_jc)
-            .put("rollouts_done", self.rollouts_done);
+            .put("rollouts_done", self.rollouts_done)
+            // Only an env whose step was lost still has one: the next
+            // vector step ends its stored episode.
+            .put("pending", &self.pending);
         Ok(state)
     }
 
@@ -387,9 +390,7 @@ impl Stateful for OnPolicyAgent {
         self.episode_costs = state.get("episode_costs")?;
         self.last_jc = state.get("last_jc")?;
         self.rollouts_done = state.get("rollouts_done")?;
-        for p in &mut self.pending {
-            *p = None;
-        }
+        self.pending = state.get("pending")?;
         Ok(())
     }
 }

@@ -3,7 +3,8 @@
 //! `update`.
 //!
 //! The defaults are OmniSafe's on-policy configs
-//! (`omnisafe/configs/on-policy/<Algo>.yaml`): rollouts of 20 000 steps, 40
+//! (`omnisafe/configs/on-policy/<Algo>.yaml`): rollouts of 20 480 steps
+//! (OmniSafe's 20 000 in whole minibatches), 40
 //! epochs of minibatches of 64 (CPO 10 of 128, P3O 10), early stop at a KL
 //! of 0.02 (CUP and CPO 0.01), clip 0.2, actor and critics [64, 64] with
 //! tanh, learning rate 3e-4 annealed linearly to 0 (the actor's), critic
@@ -86,8 +87,8 @@ pub struct ValueConfig {
     pub hidden: Vec<usize>,
     /// Adam's learning rate, constant.
     pub lr: f64,
-    /// Weight of the squared weights added to the value loss (OmniSafe's
-    /// `critic_norm_coef`).
+    /// Weight of the squared weights (not the biases) added to the value
+    /// loss (OmniSafe's `critic_norm_coef`, which also counts the biases).
     pub weight_decay: f64,
 }
 

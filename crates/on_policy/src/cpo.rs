@@ -263,14 +263,16 @@ fn set_flat(params: &mut [Tensor], values: &Tensor) {
 }
 
 impl Cpo {
-    /// Mean surrogates `(mean ρA_r, mean ρA_c)` and KL(π_old ‖ π) of the
-    /// current actor on the batch, outside the graph.
+    /// Mean surrogates `(mean ρA_r + c_H H(π), mean ρA_c)` (the reward's
+    /// with the entropy bonus, whose gradient is g) and KL(π_old ‖ π) of
+    /// the current actor on the batch, outside the graph.
     fn evaluate(learner: &Learner, batch: &Batch) -> (f64, f64, f64) {
+        let entropy = learner.settings.entropy_coef;
         tch::no_grad(|| {
             let policy = learner.actor.at(&batch.obs);
             let ratio = batch.ratio(&policy);
-            let reward = (&ratio * &batch.reward_advantages)
-                .mean(Kind::Float)
+            let reward = ((&ratio * &batch.reward_advantages).mean(Kind::Float)
+                + policy.entropy() * entropy)
                 .double_value(&[]);
             let cost = (&ratio * &batch.cost_advantages)
                 .mean(Kind::Float)

@@ -37,7 +37,8 @@ pub struct CupUpdate {
     /// PPO's ε of the improvement step.
     pub clip: f64,
     /// ν's controller. Default: the `on_policy.bounded_multiplier` slot's
-    /// (`{type: lagrangian, lr: 0.035, beta_init: 0.001, beta_max: 2}`).
+    /// (`{type: lagrangian, lr: 0.035, beta_init: 0.001, beta_max: 2,
+    /// optimizer: adam}`).
     pub multiplier: Box<dyn MultiplierControllerConfig>,
 }
 

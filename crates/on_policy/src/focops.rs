@@ -9,10 +9,11 @@
 //!
 //! averaged over the states whose KL(π ‖ π_old)[s] is at most η (the
 //! per-state early stop of their Algorithm 1), minus the entropy bonus. ν
-//! is updated before the policy from the rollout's cost,
-//! `ν ← clamp(ν + lr (Ĵc − b), 0, ν_max)` (their eq. 13), by the
-//! `MultiplierController` in `multiplier`; the update also stops after the
-//! epoch whose mean KL exceeds `target_kl`.
+//! is updated before the policy from the rollout's cost by the
+//! `MultiplierController` in `multiplier`: their eq. 13 is the gradient
+//! step `ν ← clamp(ν + lr (Ĵc − b), 0, ν_max)` (`optimizer: sgd`); the
+//! default steps it by Adam, as OmniSafe does. The update also stops after
+//! the epoch whose mean KL exceeds `target_kl`.
 
 use aec_core::defaults::{self, slots};
 use aec_core::{
@@ -36,7 +37,8 @@ pub struct FocopsUpdate {
     /// η, the per-state KL above which a state leaves the loss.
     pub eta: f64,
     /// ν's controller. Default: the `on_policy.bounded_multiplier` slot's
-    /// (`{type: lagrangian, lr: 0.035, beta_init: 0.001, beta_max: 2}`).
+    /// (`{type: lagrangian, lr: 0.035, beta_init: 0.001, beta_max: 2,
+    /// optimizer: adam}`).
     pub multiplier: Box<dyn MultiplierControllerConfig>,
 }
 

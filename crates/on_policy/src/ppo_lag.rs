@@ -30,7 +30,7 @@ pub struct PpoLagUpdate {
     /// PPO's ε.
     pub clip: f64,
     /// λ's controller. Default: the `on_policy.multiplier` slot's
-    /// (`{type: lagrangian, lr: 0.035, beta_init: 0.001}`).
+    /// (`{type: lagrangian, lr: 0.035, beta_init: 0.001, optimizer: adam}`).
     pub multiplier: Box<dyn MultiplierControllerConfig>,
 }
 

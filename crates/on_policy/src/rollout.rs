@@ -148,16 +148,22 @@ impl Rollout {
         part.costs.push(cost);
         part.ends.push(end);
         let len = part.rewards.len();
-        if end == StepEnd::Truncated {
-            part.bootstrap.push((len - 1, next_obs()));
-        } else if end == StepEnd::Continues && len >= steps_per_env {
-            // The rollout's last step (an env whose step was lost takes
-            // more than the others): only the latest bootstraps.
+        if len > steps_per_env {
+            // A step past the rollout's length (the others wait for an env
+            // whose step was lost): the previous last step no longer ends
+            // the rollout, so it no longer bootstraps.
             if let Some(&(t, _)) = part.bootstrap.last() {
                 if t + 2 == len && part.ends[t] == StepEnd::Continues {
                     part.bootstrap.pop();
                 }
             }
+        }
+        let bootstraps = match end {
+            StepEnd::Truncated => true,
+            StepEnd::Continues => len >= steps_per_env,
+            StepEnd::Terminated => false,
+        };
+        if bootstraps {
             part.bootstrap.push((len - 1, next_obs()));
         }
     }
@@ -310,6 +316,10 @@ mod tests {
             rollout.envs[0].bootstrap,
             vec![(0, vec![9.0]), (2, vec![7.0])]
         );
+        // A step past the rollout's length (another env's was lost): the
+        // step before it no longer ends the rollout, whatever ends this one.
+        rollout.push(0, &[3.0], &[0.1], 1.0, 0.0, StepEnd::Terminated, next(6.0));
+        assert_eq!(rollout.envs[0].bootstrap, vec![(0, vec![9.0])]);
         let mut state = PluginState::new();
         rollout.save_into(&mut state);
         let mut back = Rollout::new(1, 3, 1, 1);
