@@ -36,6 +36,37 @@ def test_a_seeded_run_from_python_logs_what_the_same_run_from_the_cli_logs(tmp_p
     assert (tmp_path / "py/config.yaml").read_text() == (tmp_path / "cli/config.yaml").read_text()
 
 
+def test_an_on_policy_agent_trains_from_python_as_from_the_cli_and_its_callback_sees_its_multiplier(
+    tmp_path, aec_bin
+):
+    preset = ROOT / "examples/configs/point_circle/ppolag.yaml"
+    short = {
+        "train.steps": 4096,
+        "train.eval_every": 2048,
+        "train.eval_episodes": 1,
+        "agent.rollout_steps": 1024,
+        "agent.epochs": 2,
+    }
+    seen = []
+    summary = aec.train(
+        preset,
+        overrides=short,
+        out=tmp_path / "py",
+        quiet=True,
+        callback=lambda step, metrics: seen.append((step, metrics)),
+    )
+    done = cli(aec_bin, "train", str(preset), *as_set_args(short), "--out", str(tmp_path / "cli"), "--quiet")
+    assert done.returncode == 0, done.stderr
+    assert logged_rows(tmp_path / "py") == logged_rows(tmp_path / "cli")
+    assert summary["steps"] == 4096
+    # The evaluation between rows sees the means of the two rollout
+    # updates so far, the multiplier's included; the final one, the final
+    # evaluation's row.
+    assert [step for step, _ in seen] == [2048, 4096]
+    assert "constraint/beta" in seen[0][1] and "constraint/jc_estimate" in seen[0][1]
+    assert all("eval/stochastic_cost" in metrics for _, metrics in seen)
+
+
 def test_a_config_dict_trains_the_run_its_file_trains(tmp_path):
     as_dict = yaml.safe_load(PRESET.read_text())
     aec.train(PRESET, overrides=TINY, out=tmp_path / "file", quiet=True)

@@ -5,7 +5,7 @@
 
 use aec_core::rng::Rng;
 use aec_core::{PluginState, Result, Stateful};
-use aec_nn::{clip_grad_norm, load_store, save_store, Adam, AdamConfig};
+use aec_nn::{clip_grad_norm, load_store, save_store, sorted_variables, Adam, AdamConfig};
 use rand::seq::SliceRandom;
 use tch::{nn, Device, Kind, Tensor};
 
@@ -299,7 +299,9 @@ impl Learner {
             let mse = (head.values(&mb.obs) - target).square().mean(Kind::Float);
             let mut loss = mse.shallow_clone();
             if decay > 0.0 {
-                for (name, w) in store.variables() {
+                // In name order: a HashMap's order changes with the process,
+                // and with it the rounding of the accumulated gradients.
+                for (name, w) in sorted_variables(store) {
                     if name.ends_with("weight") {
                         loss += w.square().sum(Kind::Float) * decay;
                     }
