@@ -15,6 +15,12 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// The tiny budget of every `aec train` in a block.
+/// An on-policy preset (no warm-up) gets two rollouts of 128 steps instead.
+const TINY_ON_POLICY: &str = "--set train.steps=256 --set agent.rollout_steps=128 \
+    --set agent.minibatch_size=32 --set agent.epochs=1 \
+    --set train.eval_every=0 --set train.eval_episodes=1 --set train.log_every=64 \
+    --set train.checkpoint_every=64 --set train.checkpoint_keep=5";
+
 const TINY_TRAIN: &str = "--set train.steps=200 --set train.warmup_steps=150 \
     --set train.eval_every=0 --set train.eval_episodes=1 --set train.log_every=50 \
     --set train.checkpoint_every=50 --set train.checkpoint_keep=5";
@@ -92,7 +98,12 @@ fn scratch() -> tempfile::TempDir {
 set -euo pipefail
 real="{real}"
 case "${{1:-}}" in
-  train) exec "$real" "$@" {TINY_TRAIN} ;;
+  train)
+    case " $* " in
+      *ppolag.yaml*|*ppopid.yaml*|*cpo.yaml*|*focops.yaml*|*cup.yaml*|*p3o.yaml*)
+        exec "$real" "$@" {TINY_ON_POLICY} ;;
+      *) exec "$real" "$@" {TINY_TRAIN} ;;
+    esac ;;
   grid)
     case "${{2:-}}" in
       status|exec|export) exec "$real" "$@" ;;

@@ -75,3 +75,8 @@ aec table book/src/results/data/aec_swimmer --variants aecsac,aecsac_no_aec --po
 aec plot book/src/results/data/aec_swimmer --variants aecsac,aecsac_no_aec --metrics probe/c_bias,cost_critic/aec/k,constraint/beta --out book/src/results/aec_swimmer.png
 aec table book/src/results/data/aec_swimmer book/src/results/data/aec_swimmer_diversity --variants aecsac,aecsac-bootstrap=0.5,aecsac_prior,aecsac_no_aec --policy stochastic --metric probe/c_bias --metric cost_critic/aec/k --metric cost_critic/spread_std --metric cost_critic/reachable_correction --out book/src/results/aec_swimmer_diversity.md
 aec plot book/src/results/data/aec_swimmer book/src/results/data/aec_swimmer_diversity --variants aecsac,aecsac-bootstrap=0.5,aecsac_prior,aecsac_no_aec --metrics probe/c_bias,cost_critic/reachable_correction --out book/src/results/aec_swimmer_diversity.png
+
+# The on-policy baselines (examples/grids/on_policy_native.yaml and on_policy_hopper.yaml; the On-policy baselines chapter)
+aec table book/src/results/data/on_policy_native --tasks point_run,point_circle,point_goal --variants ppolag,ppopid,cpo,focops,cup,p3o --policy stochastic --metric constraint/beta --out book/src/results/on_policy_native.md
+aec table book/src/results/data/on_policy_hopper --policy stochastic --metric constraint/beta --metric wall_s --out book/src/results/on_policy_hopper.md
+aec plot book/src/results/data/on_policy_native --tasks point_run --variants ppolag,ppopid,cpo --metrics constraint/beta --out book/src/results/on_policy_point_run.png
