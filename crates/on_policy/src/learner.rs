@@ -129,10 +129,14 @@ pub struct Learner {
     /// V_r.
     pub reward_value: ValueHead,
     reward_adam: Adam,
+    /// V_r's weight matrices, which the weight decay covers.
+    reward_weights: Vec<Tensor>,
     cost_store: nn::VarStore,
     /// V_c.
     pub cost_value: ValueHead,
     cost_adam: Adam,
+    /// V_c's weight matrices.
+    cost_weights: Vec<Tensor>,
     /// Minibatch order.
     pub sampling_rng: Rng,
 }
@@ -164,8 +168,19 @@ impl Learner {
         let adam = |store: &nn::VarStore, lr: f64| {
             Adam::new(store.trainable_variables(), AdamConfig::with_lr(lr))
         };
+        // In name order: a HashMap's order changes with the process, and
+        // with it the rounding of the accumulated gradients.
+        let weights = |store: &nn::VarStore| -> Vec<Tensor> {
+            sorted_variables(store)
+                .into_iter()
+                .filter(|(name, _)| name.ends_with("weight"))
+                .map(|(_, w)| w)
+                .collect()
+        };
         Learner {
             settings,
+            reward_weights: weights(&reward_store),
+            cost_weights: weights(&cost_store),
             actor_adam: adam(&actor_store, actor.lr),
             reward_adam: adam(&reward_store, critic.lr),
             cost_adam: adam(&cost_store, critic.lr),
@@ -295,16 +310,12 @@ impl Learner {
     pub fn critic_step(&mut self, mb: &Batch) -> (f64, f64) {
         let decay = self.settings.weight_decay;
         let max = self.settings.max_grad_norm;
-        let step = |head: &ValueHead, adam: &mut Adam, store: &nn::VarStore, target: &Tensor| {
+        let step = |head: &ValueHead, adam: &mut Adam, weights: &[Tensor], target: &Tensor| {
             let mse = (head.values(&mb.obs) - target).square().mean(Kind::Float);
             let mut loss = mse.shallow_clone();
             if decay > 0.0 {
-                // In name order: a HashMap's order changes with the process,
-                // and with it the rounding of the accumulated gradients.
-                for (name, w) in sorted_variables(store) {
-                    if name.ends_with("weight") {
-                        loss += w.square().sum(Kind::Float) * decay;
-                    }
+                for w in weights {
+                    loss += w.square().sum(Kind::Float) * decay;
                 }
             }
             adam.zero_grad();
@@ -318,13 +329,13 @@ impl Learner {
         let r = step(
             &self.reward_value,
             &mut self.reward_adam,
-            &self.reward_store,
+            &self.reward_weights,
             &mb.reward_returns,
         );
         let c = step(
             &self.cost_value,
             &mut self.cost_adam,
-            &self.cost_store,
+            &self.cost_weights,
             &mb.cost_returns,
         );
         (r, c)

@@ -93,10 +93,7 @@ impl UpdateRule for PpoLagUpdate {
     }
 
     fn build(&self, ctx: &BuildContext) -> Result<Box<dyn PolicyStep>> {
-        Ok(Box::new(PenalizedPpo {
-            clip: self.clip,
-            multiplier: Multiplier::build(self.multiplier.as_ref(), ctx)?,
-        }))
+        PenalizedPpo::build(self.clip, self.multiplier.as_ref(), ctx)
     }
 }
 
@@ -108,10 +105,7 @@ impl UpdateRule for PpoPidUpdate {
     }
 
     fn build(&self, ctx: &BuildContext) -> Result<Box<dyn PolicyStep>> {
-        Ok(Box::new(PenalizedPpo {
-            clip: self.clip,
-            multiplier: Multiplier::build(self.multiplier.as_ref(), ctx)?,
-        }))
+        PenalizedPpo::build(self.clip, self.multiplier.as_ref(), ctx)
     }
 }
 
@@ -120,6 +114,20 @@ impl UpdateRule for PpoPidUpdate {
 pub struct PenalizedPpo {
     clip: f64,
     multiplier: Multiplier,
+}
+
+impl PenalizedPpo {
+    /// The runtime of `ppo_lag` and `ppo_pid` alike.
+    fn build(
+        clip: f64,
+        multiplier: &dyn MultiplierControllerConfig,
+        ctx: &BuildContext,
+    ) -> Result<Box<dyn PolicyStep>> {
+        Ok(Box::new(PenalizedPpo {
+            clip,
+            multiplier: Multiplier::build(multiplier, ctx)?,
+        }))
+    }
 }
 
 /// The penalised advantage `(A_r − λ A_c) / (1 + λ)`, `[b]`.
