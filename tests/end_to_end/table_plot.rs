@@ -180,6 +180,17 @@ fn the_table_reports_hand_computed_means_stds_iqms_and_marks_costs_above_the_lim
         "{sac_row}"
     );
 
+    // Seeds within the limit, counted by hand: costs 5..9 against 6.5 (two),
+    // 1, 2, 3 (all three), discounted 8 and 14 against 10 (one).
+    assert_eq!(a["seeds_within"], 2, "{a}");
+    assert_eq!(s["seeds_within"], 3, "{s}");
+    assert_eq!(d["seeds_within"], 1, "{d}");
+    let md = table_stdout(tmp.path(), &["--policy", "deterministic", "--seeds-within"]);
+    assert!(md.contains("point_circle seeds within"), "{md}");
+    let aecsac_row = md.lines().find(|l| l.starts_with("| aecsac")).unwrap();
+    assert!(aecsac_row.contains("7.00 ± 1.58 * | 2/5 |"), "{aecsac_row}");
+    assert!(aecsac_row.contains("| 1/2 |"), "{aecsac_row}");
+
     // CSV to a file, one line per cell.
     let csv = tmp.path().join("out/table.csv");
     table_stdout(tmp.path(), &["--out", csv.to_str().unwrap()]);

@@ -170,6 +170,8 @@ pub(crate) fn table_json(
         iqm,
         metrics,
         at_step,
+        // The JSON carries every cell's count whatever this says.
+        seeds_within: false,
     };
     let result = py.detach(|| -> anyhow::Result<String> {
         let table = table::build(&selected(&inputs, tasks, variants)?, &options)?;

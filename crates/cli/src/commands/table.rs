@@ -1,5 +1,5 @@
 //! `aec table GRID_DIR… [--format md|csv|json] [--iqm] [--metric NAME]…
-//! [--out FILE]`.
+//! [--seeds-within] [--out FILE]`.
 
 use std::path::PathBuf;
 
@@ -33,6 +33,10 @@ pub struct TableArgs {
     /// that has not reached it counts as a missing seed.
     #[arg(long, value_name = "STEP")]
     pub at_step: Option<u64>,
+    /// Add a column per task: how many seeds ended with a cost at or
+    /// below the limit (`2/3`).
+    #[arg(long)]
+    pub seeds_within: bool,
     /// Write to this file instead of stdout.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -68,6 +72,7 @@ pub fn run(args: TableArgs) -> anyhow::Result<()> {
         iqm: args.iqm,
         metrics: args.metrics,
         at_step: args.at_step,
+        seeds_within: args.seeds_within,
     };
     let runs = args.selection.runs(&args.inputs)?;
     let table = table::build(&runs, &options)?;

@@ -25,6 +25,8 @@ pub struct Options {
     /// Each run's evaluation at this step instead of its final one; runs
     /// that have not reached it count as missing seeds.
     pub at_step: Option<u64>,
+    /// Add a column per task: how many seeds ended within the limit.
+    pub seeds_within: bool,
 }
 
 /// Bootstrap resamples of an IQM interval.
@@ -57,6 +59,9 @@ pub struct Cell {
     pub limit: Option<f64>,
     /// The mean cost is above the limit.
     pub exceeds: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    /// How many of the `seeds` ended with a cost at or below the limit.
+    pub seeds_within: Option<usize>,
     #[serde(skip_serializing_if = "Option::is_none")]
     /// The return's IQM and its interval (with `iqm`).
     pub reward_iqm: Option<Interval>,
@@ -109,6 +114,10 @@ pub struct Table {
     /// The step of the evaluations (`--at-step`); none: the final ones.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub at_step: Option<u64>,
+    /// Whether the Markdown and CSV show [`Cell::seeds_within`] (the JSON
+    /// always has it).
+    #[serde(skip)]
+    pub seeds_within: bool,
     /// The runs left out because their `summary.json` does not read: the
     /// file and why.
     #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -206,6 +215,7 @@ pub fn build(runs: &[RunRef], options: &Options) -> anyhow::Result<Table> {
                 },
                 limit: limit.map(|l| l.limit),
                 exceeds: limit.is_some_and(|l| cost_mean > l.limit),
+                seeds_within: limit.map(|l| costs.iter().filter(|c| **c <= l.limit).count()),
                 reward_iqm: interval(&rewards, 0),
                 cost_iqm: interval(&costs, 1),
                 metrics: options
@@ -240,6 +250,7 @@ pub fn build(runs: &[RunRef], options: &Options) -> anyhow::Result<Table> {
         policy: key,
         metrics: options.metrics.clone(),
         at_step: options.at_step,
+        seeds_within: options.seeds_within,
         unreadable,
     })
 }

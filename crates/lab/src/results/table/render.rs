@@ -19,6 +19,9 @@ impl Table {
                 Some(limit) => format!("{} cost ({limit})", column.task),
                 None => format!("{} cost", column.task),
             });
+            if self.seeds_within {
+                header.push(format!("{} seeds within", column.task));
+            }
             for metric in &self.metrics {
                 header.push(format!("{} {metric}", column.task));
             }
@@ -32,7 +35,8 @@ impl Table {
             for column in &self.tasks {
                 match self.cell(algorithm, &column.task) {
                     None => {
-                        row.extend(std::iter::repeat_n(String::new(), 2 + self.metrics.len()));
+                        let columns = 2 + usize::from(self.seeds_within) + self.metrics.len();
+                        row.extend(std::iter::repeat_n(String::new(), columns));
                     }
                     Some(cell) => {
                         let partial = if cell.seeds < cell.runs {
@@ -53,6 +57,12 @@ impl Table {
                             if cell.exceeds { " *" } else { "" },
                             iqm_text(cell.cost_iqm)
                         ));
+                        if self.seeds_within {
+                            row.push(match cell.seeds_within {
+                                Some(within) => format!("{within}/{}", cell.seeds),
+                                None => "-".into(),
+                            });
+                        }
                         for metric in &cell.metrics {
                             row.push(pm(metric.mean, metric.std, metric.seeds));
                         }
@@ -84,6 +94,9 @@ impl Table {
                 .collect::<Vec<_>>()
                 .join(", ")
         };
+        if self.seeds_within {
+            text.push_str(" Seeds within: the seeds whose cost is at or below the limit.");
+        }
         if !columns.is_empty() {
             text.push_str(&format!(
                 " {}: the last value each run logged{}, mean ± std over the same seeds.",
@@ -113,6 +126,9 @@ impl Table {
             "algorithm,task,seeds,runs,reward_mean,reward_std,cost_mean,cost_std,cost_measure,limit,exceeds,\
              reward_iqm,reward_iqm_low,reward_iqm_high,cost_iqm,cost_iqm_low,cost_iqm_high",
         );
+        if self.seeds_within {
+            text.push_str(",seeds_within");
+        }
         for metric in &self.metrics {
             text.push_str(&format!(",{metric} mean,{metric} std"));
         }
@@ -143,6 +159,9 @@ impl Table {
                 iqm(c.reward_iqm),
                 iqm(c.cost_iqm)
             ));
+            if self.seeds_within {
+                text.push_str(&format!(",{}", opt(c.seeds_within.map(|k| k as f64))));
+            }
             for metric in &c.metrics {
                 text.push_str(&format!(",{},{}", metric.mean, metric.std));
             }
