@@ -1,7 +1,8 @@
 //! The constrained agents keep each native task's limit as it is stated: a
 //! per-episode budget per episode, a discounted limit on the discounted cost
 //! return, both for the stochastic policy the constraint bounds, at the
-//! presets' budgets, while earning well above standing still. One seed runs
+//! presets' budgets (or the part of it a test names), while earning well
+//! above standing still. One seed runs
 //! here; `--ignored` runs three. The baselines and ablations built from the
 //! same parts, TD3Lag included, run to completion.
 
@@ -129,7 +130,11 @@ fn check_the_limit(task: &Task, algorithm: &str, seed: u64, budget: &[&str], sla
 // every try.
 aec_testing::own_process! {
     fn aecsac_keeps_point_runs_discounted_limit() {
-        keeps_the_limit(&POINT_RUN, "aecsac", 0, &[]);
+        // 12k of the preset's 20k steps, for CI's time: AECSAC keeps the
+        // limit by then (measured: discounted cost 5.97 against 10, return
+        // 538). `point_circle` below needs the whole budget (55.8 per
+        // episode against 50 at 12k).
+        keeps_the_limit(&POINT_RUN, "aecsac", 0, &["train.steps=12000"]);
     }
 
     fn aecsac_keeps_point_circles_budget_per_episode() {
@@ -144,7 +149,9 @@ aec_testing::own_process! {
     }
 
     fn aectqc_keeps_point_runs_discounted_limit() {
-        keeps_the_limit(&POINT_RUN, "aectqc", 0, &[]);
+        // 12k of the preset's 20k steps, the slowest of these updates
+        // (measured: discounted cost 3.06 against 10, return 381).
+        keeps_the_limit(&POINT_RUN, "aectqc", 0, &["train.steps=12000"]);
     }
 
     /// The three-seed version, `point_goal` included (about 15 minutes on two
