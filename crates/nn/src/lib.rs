@@ -27,7 +27,7 @@ pub mod quantile;
 pub mod squashed_gaussian_actor;
 pub mod store_state;
 
-pub use adam::{clip_grad_norm, Adam, AdamConfig};
+pub use adam::{Adam, AdamConfig};
 pub use critic::{EnsembleCritic, EnsembleCriticShape};
 pub use deterministic_actor::DeterministicActor;
 pub use ensemble::EnsembleMlp;

@@ -5,7 +5,7 @@
 
 use aec_core::rng::Rng;
 use aec_core::{PluginState, Result, Stateful};
-use aec_nn::{clip_grad_norm, load_store, save_store, sorted_variables, Adam, AdamConfig};
+use aec_nn::{load_store, save_store, Adam, AdamConfig};
 use rand::seq::SliceRandom;
 use tch::{nn, Device, Kind, Tensor};
 
@@ -129,14 +129,15 @@ pub struct Learner {
     /// V_r.
     pub reward_value: ValueHead,
     reward_adam: Adam,
-    /// V_r's weight matrices, which the weight decay covers.
-    reward_weights: Vec<Tensor>,
+    /// The weight decay's gradient coefficients over V_r's buffer, `[P_r]`:
+    /// 2λ on the weight matrices, 0 on the biases.
+    reward_decay: Tensor,
     cost_store: nn::VarStore,
     /// V_c.
     pub cost_value: ValueHead,
     cost_adam: Adam,
-    /// V_c's weight matrices.
-    cost_weights: Vec<Tensor>,
+    /// Likewise over V_c's, `[P_c]`.
+    cost_decay: Tensor,
     /// Minibatch order.
     pub sampling_rng: Rng,
 }
@@ -168,22 +169,27 @@ impl Learner {
         let adam = |store: &nn::VarStore, lr: f64| {
             Adam::new(store.trainable_variables(), AdamConfig::with_lr(lr))
         };
-        // In name order: a HashMap's order changes with the process, and
-        // with it the rounding of the accumulated gradients.
-        let weights = |store: &nn::VarStore| -> Vec<Tensor> {
-            sorted_variables(store)
-                .into_iter()
-                .filter(|(name, _)| name.ends_with("weight"))
-                .map(|(_, w)| w)
-                .collect()
+        let reward_adam = adam(&reward_store, critic.lr);
+        let cost_adam = adam(&cost_store, critic.lr);
+        // A value head is linear layers: its weight matrices are its 2-D
+        // parameters, its biases the 1-D ones.
+        let decay = |adam: &Adam| {
+            let twice = 2.0 * settings.weight_decay;
+            adam.per_element(|i| {
+                if adam.params()[i].dim() == 2 {
+                    twice
+                } else {
+                    0.0
+                }
+            })
         };
         Learner {
+            reward_decay: decay(&reward_adam),
+            cost_decay: decay(&cost_adam),
             settings,
-            reward_weights: weights(&reward_store),
-            cost_weights: weights(&cost_store),
             actor_adam: adam(&actor_store, actor.lr),
-            reward_adam: adam(&reward_store, critic.lr),
-            cost_adam: adam(&cost_store, critic.lr),
+            reward_adam,
+            cost_adam,
             actor_store,
             actor: policy,
             reward_store,
@@ -298,47 +304,59 @@ impl Learner {
     pub fn actor_step(&mut self, loss: &Tensor) {
         self.actor_adam.zero_grad();
         loss.backward();
+        self.step_actor();
+    }
+
+    /// The actor's step from the gradients it has, clipped.
+    fn step_actor(&mut self) {
         if let Some(max) = self.settings.max_grad_norm {
-            clip_grad_norm(self.actor_adam.params(), max);
+            self.actor_adam.clip_grad_norm(max);
         }
         self.actor_adam.step();
+    }
+
+    /// The squared errors of V_r and V_c to the returns on `mb`, `[]` each.
+    fn value_losses(&self, mb: &Batch) -> (Tensor, Tensor) {
+        let mse = |head: &ValueHead, target: &Tensor| {
+            (head.values(&mb.obs) - target).square().mean(Kind::Float)
+        };
+        (
+            mse(&self.reward_value, &mb.reward_returns),
+            mse(&self.cost_value, &mb.cost_returns),
+        )
+    }
+
+    /// Each value head's step from the gradients of its squared error: the
+    /// weight decay's gradient 2λθ added, clipped, Adam.
+    fn step_values(&mut self) {
+        let decays = self.settings.weight_decay > 0.0;
+        let max = self.settings.max_grad_norm;
+        for (adam, decay) in [
+            (&mut self.reward_adam, &self.reward_decay),
+            (&mut self.cost_adam, &self.cost_decay),
+        ] {
+            if decays {
+                adam.add_scaled_params_to_grad(decay);
+            }
+            if let Some(max) = max {
+                adam.clip_grad_norm(max);
+            }
+            adam.step();
+        }
     }
 
     /// One gradient step of each value head on `mb`: the squared error to
     /// the returns plus `weight_decay` times the squared weights. Returns
     /// the two squared errors.
     pub fn critic_step(&mut self, mb: &Batch) -> (f64, f64) {
-        let decay = self.settings.weight_decay;
-        let max = self.settings.max_grad_norm;
-        let step = |head: &ValueHead, adam: &mut Adam, weights: &[Tensor], target: &Tensor| {
-            let mse = (head.values(&mb.obs) - target).square().mean(Kind::Float);
-            let mut loss = mse.shallow_clone();
-            if decay > 0.0 {
-                for w in weights {
-                    loss += w.square().sum(Kind::Float) * decay;
-                }
-            }
-            adam.zero_grad();
-            loss.backward();
-            if let Some(max) = max {
-                clip_grad_norm(adam.params(), max);
-            }
-            adam.step();
-            mse.double_value(&[])
-        };
-        let r = step(
-            &self.reward_value,
-            &mut self.reward_adam,
-            &self.reward_weights,
-            &mb.reward_returns,
-        );
-        let c = step(
-            &self.cost_value,
-            &mut self.cost_adam,
-            &self.cost_weights,
-            &mb.cost_returns,
-        );
-        (r, c)
+        let (r, c) = self.value_losses(mb);
+        self.reward_adam.zero_grad();
+        self.cost_adam.zero_grad();
+        // The heads share no parameter: one backward pass gives each the
+        // gradient of its own error.
+        (&r + &c).backward();
+        self.step_values();
+        (r.double_value(&[]), c.double_value(&[]))
     }
 
     /// `epochs` passes of shuffled minibatches over `batch`. Each minibatch
@@ -358,15 +376,26 @@ impl Learner {
             let (mut actor, mut vr, mut vc, mut count) = (0.0, 0.0, 0.0, 0usize);
             for index in self.minibatches(batch.len()) {
                 let mb = batch.rows(&index);
-                if fit_values {
-                    let (r, c) = self.critic_step(&mb);
-                    vr += r;
-                    vc += c;
-                }
                 let policy = self.actor.at(&mb.obs);
                 let l = loss(&mb, &policy);
                 actor += l.double_value(&[]);
-                self.actor_step(&l);
+                if fit_values {
+                    // The actor's loss reads no value head (the advantages
+                    // are fixed numbers) and the heads read no actor
+                    // parameter, so one backward pass over the sum gives
+                    // all three networks their own gradients.
+                    let (r, c) = self.value_losses(&mb);
+                    self.reward_adam.zero_grad();
+                    self.cost_adam.zero_grad();
+                    self.actor_adam.zero_grad();
+                    (&l + &r + &c).backward();
+                    self.step_values();
+                    self.step_actor();
+                    vr += r.double_value(&[]);
+                    vc += c.double_value(&[]);
+                } else {
+                    self.actor_step(&l);
+                }
                 count += 1;
             }
             let n = count.max(1) as f64;
