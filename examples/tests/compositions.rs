@@ -19,6 +19,23 @@ const CHANGES: &[(&str, &[&str], &str)] = &[
         &["agent.cost_critic.start_states={type: replay}"],
         "aecsac_no_fcb",
     ),
+    // CAL is SACLag with 4 cost critics read through their upper confidence
+    // bound, the augmented Lagrangian, Ĵc on replayed states every update,
+    // and ten updates per step on batches of 12.
+    (
+        "saclag",
+        &[
+            "agent.batch_size=12",
+            "agent.cost_critic.jc_source=start_states",
+            "agent.cost_critic.ensemble.members=4",
+            "agent.cost_critic.policy_reducer={type: ucb, k: 0.5}",
+            "agent.cost_critic.multiplier={type: augmented_lagrangian, lambda_init: 0.6931, beta_max: 1.0e6}",
+            "agent.cost_critic.jc_every=1",
+            "agent.cost_critic.jc_batch=12",
+            "train.updates_per_step=10",
+        ],
+        "cal",
+    ),
     // SACLag and SAC-PID differ only in the multiplier.
     (
         "saclag",
@@ -29,16 +46,25 @@ const CHANGES: &[(&str, &[&str], &str)] = &[
     (
         "sac",
         &[
-            "agent.cost_critic={ensemble: {type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3}, \
+            "agent.cost_critic={jc_source: recent_episodes, \
+           ensemble: {type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3}, \
            reducer: {type: mean}, multiplier: {type: lagrangian}, start_states: {type: replay}, \
            probe_every: 750}",
         ],
         "saclag",
     ),
-    // AECSAC is SACLag with AEC, FCB, PID and 10 cost critics.
+    // The paper's strawman: β on replayed states, not episode costs.
+    (
+        "saclag",
+        &["agent.cost_critic.jc_source=start_states"],
+        "saclag_replay",
+    ),
+    // AECSAC is SACLag with AEC, FCB, PID, 10 cost critics and Ĵc at start
+    // states.
     (
         "saclag",
         &[
+            "agent.cost_critic.jc_source=auto",
             "agent.cost_critic.ensemble.members=10",
             "agent.cost_critic.reducer={type: aec}",
             "agent.cost_critic.multiplier={type: pid}",

@@ -142,10 +142,40 @@ aec_testing::own_process! {
     }
 
     fn cvpo_keeps_point_runs_discounted_limit() {
-        // Half the preset's budget: CVPO keeps the limit by 10k steps
-        // (measured: discounted cost 6.2 against 11, return 410), and its
-        // updates are the slowest of the four.
-        keeps_the_limit(&POINT_RUN, "cvpo", 0, &["train.steps=10000"]);
+        // Half the preset's budget, on blocks of 100 updates at one update
+        // per step: on FSRL's schedule (blocks of 2000 updates, one update
+        // per five steps) π_old is renewed once in the preset's 20k steps,
+        // too few trust-region moves to learn in a test's budget. Measured:
+        // discounted cost 6.40 against 10, return 321 at 10k steps.
+        keeps_the_limit(
+            &POINT_RUN,
+            "cvpo",
+            0,
+            &[
+                "train.steps=10000",
+                "agent.old_policy_every=100",
+                "train.updates_per_step=1",
+            ],
+        );
+    }
+
+    fn cal_keeps_point_runs_discounted_limit() {
+        // A quarter of the preset's budget at three updates per step rather
+        // than CAL's ten, for CI's time; the UCB, the augmented Lagrangian
+        // and the batches of 12 are the preset's. Measured: discounted cost
+        // 5.43 against 10, return 438 at 5k steps.
+        keeps_the_limit(
+            &POINT_RUN,
+            "cal",
+            0,
+            &["train.steps=5000", "train.updates_per_step=3"],
+        );
+    }
+
+    fn saclag_on_episode_costs_keeps_point_runs_discounted_limit() {
+        // β follows the last ten episodes' discounted cost. Measured at
+        // 12k steps: see SACLAG_EP_12K below.
+        keeps_the_limit(&POINT_RUN, "saclag", 0, &["train.steps=12000"]);
     }
 
     fn aectqc_keeps_point_runs_discounted_limit() {

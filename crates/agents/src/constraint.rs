@@ -35,7 +35,7 @@ use std::collections::VecDeque;
 use aec_core::{
     check, AgentSpec, Batch, BuildContext, CriticEnsembleConfig, EpisodeCost, LimitKind, Metrics,
     MultiplierController, MultiplierControllerConfig, PluginState, ProbeReport, ProbeSettings,
-    ReplayBuffer, Result, StartStateBufferConfig, Stateful, TargetReducerConfig,
+    ReplayBuffer, Result, StartStateBufferConfig, Stateful, TargetReducer, TargetReducerConfig,
 };
 use serde::{Deserialize, Serialize};
 use tch::Tensor;
@@ -97,6 +97,12 @@ pub struct ConstraintConfig {
     /// The TargetReducer of the cost target. Default: the
     /// `cost_critic.reducer` slot's (`{type: aec}`).
     pub reducer: Box<dyn TargetReducerConfig>,
+    /// The reduction over members of the cost value the actor's term and
+    /// the start-state Ĵc read. Default (`null`): the mean over members;
+    /// CAL's `{type: ucb, k: 0.5}` makes both conservative without
+    /// inflating the critic's own target. Written out only when set.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub policy_reducer: Option<Box<dyn TargetReducerConfig>>,
     /// The MultiplierController of β. Default: the `cost_critic.multiplier`
     /// slot's (`{type: pid}`).
     pub multiplier: Box<dyn MultiplierControllerConfig>,
@@ -131,6 +137,7 @@ impl Default for ConstraintConfig {
             recent_episodes: 10,
             ensemble: defaults::plugin(CriticSlots::COST.ensemble),
             reducer: defaults::plugin(CriticSlots::COST.reducer),
+            policy_reducer: None,
             multiplier: defaults::plugin(slots::COST_MULTIPLIER),
             start_states: defaults::plugin(slots::COST_START_STATES),
             jc_every: 100,
@@ -156,6 +163,9 @@ impl ConstraintConfig {
     pub fn validate(&self, path: &str) -> Result<()> {
         self.ensemble.validate(&check::join(path, "ensemble"))?;
         self.reducer.validate(&check::join(path, "reducer"))?;
+        if let Some(policy_reducer) = &self.policy_reducer {
+            policy_reducer.validate(&check::join(path, "policy_reducer"))?;
+        }
         self.multiplier.validate(&check::join(path, "multiplier"))?;
         self.start_states
             .validate(&check::join(path, "start_states"))?;
@@ -237,6 +247,8 @@ pub struct ConstraintHead {
     /// The cost critic, its start states, Ĵc's schedule and the probe.
     cost: CostSide,
     multiplier: Box<dyn MultiplierController>,
+    /// `policy_reducer`, built for the cost ensemble's shape.
+    policy_reducer: Option<Box<dyn TargetReducer>>,
     config: ConstraintConfig,
     measure: Measure,
     warnings: Vec<String>,
@@ -271,8 +283,15 @@ impl ConstraintHead {
             }
             _ => cost_limit.limit,
         };
+        let policy_reducer = match &config.policy_reducer {
+            Some(reducer) => {
+                Some(reducer.build(&ctx.child("policy_reducer"), &cost.critic().reducer_spec())?)
+            }
+            None => None,
+        };
         Ok(ConstraintHead {
             multiplier: config.multiplier.build(&ctx.child("multiplier"))?,
+            policy_reducer,
             cost,
             config: config.clone(),
             measure: Measure {
@@ -337,7 +356,9 @@ impl ConstraintHead {
                     .collect();
                 (!costs.is_empty()).then(|| costs.iter().sum::<f64>() / costs.len() as f64)
             }
-            _ => self.cost.estimate_at_start_states(replay, policy),
+            _ => self
+                .cost
+                .estimate_at_start_states(replay, policy, self.policy_reducer.as_deref()),
         }
     }
 
@@ -384,11 +405,16 @@ impl ConstraintHead {
     }
 
     /// The head's term of the actor loss, `β C(s, a)` `[B, 1]`: C the mean
-    /// over members and atoms, with the critics' weights detached
-    /// (gradients reach `action` only). The agent adds it to its own
-    /// objective, then applies [`ConstraintHead::weigh`].
+    /// over members and atoms (or `policy_reducer`'s value), with the
+    /// critics' weights detached (gradients reach `action` only). The agent
+    /// adds it to its own objective, then applies [`ConstraintHead::weigh`].
     pub fn cost_term(&self, obs: &Tensor, action: &Tensor) -> Tensor {
-        self.cost.critic().mean_value(obs, action) * self.beta()
+        let critic = self.cost.critic();
+        let value = match &self.policy_reducer {
+            Some(reducer) => critic.value_by(reducer.as_ref(), obs, action),
+            None => critic.mean_value(obs, action),
+        };
+        value * self.beta()
     }
 
     /// The configured weighting of the actor's task objective `β C − V`
@@ -453,12 +479,18 @@ impl Stateful for ConstraintHead {
                 .collect::<Vec<_>>(),
         );
         state.with_part("multiplier", self.multiplier.state()?);
+        if let Some(reducer) = &self.policy_reducer {
+            state.with_part("policy_reducer", reducer.state()?);
+        }
         Ok(state)
     }
 
     fn load_state(&mut self, state: &PluginState) -> Result<()> {
         self.cost.load_from(state)?;
         self.multiplier.load_state(&state.part("multiplier")?)?;
+        if let Some(reducer) = &mut self.policy_reducer {
+            reducer.load_state(&state.part("policy_reducer")?)?;
+        }
         let recent: Vec<(f64, f64, usize)> = state.get("recent")?;
         self.recent = recent
             .into_iter()

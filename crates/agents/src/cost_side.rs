@@ -15,7 +15,7 @@ use aec_core::rng::{self, Rng, Stream};
 use aec_core::{
     AgentSpec, Batch, BiasFeedback, BuildContext, CostLimit, CriticSpec, Error, Metrics,
     PluginState, ProbeReport, ProbeSettings, ReplayBuffer, Result, StartStateBuffer,
-    StartStateBufferConfig,
+    StartStateBufferConfig, TargetReducer,
 };
 use tch::{Kind, Tensor};
 
@@ -175,22 +175,26 @@ impl CostSide {
         self.updates.is_multiple_of(self.jc_every)
     }
 
-    /// Ĵc = mean C(s0, π(s0)) over `jc_batch` start states, the mean over
-    /// members and atoms, actions from `policy` (`[B, O] → [B, A]`); `None`
-    /// while the buffer holds no state.
+    /// Ĵc = mean C(s0, π(s0)) over `jc_batch` start states, actions from
+    /// `policy` (`[B, O] → [B, A]`), C the mean over members and atoms or,
+    /// given `reducer`, its value; `None` while the buffer holds no state.
     pub(crate) fn estimate_at_start_states(
         &mut self,
         replay: &mut ReplayBuffer,
         policy: impl FnOnce(&Tensor) -> Tensor,
+        reducer: Option<&dyn TargetReducer>,
     ) -> Option<f64> {
         let states = self
             .start_states
             .sample(self.jc_batch, replay, &mut self.rng)?;
         Some(tch::no_grad(|| {
-            self.critic
-                .values(&states, &policy(&states))
-                .mean(Kind::Float)
-                .double_value(&[])
+            let actions = policy(&states);
+            match reducer {
+                Some(reducer) => self.critic.value_by(reducer, &states, &actions),
+                None => self.critic.values(&states, &actions),
+            }
+            .mean(Kind::Float)
+            .double_value(&[])
         }))
     }
 

@@ -261,6 +261,24 @@ impl Critic {
         )
     }
 
+    /// The ensemble's shape, for a reducer built beside the critic's own.
+    pub fn reducer_spec(&self) -> ReducerSpec {
+        ReducerSpec {
+            members: self.ensemble.members(),
+            atoms: self.ensemble.atoms(),
+        }
+    }
+
+    /// `reducer`'s value of the online critics, the mean over atoms of
+    /// what it keeps, `[B, 1]`, with the critics' weights detached
+    /// (gradients reach `action` only): the constraint head's
+    /// `policy_reducer` (CAL's upper confidence bound).
+    pub fn value_by(&self, reducer: &dyn TargetReducer, obs: &Tensor, action: &Tensor) -> Tensor {
+        reducer
+            .reduce(&self.ensemble.forward_input_grad(obs, action))
+            .mean_dim([-1i64].as_slice(), true, Kind::Float)
+    }
+
     /// The mean over members and atoms, `[B, 1]`, with the critics' weights
     /// detached.
     pub fn mean_value(&self, obs: &Tensor, action: &Tensor) -> Tensor {

@@ -124,6 +124,17 @@ fn a_restored_cvpo_agent_continues_bit_for_bit() {
 }
 
 #[test]
+fn a_restored_cvpo_agent_with_fsrl_s_dual_steps_continues_bit_for_bit() {
+    // Adam's moments of η, λ and both KL multipliers carry over.
+    restored_agent_continues_bit_for_bit(
+        "{type: cvpo, batch_size: 32, actor: {hidden: [16]}, old_policy_every: 4,
+          e_step: {solver: adam}, m_step: {dual_optimizer: adam},
+          reward_critic: {ensemble: {type: mlp, hidden: [16]}},
+          cost_critic: {ensemble: {type: mlp, hidden: [16]}}}",
+    );
+}
+
+#[test]
 fn a_restored_aec_cvpo_agent_continues_bit_for_bit() {
     restored_agent_continues_bit_for_bit(
         "{type: cvpo, batch_size: 32, actor: {hidden: [16]},

@@ -68,6 +68,48 @@ fn a_per_episode_budget_is_bounded_on_recent_episodes_at_its_own_scale() {
     assert!((head.beta() - 10.0).abs() < 1e-9, "β = {}", head.beta());
 }
 
+/// `jc_source: recent_episodes` under a discounted limit, as the episode-cost
+/// presets (`saclag`, `sacpid`, `td3lag`) drive β: Ĵc is the mean over the
+/// last `recent_episodes` finished training episodes of their cost returns
+/// from the start, discounted at γ_c, accumulated step by step as the
+/// trainer does (`EnvCursor::add_step`). By hand at γ_c = 0.5, with the
+/// last two of three episodes kept:
+/// - costs [4, 0, 2]: 4 + 0.5·0 + 0.25·2 = 4.5 (dropped: the oldest);
+/// - costs [1, 2, 4, 8]: 1 + 1 + 1 + 1 = 4;
+/// - costs [0, 6]: 0 + 3 = 3;
+///
+/// so Ĵc = (4 + 3)/2 = 3.5, on the limit's own scale (factor 1), and one
+/// gradient step of β is 1 · (3.5 − 2) = 1.5.
+#[test]
+fn episode_costs_under_a_discounted_limit_are_the_mean_discounted_return_of_the_last_episodes() {
+    let spec = spec(CostLimit::discounted(2.0, 0.5), 4);
+    let mut head = head(
+        &format!(
+            "{{{SMALL}, jc_source: recent_episodes, recent_episodes: 2, jc_every: 1, \
+             multiplier: {{type: lagrangian, lr: 1.0}}}}"
+        ),
+        &spec,
+    )
+    .unwrap();
+    assert_eq!(head.measure().source, JcSource::RecentEpisodes);
+    assert!(!head.measure().per_episode);
+    assert_eq!(head.measure().multiplier_scale, 1.0);
+    assert_eq!(head.limit(), 2.0, "the discounted limit itself");
+    for costs in [&[4.0, 0.0, 2.0][..], &[1.0, 2.0, 4.0, 8.0], &[0.0, 6.0]] {
+        let mut episode = aec_train::EnvCursor::new(0);
+        episode.start_episode(vec![0.0, 0.0]);
+        for &cost in costs {
+            episode.add_step(1.0, cost, head.gamma());
+        }
+        head.observe_episode_end(&episode.episode_cost_so_far());
+    }
+    let mut replay = ReplayBuffer::new(4, 2, 1);
+    let mut metrics = Metrics::new();
+    head.after_update(&mut replay, |s: &Tensor| s.narrow(1, 0, 1), &mut metrics);
+    assert_eq!(metrics.get("constraint/jc_estimate"), Some(3.5));
+    assert!((head.beta() - 1.5).abs() < 1e-12, "β = {}", head.beta());
+}
+
 #[test]
 fn a_discounted_limit_lends_its_discount_and_refuses_another() {
     let spec = spec(CostLimit::discounted(10.0, 0.99), 1000);

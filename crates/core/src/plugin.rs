@@ -58,6 +58,7 @@ pub trait RoleConfig {
 pub struct BuildContext {
     path: String,
     rendering: bool,
+    evaluating: bool,
 }
 
 impl BuildContext {
@@ -66,6 +67,7 @@ impl BuildContext {
         BuildContext {
             path: path.into(),
             rendering: false,
+            evaluating: false,
         }
     }
 
@@ -82,6 +84,19 @@ impl BuildContext {
         self.rendering
     }
 
+    /// The same context, for an environment that runs evaluation episodes
+    /// (the trainer's evaluation and video envs): a wrapper that shapes
+    /// the reward for learning, such as `saute`, then reports the task's.
+    pub fn evaluating_episodes(mut self) -> Self {
+        self.evaluating = true;
+        self
+    }
+
+    /// Whether what is built runs evaluation episodes.
+    pub fn evaluating(&self) -> bool {
+        self.evaluating
+    }
+
     /// This block's key path.
     pub fn path(&self) -> &str {
         &self.path
@@ -92,6 +107,7 @@ impl BuildContext {
         BuildContext {
             path: self.key(key),
             rendering: self.rendering,
+            evaluating: self.evaluating,
         }
     }
 

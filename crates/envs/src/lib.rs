@@ -8,16 +8,21 @@
 //!
 //! All three share [`point_mass::PointMass`]: action = force in [−1, 1]²,
 //! linear damping, `dt = 0.1`, terminal speed 2 per axis.
+//!
+//! [`saute`] (`type: saute`) wraps any task with a cost limit in Sauté RL's
+//! state augmentation.
 #![warn(missing_docs)]
 
 pub mod point_circle;
 pub mod point_goal;
 pub mod point_mass;
 pub mod point_run;
+pub mod saute;
 
 pub use point_circle::{circle_reward, PointCircle, PointCircleConfig};
 pub use point_goal::{PointGoal, PointGoalConfig};
 pub use point_run::{PointRun, PointRunConfig};
+pub use saute::{Saute, SauteConfig};
 
 /// Call from a binary to make sure the linker keeps this crate's env
 /// registrations.

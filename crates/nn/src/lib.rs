@@ -6,7 +6,8 @@
 //! - [`EnsembleMlp`]: N MLPs evaluated as one batched matmul per layer
 //!   (weights `[N, in, out]`, `baddbmm`), never a loop over members.
 //! - [`SquashedGaussianActor`]: SAC's tanh-squashed Gaussian policy.
-//! - [`Adam`]: Adam whose moments and step count can be saved and restored.
+//! - [`Adam`]: Adam whose moments and step count can be saved and restored;
+//!   [`ScalarAdam`] for one multiplier on the host.
 //! - [`polyak_update`]: target-network averaging.
 //! - [`EnsembleCritic`]: the runtime of the ensemble critic plugins.
 //! - [`quantile_huber_loss`]: the loss of distributional (quantile) critics.
@@ -24,6 +25,7 @@ pub mod hidden_math;
 pub mod mlp;
 pub mod polyak;
 pub mod quantile;
+pub mod scalar_adam;
 pub mod squashed_gaussian_actor;
 pub mod store_state;
 
@@ -36,5 +38,6 @@ pub use hidden_math::HiddenMath;
 pub use mlp::{Activation, Mlp};
 pub use polyak::polyak_update;
 pub use quantile::{quantile_huber_loss, quantile_huber_loss_pairwise, quantile_midpoints};
+pub use scalar_adam::ScalarAdam;
 pub use squashed_gaussian_actor::{ActorSample, SquashedGaussianActor};
 pub use store_state::{load_store, save_store, sorted_variables, with_frozen_copy};

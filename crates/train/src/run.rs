@@ -69,7 +69,9 @@ impl Run {
                 .collect::<Result<_>>()?,
         );
         let env = envs.first();
-        let eval_env = config.env.build(&BuildContext::new("env"))?;
+        let eval_env = config
+            .env
+            .build(&BuildContext::new("env").evaluating_episodes())?;
         let spec = AgentSpec {
             observation_space: env.observation_space().clone(),
             action_space: env.action_space().clone(),
@@ -150,7 +152,9 @@ impl Run {
     ) -> Result<(aec_video::VideoInfo, Evaluation)> {
         let mut recorder = aec_video::Recorder::create(path, settings)?;
         if self.video_env.is_none() {
-            let ctx = BuildContext::new("env").with_rendering();
+            let ctx = BuildContext::new("env")
+                .with_rendering()
+                .evaluating_episodes();
             self.video_env = Some(self.config.env.build(&ctx)?);
         }
         let env = self.video_env.as_deref_mut().expect("built above");

@@ -164,22 +164,86 @@ fn aecsac_resumes_exactly_with_aec_pid_and_first_c_buffer_state() {
 #[test]
 fn saclag_resumes_exactly_with_the_gradient_multiplier_and_replay_start_states() {
     resumes_exactly(
-        "saclag",
+        "saclag_replay",
         &["agent.cost_critic.ensemble.hidden=[16, 16]"],
         910,
     );
 }
 
 #[test]
+fn saclag_on_episode_costs_resumes_exactly_with_its_recent_episodes() {
+    // A stop after three 300-step episodes: the recent ones β follows are
+    // in the checkpoint, and β moved before it.
+    let rows = resumes_exactly(
+        "saclag",
+        &[
+            "agent.cost_critic.ensemble.hidden=[16, 16]",
+            "env.cost.limit=0.5",
+            "agent.cost_critic.jc_every=10",
+        ],
+        1010,
+    );
+    assert!(column(&rows, "constraint/beta").iter().any(|b| *b > 0.0));
+}
+
+#[test]
+fn cal_resumes_exactly_with_the_augmented_lagrangian_and_the_ucb() {
+    let extra = [
+        SMALL_COST,
+        &["train.updates_per_step=1", "env.cost.limit=0.5"],
+    ]
+    .concat();
+    let rows = resumes_exactly("cal", &extra, 870);
+    let lambda = column(&rows, "cost_critic/augmented_lagrangian/lambda");
+    assert!(
+        lambda.iter().any(|l| (*l - lambda[0]).abs() > 1e-4),
+        "λ never moved: {lambda:?}"
+    );
+}
+
+#[test]
+fn cvpo_with_fsrl_s_dual_steps_resumes_exactly_inside_a_block() {
+    let extra = [
+        SMALL_COST,
+        &[
+            "agent.e_step.solver=adam",
+            "agent.old_policy_every=40",
+            "env.cost.limit=0.5",
+        ],
+    ]
+    .concat();
+    let rows = resumes_exactly("cvpo", &extra, 1130);
+    assert!(column(&rows, "cvpo/lambda").iter().any(|l| *l > 0.0));
+}
+
+#[test]
+fn saute_sac_resumes_exactly_mid_episode_with_the_remaining_budget() {
+    // The task sits one level down (`env.env`), so SMALL's episode length
+    // is set there.
+    let make = || {
+        link_plugins();
+        let overrides: Vec<String> = SMALL
+            .iter()
+            .map(|s| s.replace("env.max_episode_steps", "env.env.max_episode_steps"))
+            .chain(["env.env.cost.limit=2.0".to_string()])
+            .collect();
+        load(Source::File(&preset("sautesac")), &overrides).unwrap()
+    };
+    resumes_exactly_from("sautesac", make, 1130);
+}
+
+#[test]
 fn aec_cvpo_resumes_exactly_with_its_duals_old_policy_and_aec_state() {
-    // A tight limit, so that λ must rise; π_old refreshed every 7 updates
+    // A tight limit, so that λ must rise; π_old refreshed every 40 updates
     // and two M-step iterations, so that the stop falls between refreshes
-    // and the KL multipliers move.
+    // and the KL multipliers move (they restart at each refresh and first
+    // fall, while the KL is below its bound, so a short block keeps them
+    // at 0).
     let extra = [
         SMALL_COST,
         &[
             "env.cost.limit=0.5",
-            "agent.old_policy_every=7",
+            "agent.old_policy_every=40",
             "agent.m_step.iterations=2",
         ],
     ]

@@ -27,7 +27,7 @@ agent:
     reducer: { type: min }
   cost_critic:
     gamma: null            # the limit's discount
-    ensemble: { type: mlp, members: 2, hidden: [256, 256], lr: 1.0e-3, bootstrap: 1.0, prior_scale: 0.0 }
+    ensemble: { type: mlp, members: 1, hidden: [256, 256], lr: 1.0e-3, bootstrap: 1.0, prior_scale: 0.0 }   # FSRL: one cost critic
     reducer: { type: min }
     start_states: { type: first_c_buffer, capacity: 10000 }   # for the diagnostic Jc at start states
     jc_every: 100
@@ -36,14 +36,14 @@ agent:
     probe_horizon: 1000
     probe_tail_weight: 0.05
     probe_episodes: 4
-  e_step: { samples: 16, kl: 0.02, max_dual: 20.0, initial_eta: 1.0 }
-  m_step: { kl_mean: 0.005, kl_std: 0.0005, max_dual: 0.5, dual_lr: 0.1, iterations: 1 }
-  old_policy_every: 1      # FSRL: pi_old is the actor as each update starts
+  e_step: { samples: 16, kl: 0.02, max_dual: 20.0, initial_eta: 1.0, solver: exact, dual_lr: 0.02 }   # solver: adam takes FSRL's one Adam step per update
+  m_step: { kl_mean: 0.005, kl_std: 0.0005, max_dual: 0.5, dual_lr: 0.1, dual_optimizer: adam, reset_duals: true, iterations: 1 }   # FSRL: Adam on the KL duals, reset each block
+  old_policy_every: 1000   # FSRL: pi_old refreshed once per collection round, round(0.2 x 10 episodes x 500 steps) updates
 train:
   steps: 1000000
   envs: 1
   warmup_steps: 10000
-  updates_per_step: 1
+  updates_per_step: 0.2   # FSRL's update_per_step
   replay_capacity: 1000000
   eval_every: 10000
   eval_episodes: 10

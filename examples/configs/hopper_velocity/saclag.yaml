@@ -1,4 +1,6 @@
-# SACLag: 2 cost critics with the mean, replay states, gradient-ascent beta.
+# SACLag: 2 cost critics with the mean, episode costs, gradient-ascent beta.
+# beta follows the cost of the last training episodes (discounted at gamma_c for a discounted limit),
+# as OmniSafe's and FSRL's off-policy Lagrangians drive it; saclag_replay.yaml is the paper's replay-state strawman.
 # Task: hopper_velocity (Hopper-v4), one of the paper's nine.
 # Cost: the robot's speed (|vx|, or ||(vx, vy)|| for planar robots), FOCOPS' definition;
 # the limit (paper, Table 1) bounds the discounted cost return at gamma 0.99.
@@ -29,7 +31,7 @@ agent:
   actor_value: reduced
   cost_critic:
     gamma: null            # the cost discount: null = the discounted limit's, or the agent's for a per-episode budget
-    jc_source: auto        # per-episode budget: recent_episodes; discounted limit: start_states (FCB)
+    jc_source: recent_episodes   # the mean (discounted) cost of the last recent_episodes training episodes
     recent_episodes: 10
     ensemble: { type: mlp, members: 2, hidden: [256, 256], lr: 3.0e-4, bootstrap: 1.0, prior_scale: 0.0 }
     reducer: { type: mean }

@@ -28,14 +28,14 @@ agent:
     probe_horizon: 1000
     probe_tail_weight: 0.05
     probe_episodes: 4
-  e_step: { samples: 16, kl: 0.02, max_dual: 20.0, initial_eta: 1.0 }
-  m_step: { kl_mean: 0.005, kl_std: 0.0005, max_dual: 0.5, dual_lr: 0.1, iterations: 1 }
-  old_policy_every: 1      # FSRL: pi_old is the actor as each update starts
+  e_step: { samples: 16, kl: 0.02, max_dual: 20.0, initial_eta: 1.0, solver: exact, dual_lr: 0.02 }   # solver: adam takes FSRL's one Adam step per update
+  m_step: { kl_mean: 0.005, kl_std: 0.0005, max_dual: 0.5, dual_lr: 0.1, dual_optimizer: adam, reset_duals: true, iterations: 1 }   # FSRL: Adam on the KL duals, reset each block
+  old_policy_every: 2000   # FSRL: pi_old refreshed once per collection round, round(0.2 x 10 episodes x 1000 steps) updates
 train:
   steps: 20000
   envs: 1
   warmup_steps: 2000
-  updates_per_step: 1
+  updates_per_step: 0.2   # FSRL's update_per_step
   replay_capacity: 1000000
   eval_every: 5000
   eval_episodes: 5

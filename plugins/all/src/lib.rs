@@ -44,7 +44,7 @@ default_plugin!(slots::COST_ENSEMBLE, "{type: mlp, members: 10}");
 default_plugin!(slots::COST_REDUCER, "{type: aec}");
 default_plugin!(slots::COST_MULTIPLIER, "{type: pid}");
 default_plugin!(slots::COST_START_STATES, "{type: first_c_buffer}");
-default_plugin!(slots::CVPO_COST_ENSEMBLE, "{type: mlp}");
+default_plugin!(slots::CVPO_COST_ENSEMBLE, "{type: mlp, members: 1}");
 default_plugin!(slots::CVPO_COST_REDUCER, "{type: min}");
 default_plugin!(slots::GYMNASIUM_WRAPPER, "{type: velocity}");
 // OmniSafe's Lagrange settings for its on-policy agents: λ from 0.001,

@@ -4,6 +4,7 @@ use aec_core::plugin::BuildContext;
 use aec_core::{
     check, MultiplierController, MultiplierControllerConfig, PluginState, Result, Stateful,
 };
+use aec_nn::ScalarAdam;
 use serde::{Deserialize, Serialize};
 
 /// `type: fixed`: β never changes (bias studies such as the paper's Figure 1).
@@ -112,7 +113,7 @@ aec_core::plugin! {
             Ok(Box::new(LagrangianMultiplier {
                 config: self.clone(),
                 beta: self.beta_init.min(self.beta_max),
-                adam: AdamMoments::default(),
+                adam: ScalarAdam::default(),
             }))
         }
     }
@@ -133,29 +134,7 @@ aec_core::plugin! {
 pub struct LagrangianMultiplier {
     config: LagrangianMultiplierConfig,
     beta: f64,
-    adam: AdamMoments,
-}
-
-/// Adam's moments of the one variable the controller steps.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-struct AdamMoments {
-    first: f64,
-    second: f64,
-    steps: i32,
-}
-
-impl AdamMoments {
-    /// The step that descends `gradient` (of the loss −β(Ĵc − b), i.e.
-    /// −(Ĵc − b)) at rate `lr`, with bias correction.
-    fn step(&mut self, gradient: f64, lr: f64) -> f64 {
-        let (beta1, beta2, eps) = (0.9, 0.999, 1e-8);
-        self.steps += 1;
-        self.first = beta1 * self.first + (1.0 - beta1) * gradient;
-        self.second = beta2 * self.second + (1.0 - beta2) * gradient * gradient;
-        let first = self.first / (1.0 - beta1.powi(self.steps));
-        let second = self.second / (1.0 - beta2.powi(self.steps));
-        -lr * first / (second.sqrt() + eps)
-    }
+    adam: ScalarAdam,
 }
 
 impl MultiplierController for LagrangianMultiplier {

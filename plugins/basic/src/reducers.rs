@@ -1,8 +1,9 @@
 //! The `min`, `max` and `mean` target reducers: a fixed reduction over the
-//! ensemble members, atom by atom.
+//! ensemble members, atom by atom; and `ucb`, the members' mean plus k of
+//! their standard deviations (CAL's conservative cost estimate).
 
 use aec_core::plugin::BuildContext;
-use aec_core::{ReducerSpec, Result, Stateful, TargetReducer, TargetReducerConfig};
+use aec_core::{check, ReducerSpec, Result, Stateful, TargetReducer, TargetReducerConfig};
 use serde::{Deserialize, Serialize};
 use tch::{Kind, Tensor};
 
@@ -69,10 +70,86 @@ fixed_reducer!(
     "Mean over members, atom by atom."
 );
 
+/// `type: ucb`: `mean + k · std` over the members, atom by atom, the std
+/// the sample one (N − 1 in the denominator, PyTorch's default, as CAL's
+/// `std_mean`), 0 for one member. With k > 0 it is an upper confidence
+/// bound: CAL (Wu et al., ICLR 2024) takes it of the cost critics as the
+/// conservative cost the actor and the multiplier read
+/// (`agent.cost_critic.policy_reducer`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct UcbReducerConfig {
+    /// k, the conservatism: standard deviations above the mean (CAL: 0.5;
+    /// 0 is the mean).
+    pub k: f64,
+}
+
+impl Default for UcbReducerConfig {
+    fn default() -> Self {
+        UcbReducerConfig { k: 0.5 }
+    }
+}
+
+/// The runtime `ucb` reducer.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UpperConfidenceBound {
+    /// Standard deviations above the mean.
+    pub k: f64,
+}
+
+impl Stateful for UpperConfidenceBound {}
+
+impl TargetReducer for UpperConfidenceBound {
+    /// `values: [members, batch, atoms]` → `[batch, atoms]`.
+    fn reduce(&self, values: &Tensor) -> Tensor {
+        debug_assert_eq!(values.dim(), 3, "values must be [members, batch, atoms]");
+        let mean = values.mean_dim([0i64].as_slice(), false, Kind::Float);
+        if values.size()[0] < 2 || self.k == 0.0 {
+            return mean;
+        }
+        let std = values.std_correction([0i64].as_slice(), 1, false);
+        mean + std * self.k
+    }
+}
+
+aec_core::plugin! {
+    name: "ucb",
+    summary: "Mean over members plus k sample standard deviations, atom by atom: an upper confidence bound (CAL's conservative cost, k = 0.5).",
+    impl TargetReducerConfig for UcbReducerConfig {
+        fn build(&self, _ctx: &BuildContext, _spec: &ReducerSpec) -> Result<Box<dyn TargetReducer>> {
+            Ok(Box::new(UpperConfidenceBound { k: self.k }))
+        }
+    }
+    impl PluginConfig {
+        fn validate(&self, path: &str) -> Result<()> {
+            check::non_negative(path, "k", self.k)
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use rand::{Rng, SeedableRng};
+
+    /// N = 3 members, B = 2 states, one atom, by hand: state 0 has values
+    /// 1, 2, 6 (mean 3, sample variance ((−2)² + (−1)² + 3²)/2 = 7), state 1
+    /// has 4, 4, 4 (mean 4, std 0). At k = 0.5: 3 + 0.5·√7 and 4.
+    #[test]
+    fn ucb_is_the_hand_computed_mean_plus_k_sample_stds() {
+        let values = Tensor::from_slice(&[1.0f32, 4.0, 2.0, 4.0, 6.0, 4.0]).view([3, 2, 1]);
+        let got = UpperConfidenceBound { k: 0.5 }.reduce(&values);
+        assert_eq!(got.size(), vec![2, 1]);
+        let expected = 3.0 + 0.5 * 7.0f64.sqrt();
+        assert!((got.double_value(&[0, 0]) - expected).abs() < 1e-5);
+        assert!((got.double_value(&[1, 0]) - 4.0).abs() < 1e-6);
+        let one = Tensor::from_slice(&[1.5f32, -2.0]).view([1, 2, 1]);
+        let single = UpperConfidenceBound { k: 0.5 }.reduce(&one);
+        assert_eq!(
+            Vec::<f32>::try_from(single.flatten(0, -1)).unwrap(),
+            vec![1.5, -2.0]
+        );
+    }
 
     /// Brute force over nested loops on a plain array.
     fn brute_force(values: &[f32], n: usize, b: usize, atoms: usize, how: Reduction) -> Vec<f32> {
@@ -113,7 +190,7 @@ mod tests {
     fn default_configs_round_trip_through_the_registry() {
         use aec_core::registry::check_default_round_trip;
         use aec_core::Role;
-        for name in ["min", "max", "mean"] {
+        for name in ["min", "max", "mean", "ucb"] {
             check_default_round_trip(Role::TargetReducer, name).unwrap();
         }
         check_default_round_trip(Role::CriticEnsemble, "mlp").unwrap();

@@ -3,9 +3,15 @@
 //! The defaults of the CVPO-specific keys are FSRL's (`fsrl/policy/cvpo.py`
 //! and `fsrl/config/cvpo_cfg.py`): K = 16 samples, E-step KL 0.02 with
 //! duals up to 20, M-step KL 0.005 (mean) and 0.0005 (std) with
-//! multipliers up to 0.5 learned at rate 0.1, τ = 0.05, actor lr 5e-4,
-//! hidden [128, 128]. The book's CVPO chapter lists where the toolkit
-//! departs from FSRL, and why.
+//! multipliers up to 0.5 stepped by Adam at rate 0.1 and reset with each
+//! refresh of π_old, one cost critic, τ = 0.05, actor lr 5e-4, hidden
+//! [128, 128]. FSRL refreshes π_old once per collection round of ten
+//! episodes, after `round(0.2 · 10 · T)` gradient steps (T the episode
+//! length): 1000 for 500-step episodes, the default of `old_policy_every`;
+//! the presets state theirs. The E-step's dual is solved exactly by
+//! default; `e_step.solver: adam` takes FSRL's one Adam step (rate 0.02)
+//! per update. The book's CVPO chapter lists where the toolkit departs
+//! from FSRL, and why.
 
 use aec_core::defaults::{self, slots};
 use aec_core::plugin::BuildContext;
@@ -44,7 +50,10 @@ pub struct CvpoConfig {
     pub m_step: MStepConfig,
     /// Updates between refreshes of the old policy π_old (a copy of the
     /// actor) that the E-step samples from and the M-step's KL is measured
-    /// against. 1 (FSRL): π_old is the actor as each update starts.
+    /// against: a block. FSRL refreshes it after each collection round,
+    /// `round(0.2 · 10 · T)` updates for T-step episodes; default 1000 (T =
+    /// 500). 1 refreshes it before every update, which leaves the M-step's
+    /// trust region nothing to bind across.
     pub old_policy_every: usize,
 }
 
@@ -62,7 +71,7 @@ impl Default for CvpoConfig {
             cost_critic: CvpoCostConfig::default(),
             e_step: EStepConfig::default(),
             m_step: MStepConfig::default(),
-            old_policy_every: 1,
+            old_policy_every: 1000,
         }
     }
 }
@@ -76,7 +85,8 @@ pub struct CvpoCostConfig {
     /// The cost discount γ_c. Default (`null`): a discounted limit's
     /// discount, or the agent's γ for a per-episode budget.
     pub gamma: Option<f64>,
-    /// The cost CriticEnsemble. Default: `mlp` with 2 members.
+    /// The cost CriticEnsemble. Default: `mlp` with 1 member (FSRL's one
+    /// cost critic).
     pub ensemble: Box<dyn CriticEnsembleConfig>,
     /// The TargetReducer of the cost target. Default: `min`.
     pub reducer: Box<dyn TargetReducerConfig>,
@@ -115,6 +125,32 @@ impl Default for CvpoCostConfig {
     }
 }
 
+/// How the E-step's dual over (η, λ) is solved at each update.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DualSolver {
+    /// To tolerance, by nested Newton iterations warm-started at the last
+    /// solution: the weights' KL is ε and their expected cost q_c whenever
+    /// the duals are interior.
+    Exact,
+    /// FSRL's: one Adam step on (η, λ) at rate `dual_lr` per update, from
+    /// (`initial_eta`, 0), both clamped to [1e-6, `max_dual`] after it; λ
+    /// takes about `max_dual / dual_lr` updates to cross its range.
+    Adam,
+}
+
+/// How the M-step's KL multipliers step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum KlDualOptimizer {
+    /// FSRL's: Adam at rate `dual_lr` on the loss `α (ε − KL)`, the raw α
+    /// unbounded and clipped to [0, `max_dual`] where the loss uses it.
+    Adam,
+    /// `α ← clip(α + lr (KL − ε), 0, max_dual)`: steps in proportion to
+    /// the excess KL, which at KLs of order ε are about `lr · ε`.
+    Sgd,
+}
+
 /// `agent.e_step`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -127,6 +163,10 @@ pub struct EStepConfig {
     pub max_dual: f64,
     /// η at the first update; later updates start from the last solution.
     pub initial_eta: f64,
+    /// How the dual is solved.
+    pub solver: DualSolver,
+    /// Adam's rate for `solver: adam` (FSRL: 0.02); unused by `exact`.
+    pub dual_lr: f64,
 }
 
 impl Default for EStepConfig {
@@ -136,6 +176,8 @@ impl Default for EStepConfig {
             kl: 0.02,
             max_dual: 20.0,
             initial_eta: 1.0,
+            solver: DualSolver::Exact,
+            dual_lr: 0.02,
         }
     }
 }
@@ -150,8 +192,13 @@ pub struct MStepConfig {
     pub kl_std: f64,
     /// The multipliers of both KL terms stay in [0, max_dual].
     pub max_dual: f64,
-    /// Step size of the multipliers' gradient updates.
+    /// Step size of the multipliers' updates.
     pub dual_lr: f64,
+    /// How the multipliers step.
+    pub dual_optimizer: KlDualOptimizer,
+    /// Whether the multipliers (and their Adam moments) restart from 0 at
+    /// each refresh of π_old, as FSRL's do at each collection round.
+    pub reset_duals: bool,
     /// Gradient steps of the policy fit per update.
     pub iterations: usize,
 }
@@ -163,6 +210,8 @@ impl Default for MStepConfig {
             kl_std: 0.0005,
             max_dual: 0.5,
             dual_lr: 0.1,
+            dual_optimizer: KlDualOptimizer::Adam,
+            reset_duals: true,
             iterations: 1,
         }
     }
@@ -210,6 +259,7 @@ impl CvpoConfig {
         check::at_least(&e, "samples", self.e_step.samples, 2)?;
         check::positive(&e, "kl", self.e_step.kl)?;
         check::positive(&e, "max_dual", self.e_step.max_dual)?;
+        check::positive(&e, "dual_lr", self.e_step.dual_lr)?;
         check::closed(
             &e,
             "initial_eta",

@@ -64,7 +64,7 @@ pub(crate) fn after_update(
     metrics: &mut Metrics,
 ) {
     if cost.count_update() {
-        if let Some(jc) = cost.estimate_at_start_states(replay, policy) {
+        if let Some(jc) = cost.estimate_at_start_states(replay, policy, None) {
             cost.record_jc(jc, metrics);
         }
     }

@@ -18,15 +18,18 @@
 //!   `∂²g/∂λ² = mean_s Var_w(Q_c)/η`.
 //!
 //! So at an interior optimum the weights' KL is exactly ε and their expected
-//! cost exactly q_c. FSRL takes one Adam step on (η, λ) per update, which
-//! leaves both off their targets after every change of the critics; here
-//! the two-variable problem is solved to tolerance by nested safeguarded
+//! cost exactly q_c. FSRL takes one Adam step on (η, λ) per update
+//! ([`DualProblem::adam_step`], `e_step.solver: adam`), which leaves both
+//! off their targets after every change of the critics; by default
+//! (`solver: exact`) the two-variable problem is solved to tolerance by nested safeguarded
 //! Newton iterations (η on a log scale inside, λ outside; see
 //! [`DualProblem::solve`]), warm-started at the previous update's solution
 //! (see the book's CVPO chapter and this
 //! file's tests). The arithmetic is f64 on the host: the problem is B·K
 //! numbers, and a handful of tensor calls per iteration would cost more
 //! than the arithmetic.
+
+use aec_nn::ScalarAdam;
 
 /// The E-step's problem: `q`, `q_cost` are `[B, K]` row-major (state-major).
 #[derive(Clone, Copy, Debug)]
@@ -227,6 +230,28 @@ impl DualProblem<'_> {
             };
         };
         DualSolution { point, iterations }
+    }
+
+    /// FSRL's E-step: one Adam step at rate `lr` from `start` on g's
+    /// gradient `[ε − KL, q_c − E_w[Q_c]]` (the analytic gradient of the
+    /// loss FSRL differentiates), then η clamped to [`ETA_MIN`, max] and λ
+    /// to [0, max]. `moments` are η's and λ's. FSRL clamps λ below at
+    /// about 1.2e-6 rather than 0, and its weights subtract λ·Q_c twice
+    /// through an in-place update of a shared tensor; here they are the
+    /// softmax at the stepped duals.
+    pub fn adam_step(
+        &self,
+        start: (f64, f64),
+        moments: &mut [ScalarAdam; 2],
+        lr: f64,
+    ) -> DualSolution {
+        let at = self.evaluate(start.0.max(ETA_MIN), start.1.max(0.0));
+        let eta = (at.eta + moments[0].step(at.gradient[0], lr)).clamp(ETA_MIN, self.max_dual);
+        let lambda = (at.lambda + moments[1].step(at.gradient[1], lr)).clamp(0.0, self.max_dual);
+        DualSolution {
+            point: self.evaluate(eta, lambda),
+            iterations: 1,
+        }
     }
 
     /// The variational policy at (η, λ): `[B, K]` row-major weights, each
@@ -441,13 +466,17 @@ mod tests {
 
     /// FSRL's E-step: one Adam step (lr 0.02) on (η, λ) per update from
     /// (1, 0), with gradients from the dual's definition by central
-    /// differences. After as many steps as the exact solver takes
-    /// iterations, and after 50, it is still far from the optimum.
+    /// differences and Adam written out. `adam_step` takes the same path
+    /// on the same batch, step for step. After as many steps as the exact
+    /// solver takes iterations, and after 50, it is still far from the
+    /// optimum.
     #[test]
-    fn a_few_adam_steps_leave_the_dual_far_from_its_optimum() {
+    fn adam_steps_are_fsrl_s_and_leave_the_dual_far_from_its_optimum() {
         let data = random(6, 64, 16);
         let p = problem(&data, 0.5);
         let exact = p.solve((1.0, 0.0));
+        let mut moments = [ScalarAdam::default(); 2];
+        let mut ours = (1.0, 0.0);
         let (mut x, mut m, mut v) = ([1.0f64, 0.0], [0.0f64; 2], [0.0f64; 2]);
         let (lr, b1, b2) = (0.02, 0.9, 0.999);
         for t in 1..=50 {
@@ -466,6 +495,12 @@ mod tests {
                 x[i] -= lr * m_hat / (v_hat.sqrt() + 1e-8);
             }
             x = [x[0].clamp(ETA_MIN, 20.0), x[1].clamp(0.0, 20.0)];
+            let point = p.adam_step(ours, &mut moments, lr).point;
+            ours = (point.eta, point.lambda);
+            assert!(
+                (ours.0 - x[0]).abs() < 1e-6 && (ours.1 - x[1]).abs() < 1e-6,
+                "step {t}: {ours:?} vs {x:?}"
+            );
         }
         let adam = p.evaluate(x[0], x[1]);
         assert!(exact.iterations < 50, "{exact:?}");

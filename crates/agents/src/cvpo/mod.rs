@@ -24,10 +24,14 @@ use aec_core::{
     ActMode, Agent, AgentSpec, BuildContext, ConstraintInfo, CriticValues, Metrics, PluginState,
     ProbeReport, ProbeSettings, ReplayBuffer, Result, Stateful,
 };
-use aec_nn::{load_store, save_store, with_frozen_copy, Adam, AdamConfig, GaussianActor};
+use aec_nn::{
+    load_store, save_store, with_frozen_copy, Adam, AdamConfig, GaussianActor, ScalarAdam,
+};
 use tch::{nn, Tensor};
 
-pub use config::{CvpoConfig, CvpoCostConfig, EStepConfig, MStepConfig};
+pub use config::{
+    CvpoConfig, CvpoCostConfig, DualSolver, EStepConfig, KlDualOptimizer, MStepConfig,
+};
 
 use crate::action_units::ActionUnits;
 use crate::agent_core::AgentCore;
@@ -75,10 +79,26 @@ pub struct Duals {
     pub eta: f64,
     /// The E-step's cost multiplier λ.
     pub lambda: f64,
-    /// The M-step's multiplier of the mean's KL.
+    /// The M-step's multiplier of the mean's KL, raw: the loss uses it
+    /// clipped to [0, `m_step.max_dual`] (Adam leaves it unbounded, as
+    /// FSRL's).
     pub alpha_mean: f64,
-    /// The M-step's multiplier of the standard deviation's KL.
+    /// The M-step's multiplier of the standard deviation's KL, raw.
     pub alpha_std: f64,
+    /// Adam's moments of the four (checkpoints written before they
+    /// existed load with none).
+    #[serde(default)]
+    pub adam: DualMoments,
+}
+
+/// Adam's moments of each dual, for `e_step.solver: adam` and
+/// `m_step.dual_optimizer: adam`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct DualMoments {
+    /// The E-step's η and λ.
+    pub e_step: [ScalarAdam; 2],
+    /// The M-step's α of the mean and of the standard deviation.
+    pub m_step: [ScalarAdam; 2],
 }
 
 /// A CVPO agent: a Gaussian actor and its old copy π_old, a reward critic
@@ -139,6 +159,7 @@ impl Cvpo {
                 lambda: 0.0,
                 alpha_mean: 0.0,
                 alpha_std: 0.0,
+                adam: DualMoments::default(),
             },
         })
     }
@@ -161,11 +182,17 @@ impl Cvpo {
         units.to_env(&unit)
     }
 
-    /// Makes π_old the current actor.
+    /// Makes π_old the current actor, and with `m_step.reset_duals`
+    /// restarts the M-step's multipliers for the new block.
     pub(crate) fn refresh_old_policy(&mut self) {
         self.old_store
             .copy(&self.actor_store)
             .expect("the actor and its old copy have the same variables");
+        if self.config.m_step.reset_duals {
+            self.duals.alpha_mean = 0.0;
+            self.duals.alpha_std = 0.0;
+            self.duals.adam.m_step = Default::default();
+        }
     }
 }
 

@@ -10,12 +10,15 @@
 //!   clipped (executed) actions; the dual over (η, λ) is solved
 //!   ([`super::e_step`]), giving weights `q: [K, B]`.
 //! - **M-step.** `iterations` Adam steps on the decoupled fit
-//!   `−mean_s Σ_k q_k (log N(a_k; μ, σ_old) + log N(a_k; μ_old, σ))` plus
-//!   `α_μ KL_μ + α_σ KL_σ` (each half of the fit moves one parameter), the
-//!   multipliers first stepped by
-//!   `α ← clip(α + lr (KL − ε), 0, max)` at the iterate's KL. The likelihood
-//!   is of the raw (unclipped) samples, which are what π_old drew.
-//! - Every `old_policy_every` updates π_old becomes the actor; then Polyak
+//!   `−mean_{k,s} q_k (log N(a_k; μ, σ_old) + log N(a_k; μ_old, σ))`
+//!   ([`weighted_likelihood_loss`]: the mean over the K samples as well as
+//!   the states, FSRL's scale) plus `α_μ KL_μ + α_σ KL_σ` (each half of the
+//!   fit moves one parameter), the multipliers first stepped at the
+//!   iterate's KL: Adam on `α (ε − KL)` (FSRL's) or
+//!   `α ← clip(α + lr (KL − ε), 0, max)`, and used clipped to [0, max]. The
+//!   likelihood is of the raw (unclipped) samples, which are what π_old drew.
+//! - Every `old_policy_every` updates (a block) π_old becomes the actor and,
+//!   with `m_step.reset_duals`, the multipliers restart from 0; then Polyak
 //!   averaging of both critics' targets, and the Ĵc diagnostic.
 
 use aec_core::metrics::names;
@@ -23,6 +26,7 @@ use aec_core::{Batch, Metrics, ReplayBuffer, Result};
 use aec_nn::{decoupled_gaussian_kl, Gaussian};
 use tch::{Kind, Tensor};
 
+use super::config::{DualSolver, KlDualOptimizer};
 use super::e_step::{effective_sample_size, DualProblem};
 use super::metric_names as m;
 use super::Cvpo;
@@ -88,7 +92,15 @@ pub fn update(
         cost_bound: cvpo.cost.discounted_bound(),
         max_dual: cvpo.config.e_step.max_dual,
     };
-    let solution = problem.solve((cvpo.duals.eta, cvpo.duals.lambda));
+    let start = (cvpo.duals.eta, cvpo.duals.lambda);
+    let solution = match cvpo.config.e_step.solver {
+        DualSolver::Exact => problem.solve(start),
+        DualSolver::Adam => problem.adam_step(
+            start,
+            &mut cvpo.duals.adam.e_step,
+            cvpo.config.e_step.dual_lr,
+        ),
+    };
     let (eta, lambda) = (solution.point.eta, solution.point.lambda);
     let weights_by_state = problem.weights(eta, lambda);
     let ess = effective_sample_size(&weights_by_state, samples);
@@ -113,16 +125,15 @@ pub fn update(
             std: new.std.shallow_clone(),
         }
         .log_prob(&sampled); // [K, B]
-        let fit = -(&weights * (mean_fit + std_fit))
-            .sum_dim_intlist([0i64].as_slice(), false, Kind::Float)
-            .mean(Kind::Float);
+        let fit = weighted_likelihood_loss(&weights, &(mean_fit + std_fit));
         let (kl_mean, kl_std) = decoupled_gaussian_kl(&old, &new);
-        let d = &mut cvpo.duals;
-        d.alpha_mean = (d.alpha_mean + step.dual_lr * (kl_mean.double_value(&[]) - step.kl_mean))
-            .clamp(0.0, step.max_dual);
-        d.alpha_std = (d.alpha_std + step.dual_lr * (kl_std.double_value(&[]) - step.kl_std))
-            .clamp(0.0, step.max_dual);
-        let loss = fit + kl_mean * d.alpha_mean + kl_std * d.alpha_std;
+        let (alpha_mean, alpha_std) = step_kl_duals(
+            &mut cvpo.duals,
+            step,
+            kl_mean.double_value(&[]),
+            kl_std.double_value(&[]),
+        );
+        let loss = fit + kl_mean * alpha_mean + kl_std * alpha_std;
         cvpo.actor_adam.backward_step(&loss);
         actor_loss = loss.double_value(&[]);
     }
@@ -160,8 +171,66 @@ pub fn update(
     metrics.push(m::ESS, ess);
     metrics.push(m::KL_MEAN, kl_mean.double_value(&[]));
     metrics.push(m::KL_STD, kl_std.double_value(&[]));
-    metrics.push(m::ALPHA_MEAN, cvpo.duals.alpha_mean);
-    metrics.push(m::ALPHA_STD, cvpo.duals.alpha_std);
+    let max = cvpo.config.m_step.max_dual;
+    metrics.push(m::ALPHA_MEAN, cvpo.duals.alpha_mean.clamp(0.0, max));
+    metrics.push(m::ALPHA_STD, cvpo.duals.alpha_std.clamp(0.0, max));
     cvpo.core.reward.metrics(metrics);
     Ok(())
+}
+
+/// The M-step's weighted likelihood loss `−mean_{k,s} q_k(s) ℓ_k(s)` of
+/// `weights: [K, B]` (each column sums to 1) and log-likelihoods
+/// `log_likelihood: [K, B]`: the mean over the K samples and the B states,
+/// as FSRL's `-mean(q * loglik)`. Per state it is `1/K` of the weighted sum
+/// `Σ_k q_k ℓ_k`, so the KL terms' multipliers (at most `max_dual`) weigh
+/// against a fit of that scale.
+pub fn weighted_likelihood_loss(weights: &Tensor, log_likelihood: &Tensor) -> Tensor {
+    -(weights * log_likelihood).mean(Kind::Float)
+}
+
+/// Steps the M-step's KL multipliers at the iterate's KLs and returns the
+/// values the loss uses, clipped to [0, `max_dual`].
+fn step_kl_duals(
+    duals: &mut super::Duals,
+    step: &super::MStepConfig,
+    kl_mean: f64,
+    kl_std: f64,
+) -> (f64, f64) {
+    let max = step.max_dual;
+    match step.dual_optimizer {
+        KlDualOptimizer::Adam => {
+            // The loss α (ε − KL): its gradient in α is ε − KL.
+            let [mean_adam, std_adam] = &mut duals.adam.m_step;
+            duals.alpha_mean += mean_adam.step(step.kl_mean - kl_mean, step.dual_lr);
+            duals.alpha_std += std_adam.step(step.kl_std - kl_std, step.dual_lr);
+        }
+        KlDualOptimizer::Sgd => {
+            duals.alpha_mean =
+                (duals.alpha_mean + step.dual_lr * (kl_mean - step.kl_mean)).clamp(0.0, max);
+            duals.alpha_std =
+                (duals.alpha_std + step.dual_lr * (kl_std - step.kl_std)).clamp(0.0, max);
+        }
+    }
+    (
+        duals.alpha_mean.clamp(0.0, max),
+        duals.alpha_std.clamp(0.0, max),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::weighted_likelihood_loss;
+    use tch::Tensor;
+
+    /// K = 2 samples, B = 2 states, by hand: the weighted sums per state
+    /// are 0.25·(−1) + 0.75·(−3) = −2.5 and 0.5·(−2) + 0.5·(−4) = −3, so
+    /// the mean over both axes is −(−2.5 − 3)/4 = 1.375, half (1/K) of
+    /// the mean over states of the weighted sums, 2.75.
+    #[test]
+    fn the_likelihood_is_averaged_over_the_samples_and_the_states() {
+        let weights = Tensor::from_slice(&[0.25f32, 0.5, 0.75, 0.5]).view([2, 2]);
+        let log_likelihood = Tensor::from_slice(&[-1.0f32, -2.0, -3.0, -4.0]).view([2, 2]);
+        let loss = weighted_likelihood_loss(&weights, &log_likelihood).double_value(&[]);
+        assert!((loss - 1.375).abs() < 1e-6, "{loss}");
+    }
 }

@@ -1,0 +1,52 @@
+# SACLag, the paper's strawman: beta follows Jc = mean C(s, pi(s)) over replayed
+# states, not the episodes' cost (saclag.yaml drives it as OmniSafe and FSRL do).
+# Task: point_run. Small networks and gamma = 0.95 suit the point-mass tasks
+# and let the cost critics converge within a short budget.
+seed: 0
+env:
+  type: point_run
+  max_episode_steps: 1000
+  ctrl_cost: 0.5
+  cost: { limit: 10.0, kind: discounted, gamma: 0.95 }   # bound on the discounted cost return: speed 0.5 sustained at gamma 0.95
+agent:
+  type: sac
+  gamma: 0.95
+  tau: 0.005
+  batch_size: 128
+  actor: { hidden: [64, 64], lr: 1.0e-3 }
+  entropy: { learn: true, target: auto, initial_alpha: 1.0, lr: 1.0e-3 }
+  reward_critic:
+    ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3, bootstrap: 1.0, prior_scale: 0.0 }
+    reducer: { type: min }
+  actor_value: reduced
+  cost_critic:
+    gamma: null            # the cost discount: null = the discounted limit's, or the agent's for a per-episode budget
+    jc_source: start_states   # the paper's strawman: Jc = mean C(s, pi(s)) over start_states (replayed states)
+    recent_episodes: 10
+    ensemble: { type: mlp, members: 2, hidden: [64, 64], lr: 1.0e-3, bootstrap: 1.0, prior_scale: 0.0 }
+    reducer: { type: mean }
+    multiplier: { type: lagrangian, lr: 0.001, beta_init: 0.0, parametrization: beta, beta_max: 100.0, optimizer: sgd }
+    start_states: { type: replay }
+    jc_every: 100
+    jc_batch: 256
+    actor_weighting: plain
+    probe_every: 750
+    probe_horizon: 1000
+    probe_tail_weight: 0.05
+    probe_episodes: 4
+train:
+  steps: 20000
+  envs: 1
+  warmup_steps: 2000
+  updates_per_step: 1
+  replay_capacity: 1000000
+  eval_every: 5000
+  eval_episodes: 5
+  log_every: 1000
+  threads: 1
+  checkpoint_every: 5000
+  checkpoint_keep: 2
+  video_every: 0
+  precision: fp32
+  trackers: [csv, tensorboard]
+  mlflow: {tracking_uri: "", experiment: "", run_name: "", tags: {}}
