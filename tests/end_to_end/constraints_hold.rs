@@ -173,9 +173,12 @@ aec_testing::own_process! {
     }
 
     fn saclag_on_episode_costs_keeps_point_runs_discounted_limit() {
-        // β follows the last ten episodes' discounted cost. Measured at
-        // 12k steps: see SACLAG_EP_12K below.
-        keeps_the_limit(&POINT_RUN, "saclag", 0, &["train.steps=12000"]);
+        // β follows the last ten episodes' discounted cost; the preset's
+        // whole budget, since at 12k steps β has not caught up yet
+        // (discounted cost 17.7). Measured at 20k: discounted cost 9.47
+        // against 10, return 802 (the replay-state strawman earned 144 at
+        // 2.35 in the native grid).
+        keeps_the_limit(&POINT_RUN, "saclag", 0, &[]);
     }
 
     fn aectqc_keeps_point_runs_discounted_limit() {
