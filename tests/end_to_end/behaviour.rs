@@ -33,11 +33,18 @@ const ADDED: &[&str] = &[
 ];
 
 /// The settings of the presets when the fixtures were recorded, where they
-/// changed since: one rollout per probe, and AEC's controller counting
-/// members with the gains of then. The code paths they select are the ones
+/// changed since: one rollout per probe, β on replayed states (TD3Lag's
+/// `jc_source` before it moved to episode costs), and AEC's controller
+/// counting members with the gains of then. The code paths they select are the ones
 /// the fixtures recorded.
 const RECORDED_SETTINGS: &[(&str, &[&str])] = &[
-    ("td3lag", &["agent.cost_critic.probe_episodes=1"]),
+    (
+        "td3lag",
+        &[
+            "agent.cost_critic.probe_episodes=1",
+            "agent.cost_critic.jc_source=auto",
+        ],
+    ),
     ("aecsac", AEC_RECORDED),
     ("aectqc", AEC_RECORDED),
 ];

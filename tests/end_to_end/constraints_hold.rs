@@ -213,8 +213,8 @@ fn saclag_sacpid_and_the_ablations_run_to_completion() {
         "agent.cost_critic.probe_every=500",
         "agent.cost_critic.jc_every=50",
     ];
+    // `saclag` trains to its limit above.
     for algorithm in [
-        "saclag",
         "sacpid",
         "aecsac_no_aec",
         "aecsac_no_fcb",
