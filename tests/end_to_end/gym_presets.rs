@@ -68,7 +68,9 @@ const PAPER: &[&str] = &["saclag", "aectqc", "ppolag"];
 /// The circle tasks also have the CVPO baseline of the paper's Figure 3.
 const CIRCLE: &[&str] = &["saclag", "aectqc", "cvpo", "ppolag"];
 /// Hopper also trains CAL and the on-policy baselines beyond PPO-Lagrangian.
-const HOPPER: &[&str] = &["saclag", "aectqc", "cal", "ppolag", "cpo", "focops", "cup", "p3o"];
+const HOPPER: &[&str] = &[
+    "saclag", "aectqc", "cal", "ppolag", "cpo", "focops", "cup", "p3o",
+];
 
 // Each task runs in a process of its own, with its own interpreter, so that
 // the harness's threads run two tasks at once instead of taking turns at one
