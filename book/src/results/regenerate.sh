@@ -86,3 +86,5 @@ aec plot book/src/results/data/on_policy_native_1m book/src/results/data/on_poli
 # CVPO before and after FSRL's schedule (the native grid's cvpo and aeccvpo rows; examples/grids/cvpo_fsrl.yaml)
 aec table book/src/results/data/native --tasks point_run,point_circle --variants cvpo,aeccvpo --policy stochastic --seeds-within --metric cvpo/kl_mean --metric cvpo/lambda --metric wall_s --out book/src/results/cvpo_before.md
 aec table book/src/results/data/cvpo_fsrl --tasks point_run,point_circle --variants cvpo,cvpo_adam,aeccvpo --policy stochastic --seeds-within --metric cvpo/kl_mean --metric cvpo/lambda --metric wall_s --out book/src/results/cvpo_fsrl.md
+# Saute-SAC on the native tasks (examples/grids/saute.yaml) beside SAC of the native grid
+aec table book/src/results/data/saute book/src/results/data/native --tasks point_run,point_circle,point_goal --variants sautesac,sac --policy stochastic --seeds-within --out book/src/results/saute.md
