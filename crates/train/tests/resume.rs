@@ -187,14 +187,14 @@ fn saclag_on_episode_costs_resumes_exactly_with_its_recent_episodes() {
 }
 
 #[test]
-fn cal_resumes_exactly_with_the_augmented_lagrangian_and_the_ucb() {
+fn cal_resumes_exactly_with_the_cal_lagrangian_and_the_ucb() {
     let extra = [
         SMALL_COST,
         &["train.updates_per_step=1", "env.cost.limit=0.5"],
     ]
     .concat();
     let rows = resumes_exactly("cal", &extra, 870);
-    let lambda = column(&rows, "cost_critic/augmented_lagrangian/lambda");
+    let lambda = column(&rows, "cost_critic/cal_lagrangian/lambda");
     assert!(
         lambda.iter().any(|l| (*l - lambda[0]).abs() > 1e-4),
         "λ never moved: {lambda:?}"

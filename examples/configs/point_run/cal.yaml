@@ -29,7 +29,7 @@ agent:
     ensemble: { type: mlp, members: 4, hidden: [64, 64], lr: 1.0e-3, bootstrap: 1.0, prior_scale: 0.0 }   # CAL's qc_ens_size for Safety-Gym
     reducer: { type: mean }   # one target for all members (CAL: each member its own)
     policy_reducer: { type: ucb, k: 0.5 }   # CAL's conservative cost: mean + k std over members
-    multiplier: { type: augmented_lagrangian, lr: 3.0e-4, lambda_init: 0.6931, c: 10.0, beta_max: 1.0e6 }   # CAL's (no bound on beta)
+    multiplier: { type: cal_lagrangian, lr: 3.0e-4, lambda_init: 0.6931, c: 10.0, beta_max: 1.0e6 }   # CAL's (no bound on beta)
     start_states: { type: replay }
     jc_every: 1
     jc_batch: 12

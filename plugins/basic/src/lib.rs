@@ -9,17 +9,17 @@
 //! | TargetReducer | `ucb` | mean + k · std over members (CAL) |
 //! | MultiplierController | `fixed` | a constant β |
 //! | MultiplierController | `lagrangian` | gradient ascent on β or log β |
-//! | MultiplierController | `augmented_lagrangian` | CAL's β = max(0, λ + c (Ĵc − b)) |
+//! | MultiplierController | `cal_lagrangian` | CAL's β = max(0, λ + c (Ĵc − b)) |
 //! | StartStateBuffer | `replay` | replay states (the "w/o FCB" baseline) |
 #![warn(missing_docs)]
 
-pub mod augmented_lagrangian;
+pub mod cal_lagrangian;
 pub mod mlp_ensemble;
 pub mod multipliers;
 pub mod reducers;
 pub mod start_states;
 
-pub use augmented_lagrangian::{AugmentedLagrangian, AugmentedLagrangianConfig};
+pub use cal_lagrangian::{CalLagrangian, CalLagrangianConfig};
 pub use mlp_ensemble::{MlpEnsemble, MlpEnsembleConfig};
 pub use multipliers::{FixedMultiplierConfig, LagrangianMultiplierConfig, Parametrization};
 pub use reducers::{

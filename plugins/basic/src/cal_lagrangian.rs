@@ -1,6 +1,8 @@
-//! The `augmented_lagrangian` multiplier controller: CAL's primal-dual
+//! The `cal_lagrangian` multiplier controller: CAL's primal-dual
 //! update (Wu et al., "Off-Policy Primal-Dual Safe Reinforcement Learning",
-//! ICLR 2024, reference code ZifanWu/CAL).
+//! ICLR 2024, reference code ZifanWu/CAL), an augmented Lagrangian. (The
+//! name `augmented_lagrangian` is the plugin tutorial's example crate's,
+//! and a name is registered once per role.)
 //!
 //! CAL's actor minimises `α log π − Q + (λ − r) C_ucb(s, π(s))` with the
 //! rectification `r = min(c (b − Ĵc), λ)`: the weight of the cost is
@@ -25,12 +27,12 @@ use aec_nn::ScalarAdam;
 use serde::{Deserialize, Serialize};
 
 /// The metric of the dual λ, before the slot's prefix.
-pub const METRIC_LAMBDA: &str = "augmented_lagrangian/lambda";
+pub const METRIC_LAMBDA: &str = "cal_lagrangian/lambda";
 
-/// `type: augmented_lagrangian`.
+/// `type: cal_lagrangian`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
-pub struct AugmentedLagrangianConfig {
+pub struct CalLagrangianConfig {
     /// Adam's rate on log λ (CAL: 3e-4).
     pub lr: f64,
     /// λ before the first update (CAL: ln 2 ≈ 0.6931), > 0.
@@ -43,9 +45,9 @@ pub struct AugmentedLagrangianConfig {
     pub beta_max: f64,
 }
 
-impl Default for AugmentedLagrangianConfig {
+impl Default for CalLagrangianConfig {
     fn default() -> Self {
-        AugmentedLagrangianConfig {
+        CalLagrangianConfig {
             lr: 3e-4,
             lambda_init: std::f64::consts::LN_2,
             c: 10.0,
@@ -55,14 +57,14 @@ impl Default for AugmentedLagrangianConfig {
 }
 
 aec_core::plugin! {
-    name: "augmented_lagrangian",
+    name: "cal_lagrangian",
     summary: "CAL's augmented Lagrangian: beta = max(0, lambda + c (Jc - b)), lambda by Adam steps on log lambda.",
     metrics: [
-        "augmented_lagrangian/lambda" => "the dual λ; β = max(0, λ + c (Ĵc − b))",
+        "cal_lagrangian/lambda" => "the dual λ; β = max(0, λ + c (Ĵc − b))",
     ],
-    impl MultiplierControllerConfig for AugmentedLagrangianConfig {
+    impl MultiplierControllerConfig for CalLagrangianConfig {
         fn build(&self, _ctx: &BuildContext) -> Result<Box<dyn MultiplierController>> {
-            Ok(Box::new(AugmentedLagrangian::new(self.clone())))
+            Ok(Box::new(CalLagrangian::new(self.clone())))
         }
     }
     impl PluginConfig {
@@ -77,18 +79,18 @@ aec_core::plugin! {
 
 /// The runtime controller.
 #[derive(Clone, Debug, PartialEq)]
-pub struct AugmentedLagrangian {
-    config: AugmentedLagrangianConfig,
+pub struct CalLagrangian {
+    config: CalLagrangianConfig,
     log_lambda: f64,
     adam: ScalarAdam,
     /// `Ĵc − b` at the last update (0 before the first).
     violation: f64,
 }
 
-impl AugmentedLagrangian {
+impl CalLagrangian {
     /// The controller at λ = `lambda_init`, before any estimate.
-    pub fn new(config: AugmentedLagrangianConfig) -> Self {
-        AugmentedLagrangian {
+    pub fn new(config: CalLagrangianConfig) -> Self {
+        CalLagrangian {
             log_lambda: config.lambda_init.ln(),
             config,
             adam: ScalarAdam::default(),
@@ -102,7 +104,7 @@ impl AugmentedLagrangian {
     }
 }
 
-impl MultiplierController for AugmentedLagrangian {
+impl MultiplierController for CalLagrangian {
     fn beta(&self) -> f64 {
         (self.lambda() + self.config.c * self.violation).clamp(0.0, self.config.beta_max)
     }
@@ -125,7 +127,7 @@ impl MultiplierController for AugmentedLagrangian {
     }
 }
 
-impl Stateful for AugmentedLagrangian {
+impl Stateful for CalLagrangian {
     fn state(&self) -> Result<PluginState> {
         let mut state = PluginState::new();
         state
@@ -147,8 +149,8 @@ impl Stateful for AugmentedLagrangian {
 mod tests {
     use super::*;
 
-    fn controller(c: f64) -> AugmentedLagrangian {
-        AugmentedLagrangian::new(AugmentedLagrangianConfig {
+    fn controller(c: f64) -> CalLagrangian {
+        CalLagrangian::new(CalLagrangianConfig {
             lr: 0.01,
             lambda_init: 0.5,
             c,
@@ -194,7 +196,7 @@ mod tests {
         assert_eq!(a.update(2.6, 2.5), b.update(2.6, 2.5));
         aec_core::registry::check_default_round_trip(
             aec_core::Role::MultiplierController,
-            "augmented_lagrangian",
+            "cal_lagrangian",
         )
         .unwrap();
     }
