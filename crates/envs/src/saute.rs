@@ -88,9 +88,8 @@ aec_core::plugin! {
 pub struct Saute {
     inner: Box<dyn Env>,
     observation_space: BoxSpace,
+    /// The task's limit; its `limit` is d, the budget z is a fraction of.
     limit: CostLimit,
-    /// d, the budget z is a fraction of.
-    budget: f64,
     discount: f64,
     unsafe_reward: f64,
     budget_clip: f64,
@@ -133,7 +132,6 @@ impl Saute {
             observation_space: BoxSpace::new(low, high)?,
             inner,
             limit,
-            budget: limit.limit,
             discount,
             unsafe_reward: config.unsafe_reward,
             budget_clip: config.budget_clip,
@@ -171,7 +169,7 @@ impl Env for Saute {
 
     fn step(&mut self, action: &[f32]) -> Result<Step> {
         let step = self.inner.step(action)?;
-        self.remaining = (self.remaining - step.cost / self.budget) / self.discount;
+        self.remaining = (self.remaining - step.cost / self.limit.limit) / self.discount;
         let reward = if self.remaining > 0.0 || self.evaluating {
             step.reward
         } else {
