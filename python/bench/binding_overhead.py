@@ -4,6 +4,9 @@ step. From the repository root, after scripts/setup:
 
     .venv/bin/python python/bench/binding_overhead.py [--rounds 5] [--aec target/debug/aec]
 
+prints a report in the format of `aec bench --json` (figures: each side's
+steps/s and the per-round ratio, median, min and max over the rounds).
+
 Compare only builds of one profile: the wheel of `scripts/setup` is a dev
 build, as every build here (`--python-profile release` makes a release one,
 to compare with a `cargo build --release` CLI).
@@ -44,10 +47,19 @@ def main() -> None:
             speeds["cli"].append(json.loads(done.stdout)["steps_per_s"])
             summary = aec.train(args.config, overrides, out=Path(scratch) / f"py-{i}", quiet=True)
             speeds["python"].append(summary["steps_per_s"])
-    cli, python = (statistics.median(speeds[k]) for k in ("cli", "python"))
-    print(json.dumps({"rounds": args.rounds, "steps": args.steps, "steps_per_s": speeds,
-                      "median_cli": cli, "median_python": python, "python_over_cli": python / cli}, indent=1))
+    ratios = [p / c for p, c in zip(speeds["python"], speeds["cli"])]
+    run = f"SAC on point_run, {args.steps} steps"
 
+    def figure(name: str, unit: str, values: list[float]) -> dict:
+        return {"name": name, "unit": unit, "threads": 1, "median": statistics.median(values),
+                "min": min(values), "max": max(values), "repetitions": len(values)}
+
+    # The format of `aec bench --json`, so that `aec quote` reads its figures.
+    print(json.dumps({"figures": [
+        figure(f"{run}: CLI", "steps/s", speeds["cli"]),
+        figure(f"{run}: Python", "steps/s", speeds["python"]),
+        figure(f"{run}: Python / CLI steps/s, per round", "ratio", ratios),
+    ]}, indent=1))
 
 if __name__ == "__main__":
     main()

@@ -728,7 +728,9 @@ fn figure_quotes_read_a_committed_bench_report() {
         {"name": "update: SAC", "unit": "ms", "threads": 2, "precision": "fp32",
          "median": 12.0, "min": 11.0, "max": 13.0, "repetitions": 3},
         {"name": "update: AECSAC", "unit": "ms", "threads": 1, "precision": "fp32",
-         "median": 92.8, "min": 90.0, "max": 95.0, "repetitions": 3}
+         "median": 92.8, "min": 90.0, "max": 95.0, "repetitions": 3},
+        {"name": "env point_run", "unit": "steps/s", "threads": 1,
+         "median": 22_041_000.0, "min": 21_000_000.0, "max": 23_000_000.0, "repetitions": 5}
     ]});
     std::fs::write(tmp.path().join("report.json"), report.to_string()).unwrap();
     let theirs = serde_json::json!({"figures": [
@@ -759,6 +761,7 @@ fn figure_quotes_read_a_committed_bench_report() {
   peak: {bench: report.json, figure: 'update: SAC', threads: 1, value: peak_fraction}
   ratio: {bench: report.json, figure: 'update: AECSAC', over: 'update: SAC', threads: 1, value: ratio}
   sb3: {bench: theirs.json, figure: 'update: SB3 SAC', over: 'update: SAC', over_bench: report.json, threads: 1, value: ratio}
+  env: {bench: report.json, figure: env point_run, value: median_millions}
 ",
     );
     let md = text(&out);
@@ -770,6 +773,7 @@ fn figure_quotes_read_a_committed_bench_report() {
         ("ratio", "4.6×"),
         // 27.6 / 20.04, the other report's figure over this one's.
         ("sb3", "1.4×"),
+        ("env", "22.0M"),
         // A step profile's phase and its whole step.
         ("act_ms", "0.143"),
         ("act_share", "4.8%"),

@@ -154,3 +154,9 @@ aec quote book/src/results/quotes/performance.yaml --out book/src/results/quotes
 # CAL on Hopper-v4 at 50k steps (examples/grids/cal_hopper.yaml --set train.steps=50000) beside SACLag and AECSAC of the precision grid at the same step, and its quotes
 aec table book/src/results/data/cal_hopper book/src/results/data/precision_hopper --tasks hopper_velocity --variants cal,saclag-precision=fp32,aecsac-precision=fp32 --at-step 50000 --policy stochastic --seeds-within --out book/src/results/cal_hopper.md
 aec quote book/src/results/quotes/cal_hopper.yaml --out book/src/results/quotes/cal_hopper.md
+
+# The Performance chapter's bench numbers (bench/sb3/run: book/src/bench/aec/report.json, book/src/bench/sb3/theirs.json)
+aec quote book/src/results/quotes/performance_bench.yaml --out book/src/results/quotes/performance_bench.md
+
+# The Python chapter's binding overhead (python/bench/binding_overhead.py > book/src/bench/binding/report.json)
+aec quote book/src/results/quotes/binding_overhead.yaml --out book/src/results/quotes/binding_overhead.md

@@ -90,7 +90,7 @@ pub enum ProfileValue {
 ///     bench: book/src/bench/aec/report.json
 ///     figure: "update: SAC, 2 critics [256, 256], batch 256"
 ///     threads: 1
-///     value: median        # median | min | max | gflop_per_s | peak_fraction | speedup_over_fp32 | ratio
+///     value: median        # median | median_millions | min | max | gflop_per_s | peak_fraction | speedup_over_fp32 | ratio
 ///   aecsac_over_sac:
 ///     bench: book/src/bench/aec/report.json
 ///     figure: "update: AECSAC, + 10 cost critics [256, 256], batch 256"
@@ -128,6 +128,9 @@ pub struct FigureQuote {
 pub enum FigureValue {
     /// The median of the repetitions, as the table writes a number.
     Median,
+    /// The median in millions (`22.0M`), for rates such as a native env's
+    /// steps/s.
+    MedianMillions,
     /// The fastest repetition.
     Min,
     /// The slowest.
@@ -467,6 +470,7 @@ fn evaluate_figure(
     };
     Ok(match quote.value {
         FigureValue::Median => render::number(field("median")?),
+        FigureValue::MedianMillions => format!("{}M", render::number(field("median")? / 1e6)),
         FigureValue::Min => render::number(field("min")?),
         FigureValue::Max => render::number(field("max")?),
         FigureValue::GflopPerS => render::number(field("gflop_per_s")?),
