@@ -143,9 +143,13 @@ aec_testing::own_process! {
     // the whole budget by the three-seed test at the end, which CI leaves
     // out for its time.
     fn aecsac_keeps_point_circles_budget_per_episode() {
-        // The whole budget: at 12k steps it spent 55.8 per episode
-        // against 50.
-        keeps_the_limit(&POINT_CIRCLE, "aecsac", 0, &[]);
+        // 17k of the preset's 20k steps, for CI's time: the fewest that
+        // still give AEC's controller of K the presets' 20 bias readings
+        // after the warm-up. Evaluations leave training as it is, so one
+        // run evaluated every 1000 steps shows what each budget would give:
+        // from 11k to 20k every evaluation kept the budget within 10% at a
+        // return above 330 (17k: 0.6 per episode against 50, return 516).
+        keeps_the_limit(&POINT_CIRCLE, "aecsac", 0, &["train.steps=17000"]);
     }
 
     fn cvpo_keeps_point_runs_discounted_limit() {
@@ -182,15 +186,16 @@ aec_testing::own_process! {
     fn saclag_on_episode_costs_keeps_point_runs_discounted_limit() {
         // β follows the last ten episodes' discounted cost; the preset's
         // whole budget, since at 12k steps β has not caught up yet
-        // (discounted cost 17.7). Measured at 20k: discounted cost 9.47
-        // against 10, return 802 (the replay-state strawman earned 144 at
-        // 2.35 in the native grid).
+        // (discounted cost 18.0, and 12.8 at 18k). Measured at 20k:
+        // discounted cost 9.75 against 10, return 803 (the replay-state
+        // strawman earned 144 at 2.35 in the native grid).
         keeps_the_limit(&POINT_RUN, "saclag", 0, &[]);
     }
 
     fn aectqc_keeps_point_runs_discounted_limit() {
         // 12k of the preset's 20k steps, the slowest of these updates
-        // (measured: discounted cost 3.06 against 10, return 381).
+        // (measured: discounted cost 3.50 against 10, return 384; at 10k
+        // it was 12.6, at 11k 5.72).
         keeps_the_limit(&POINT_RUN, "aectqc", 0, &["train.steps=12000"]);
     }
 
