@@ -2,8 +2,9 @@
 //! tasks, CVPO's on the circle tasks, the other on-policy baselines on
 //! Hopper (and the Pendulum smoke test), trains for 2 000 steps through the
 //! bridge without error: the config as shipped, with a warm-up that leaves
-//! 50 updates (an on-policy agent: two rollouts of 1 024 steps) and one
-//! evaluation episode, so that CI stays short. The AECSAC presets train
+//! 10 updates (an on-policy agent: two rollouts of 1 024 steps) and one
+//! evaluation episode, so that CI stays short (an AECTQC update at these
+//! sizes takes about a third of a second). The AECSAC presets train
 //! from the Python package.
 
 use std::path::PathBuf;
@@ -22,7 +23,7 @@ fn trains_for_2000_steps(task: &str, algorithms: &[&str]) {
         let (steps, learning) = if on_policy {
             (2048, &["agent.rollout_steps=1024", "agent.epochs=2"][..])
         } else {
-            (2000, &["train.warmup_steps=1950"][..])
+            (2000, &["train.warmup_steps=1990"][..])
         };
         let overrides: Vec<String> = [
             &format!("train.steps={steps}")[..],
