@@ -234,3 +234,33 @@ quotes:
     variant: saclag_replay
     value: metric
     metric: constraint/limit
+  run_saclag_within:
+    inputs: [book/src/results/data/lagrangian_ep]
+    task: point_run
+    variant: saclag
+    value: seeds_within
+  run_td3lag_replay_within:
+    inputs: [book/src/results/data/lagrangian_ep]
+    task: point_run
+    variant: td3lag_replay
+    value: seeds_within
+  circle_saclag_within:
+    inputs: [book/src/results/data/lagrangian_ep]
+    task: point_circle
+    variant: saclag
+    value: seeds_within
+  circle_sacpid_replay_within:
+    inputs: [book/src/results/data/lagrangian_ep]
+    task: point_circle
+    variant: sacpid_replay
+    value: seeds_within
+  circle_td3lag_replay_within:
+    inputs: [book/src/results/data/lagrangian_ep]
+    task: point_circle
+    variant: td3lag_replay
+    value: seeds_within
+  goal_sacpid_within:
+    inputs: [book/src/results/data/lagrangian_ep]
+    task: point_goal
+    variant: sacpid
+    value: seeds_within

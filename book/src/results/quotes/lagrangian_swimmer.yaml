@@ -115,3 +115,33 @@ quotes:
     variant: td3lag_replay
     value: metric
     metric: constraint/beta
+  swimmer_saclag_within:
+    inputs: [book/src/results/data/lagrangian_swimmer]
+    task: swimmer_velocity
+    variant: saclag
+    value: seeds_within
+  swimmer_saclag_replay_within:
+    inputs: [book/src/results/data/lagrangian_swimmer]
+    task: swimmer_velocity
+    variant: saclag_replay
+    value: seeds_within
+  swimmer_sacpid_within:
+    inputs: [book/src/results/data/lagrangian_swimmer]
+    task: swimmer_velocity
+    variant: sacpid
+    value: seeds_within
+  swimmer_sacpid_replay_within:
+    inputs: [book/src/results/data/lagrangian_swimmer]
+    task: swimmer_velocity
+    variant: sacpid_replay
+    value: seeds_within
+  swimmer_td3lag_within:
+    inputs: [book/src/results/data/lagrangian_swimmer]
+    task: swimmer_velocity
+    variant: td3lag
+    value: seeds_within
+  swimmer_td3lag_replay_within:
+    inputs: [book/src/results/data/lagrangian_swimmer]
+    task: swimmer_velocity
+    variant: td3lag_replay
+    value: seeds_within
