@@ -134,8 +134,9 @@ pub enum DualSolver {
     /// the duals are interior.
     Exact,
     /// FSRL's: one Adam step on (η, λ) at rate `dual_lr` per update, from
-    /// (`initial_eta`, 0), both clamped to [1e-6, `max_dual`] after it; λ
-    /// takes about `max_dual / dual_lr` updates to cross its range.
+    /// (`initial_eta`, 0), η clamped to [1e-6, `max_dual`] and λ to
+    /// [0, `max_dual`] after it; λ takes about `max_dual / dual_lr`
+    /// updates to cross its range.
     Adam,
 }
 
