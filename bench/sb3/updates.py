@@ -2,8 +2,9 @@
 the sizes of `aec bench`: obs 17, act 6, batch 256; SAC critics 2 x [256, 256],
 TQC critics 5 x 25 quantiles x [512, 512, 512], actors [256, 256].
 
-Prints one JSON object: {"figures": [{"name", "threads", "precision",
-"median", "min", "max", "unit", "repetitions"}, ...]}, the same shape as
+Prints one JSON object: {"versions": {...}, "figures": [{"name", "threads",
+"precision", "median", "min", "max", "unit", "repetitions"}, ...]}, the
+libraries it timed and the same shape of figures as
 `aec bench --json` (fp32 throughout), so that `aec quote` can set a figure
 of one over the same-precision figure of the other.
 """
@@ -16,6 +17,8 @@ import time
 import gymnasium as gym
 import numpy as np
 import torch
+import sb3_contrib
+import stable_baselines3
 from sb3_contrib import TQC
 from stable_baselines3 import SAC
 from stable_baselines3.common.logger import configure
@@ -106,7 +109,12 @@ def main():
                     "repetitions": reps,
                 }
             )
-    print(json.dumps({"figures": figures}, indent=2))
+    versions = {
+        "stable_baselines3": stable_baselines3.__version__,
+        "sb3_contrib": sb3_contrib.__version__,
+        "torch": torch.__version__,
+    }
+    print(json.dumps({"versions": versions, "figures": figures}, indent=2))
 
 
 if __name__ == "__main__":
