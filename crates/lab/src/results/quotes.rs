@@ -545,11 +545,14 @@ fn evaluate_one(quote: &Quote) -> anyhow::Result<String> {
 
 /// The lowest and highest of the seeds' values, `low–high`, both to the
 /// decimals the table gives the larger of the two.
+/// The lowest and highest value, `9.0–999.0`; `-0.50 to -0.01` when the
+/// lowest is negative, where a dash beside a minus sign would misread.
 fn range(values: &[f64]) -> String {
     let low = values.iter().copied().fold(f64::INFINITY, f64::min);
     let high = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let decimals = render::decimals(low.abs().max(high.abs()));
-    format!("{low:.decimals$}–{high:.decimals$}")
+    let between = if low < 0.0 { " to " } else { "–" };
+    format!("{low:.decimals$}{between}{high:.decimals$}")
 }
 
 /// The quotes as mdBook anchors, one per number, headed by where they come
@@ -566,4 +569,16 @@ pub fn anchors(source: &Path, quotes: &BTreeMap<String, String>) -> String {
         ));
     }
     text
+}
+
+#[cfg(test)]
+mod tests {
+    use super::range;
+
+    #[test]
+    fn a_range_is_written_with_a_dash_unless_it_starts_below_zero() {
+        assert_eq!(range(&[999.0, 9.0, 29.0]), "9.0–999.0");
+        assert_eq!(range(&[-0.01, -0.5, -0.2]), "-0.50 to -0.01");
+        assert_eq!(range(&[2.5, -14.0]), "-14.0 to 2.5");
+    }
 }
