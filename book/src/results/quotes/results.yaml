@@ -219,12 +219,6 @@ quotes:
     task: point_goal
     variant: aecsac
     value: cost_pm
-  div_goal_aecsac_reach:
-    inputs: [book/src/results/data/aec_controller, book/src/results/data/aec_controller_more, book/src/results/data/aec_bootstrap, book/src/results/data/aec_bootstrap_more, book/src/results/data/aec_prior]
-    task: point_goal
-    variant: aecsac
-    value: metric
-    metric: cost_critic/reachable_correction
   div_goal_aecsac_reward:
     inputs: [book/src/results/data/aec_controller, book/src/results/data/aec_controller_more, book/src/results/data/aec_bootstrap, book/src/results/data/aec_bootstrap_more, book/src/results/data/aec_prior]
     task: point_goal
@@ -250,12 +244,6 @@ quotes:
     task: point_goal
     variant: aecsac-prior_scale=3.0
     value: reward
-  div_run_aecsac_reach:
-    inputs: [book/src/results/data/aec_controller, book/src/results/data/aec_controller_more, book/src/results/data/aec_bootstrap, book/src/results/data/aec_bootstrap_more, book/src/results/data/aec_prior]
-    task: point_run
-    variant: aecsac
-    value: metric
-    metric: cost_critic/reachable_correction
   div_run_no_aec_reach:
     inputs: [book/src/results/data/aec_controller, book/src/results/data/aec_controller_more, book/src/results/data/aec_bootstrap, book/src/results/data/aec_bootstrap_more, book/src/results/data/aec_prior]
     task: point_run
