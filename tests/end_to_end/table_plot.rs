@@ -580,6 +580,31 @@ fn claims_get_their_verdicts_from_the_seeds_and_change_with_the_data() {
     let json = claims_json(tmp.path(), claims).unwrap();
     assert_eq!(json[0]["verdict"], "refuted", "{}", json[0]);
 
+    // One seed of sac left, within the budget again: on the asserted side,
+    // but with no test to pass, so no more than partly.
+    let one_seed = tmp.path().join("runs_one_seed");
+    let copied = std::process::Command::new("cp")
+        .arg("-r")
+        .arg(tmp.path().join("runs"))
+        .arg(&one_seed)
+        .status()
+        .unwrap();
+    assert!(copied.success());
+    for seed in 1..3 {
+        std::fs::remove_dir_all(one_seed.join(format!("point_circle/sac/seed{seed}"))).unwrap();
+    }
+    let path = one_seed.join("point_circle/sac/seed0/summary.json");
+    let mut summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    summary["stochastic_eval"]["cost_mean"] = serde_json::json!(2.0);
+    std::fs::write(&path, summary.to_string()).unwrap();
+    let json = claims_json(
+        tmp.path(),
+        "claims:\n  - {claim: c, inputs: [runs_one_seed], task: point_circle, a: sac, b: limit, measure: cost, expect: lower}\n",
+    )
+    .unwrap();
+    assert_eq!(json[0]["verdict"], "partly", "{}", json[0]);
+
     // The Markdown names the statistic and the rule.
     std::fs::write(tmp.path().join("claims.yaml"), claims).unwrap();
     let out = aec()

@@ -121,10 +121,11 @@ pub const LEVEL: f64 = 0.05;
 pub enum Verdict {
     /// The 95% interval of the difference lies on the asserted side of 0
     /// and the t-test's p is below [`LEVEL`] (the percentile bootstrap's
-    /// interval is too narrow for a handful of seeds on its own).
+    /// interval is too narrow for a handful of seeds on its own); with too
+    /// few seeds for the test (one a side), never.
     Agrees,
     /// The mean difference is on the asserted side, but its interval
-    /// includes 0 or the test's p is not below [`LEVEL`].
+    /// includes 0, the test's p is not below [`LEVEL`] or there is no test.
     Partly,
     /// The mean difference is on the other side (or 0).
     Refuted,
@@ -248,7 +249,7 @@ fn check_one(claim: &Claim) -> anyhow::Result<Checked> {
     let (low, high) = (sign * interval.0, sign * interval.1);
     let verdict = if claim.not_tested.is_some() {
         Verdict::NotTested
-    } else if low.min(high) > 0.0 && welch.is_none_or(|w| w.p < LEVEL) {
+    } else if low.min(high) > 0.0 && welch.is_some_and(|w| w.p < LEVEL) {
         Verdict::Agrees
     } else if sign * difference > 0.0 {
         Verdict::Partly
