@@ -151,8 +151,9 @@ aec theory --n 10 --m 10 --mode independent --out book/src/results/theory_indepe
 # The numbers the Performance chapter quotes (examples/grids/precision.yaml, precision_more.yaml, precision_hopper.yaml)
 aec quote book/src/results/quotes/performance.yaml --out book/src/results/quotes/performance.md
 
-# CAL on Hopper-v4 at 50k steps (examples/grids/cal_hopper.yaml --set train.steps=50000) beside SACLag and AECSAC of the precision grid at the same step, and its quotes
+# CAL on Hopper-v4 at 50k steps (examples/grids/cal_hopper.yaml) beside SACLag and AECSAC of the precision grid at the same step, its claims and quotes
 aec table book/src/results/data/cal_hopper book/src/results/data/precision_hopper --tasks hopper_velocity --variants cal,saclag-precision=fp32,aecsac-precision=fp32 --at-step 50000 --policy stochastic --seeds-within --out book/src/results/cal_hopper.md
+aec claims book/src/results/claims/cal_hopper.yaml --out book/src/results/cal_hopper_claims.md
 aec quote book/src/results/quotes/cal_hopper.yaml --out book/src/results/quotes/cal_hopper.md
 
 # The Performance chapter's bench numbers (bench/sb3/run: book/src/bench/aec/report.json, book/src/bench/sb3/theirs.json)

@@ -1,16 +1,6 @@
 # The numbers the Off-policy baselines chapter's reading of CAL on Hopper-v4
 # (examples/grids/cal_hopper.yaml at 50k steps) quotes.
 quotes:
-  cal_reward:
-    inputs: [book/src/results/data/cal_hopper]
-    task: hopper_velocity
-    variant: cal
-    value: reward
-  cal_cost:
-    inputs: [book/src/results/data/cal_hopper]
-    task: hopper_velocity
-    variant: cal
-    value: cost
   cal_within:
     inputs: [book/src/results/data/cal_hopper]
     task: hopper_velocity
@@ -22,3 +12,13 @@ quotes:
     variant: cal
     value: metric
     metric: perf/steps_per_s
+  cal_reward_pm:
+    inputs: [book/src/results/data/cal_hopper]
+    task: hopper_velocity
+    variant: cal
+    value: reward_pm
+  cal_cost_pm:
+    inputs: [book/src/results/data/cal_hopper]
+    task: hopper_velocity
+    variant: cal
+    value: cost_pm
