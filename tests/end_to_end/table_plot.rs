@@ -646,6 +646,22 @@ fn claims_get_their_verdicts_from_the_seeds_and_change_with_the_data() {
     }
 }
 
+/// `aec quote` on `yaml` (written to `dir/refused.yaml`) must fail with an
+/// error that contains `expected`.
+fn assert_quote_refused(dir: &Path, yaml: &str, expected: &str) {
+    std::fs::write(dir.join("refused.yaml"), yaml).unwrap();
+    let out = aec()
+        .current_dir(dir)
+        .args(["quote", "refused.yaml"])
+        .output()
+        .unwrap();
+    assert!(
+        !out.status.success() && text(&out).contains(expected),
+        "{yaml}: {}",
+        text(&out)
+    );
+}
+
 #[test]
 fn quotes_are_table_cells_written_as_anchors_and_follow_their_data() {
     let tmp = tempfile::tempdir().unwrap();
@@ -721,21 +737,7 @@ fn quotes_are_table_cells_written_as_anchors_and_follow_their_data() {
             "variants ppo",
         ),
     ] {
-        std::fs::write(
-            tmp.path().join("bad.yaml"),
-            format!("quotes:\n  q: {quote}\n"),
-        )
-        .unwrap();
-        let out = aec()
-            .current_dir(tmp.path())
-            .args(["quote", "bad.yaml"])
-            .output()
-            .unwrap();
-        assert!(
-            !out.status.success() && text(&out).contains(expected),
-            "{quote}: {}",
-            text(&out)
-        );
+        assert_quote_refused(tmp.path(), &format!("quotes:\n  q: {quote}\n"), expected);
     }
 }
 
@@ -853,20 +855,10 @@ fn figure_quotes_read_a_committed_bench_report() {
             "its phases: act",
         ),
     ] {
-        std::fs::write(
-            tmp.path().join("p.yaml"),
-            format!("profiles:\n  q: {profile}\n"),
-        )
-        .unwrap();
-        let out = aec()
-            .current_dir(tmp.path())
-            .args(["quote", "p.yaml"])
-            .output()
-            .unwrap();
-        assert!(
-            !out.status.success() && text(&out).contains(expected),
-            "{profile}: {}",
-            text(&out)
+        assert_quote_refused(
+            tmp.path(),
+            &format!("profiles:\n  q: {profile}\n"),
+            expected,
         );
     }
 }
