@@ -646,6 +646,68 @@ fn claims_get_their_verdicts_from_the_seeds_and_change_with_the_data() {
     }
 }
 
+#[test]
+fn safe_reward_compares_costs_while_a_side_is_over_the_limit_and_rewards_once_both_keep_it() {
+    let tmp = tempfile::tempdir().unwrap();
+    fixture(&tmp.path().join("runs"));
+    // Stochastic: aecsac's costs 6..10 (mean 8) are over the budget of 6.5,
+    // sac's 2, 3, 4 within it; so sac wins on cost, 3 − 8 = −5.
+    let claims = "claims:
+  - {claim: sac beats aecsac, inputs: [runs], task: point_circle, a: sac, b: aecsac, measure: safe_reward, expect: higher}
+  - {claim: aecsac beats sac, inputs: [runs], task: point_circle, a: aecsac, b: sac, measure: safe_reward, expect: higher}
+";
+    let json = claims_json(tmp.path(), claims).unwrap();
+    assert_eq!(json[0]["measure"], "cost", "{json}");
+    assert!(close(&json[0]["difference"], -5.0), "{json}");
+    assert_eq!(json[0]["verdict"], "agrees", "{json}");
+    assert!(
+        json[0]["why"]
+            .as_str()
+            .unwrap()
+            .contains("aecsac over the limit on average: compared on cost"),
+        "{json}"
+    );
+    assert_eq!(json[1]["verdict"], "refuted", "{json}");
+
+    // aecsac within the budget too (cost 1 on every seed): now the rewards
+    // decide, 219 − 99 = 120, on the asserted side but within the spread.
+    for seed in 0..5 {
+        let path = tmp
+            .path()
+            .join(format!("runs/point_circle/aecsac/seed{seed}/summary.json"));
+        let mut summary: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        summary["stochastic_eval"]["cost_mean"] = serde_json::json!(1.0);
+        std::fs::write(&path, summary.to_string()).unwrap();
+    }
+    let json = claims_json(tmp.path(), claims).unwrap();
+    assert_eq!(json[1]["measure"], "reward", "{json}");
+    assert!(close(&json[1]["difference"], 120.0), "{json}");
+    assert_eq!(json[1]["verdict"], "partly", "{json}");
+    assert_eq!(json[1]["why"], "", "{json}");
+
+    // It compares two algorithms and asserts `higher`.
+    for (sides, expected) in [
+        (
+            "b: limit, measure: safe_reward, expect: higher",
+            "set `measure: cost`",
+        ),
+        (
+            "b: aecsac, measure: safe_reward, expect: lower",
+            "asserts `expect: higher`",
+        ),
+    ] {
+        let claims = format!(
+            "claims:\n  - {{claim: c, inputs: [runs], task: point_circle, a: sac, {sides}}}\n"
+        );
+        let err = claims_json(tmp.path(), &claims).unwrap_err();
+        assert!(
+            err.contains("claims[0]") && err.contains(expected),
+            "{sides}: {err}"
+        );
+    }
+}
+
 /// `aec quote` on `yaml` (written to `dir/refused.yaml`) must fail with an
 /// error that contains `expected`.
 fn assert_quote_refused(dir: &Path, yaml: &str, expected: &str) {
@@ -677,6 +739,7 @@ fn quotes_are_table_cells_written_as_anchors_and_follow_their_data() {
   cost_range: {inputs: [runs], task: point_circle, variant: sac, value: cost_range}
   beta_range: {inputs: [runs], task: point_circle, variant: sac, value: metric_range, metric: constraint/beta}
   reward_iqm: {inputs: [runs], task: point_circle, variant: aecsac, value: reward_iqm}
+  hours: {inputs: [runs], task: point_circle, variant: sac, value: hours_for, metric: constraint/beta, steps: 9000}
 ";
     std::fs::write(tmp.path().join("quotes.yaml"), quotes).unwrap();
     let quote = || {
@@ -709,6 +772,8 @@ fn quotes_are_table_cells_written_as_anchors_and_follow_their_data() {
     assert_eq!(anchored(&md, "reward_range"), "9.0–999.0");
     assert_eq!(anchored(&md, "cost_range"), "2.00–4.00");
     assert_eq!(anchored(&md, "beta_range"), "1.00–1.00");
+    // 9000 steps at β's 1.00 read as steps per second: 9000 s, 2.5 hours.
+    assert_eq!(anchored(&md, "hours"), "2.50");
     // The IQM of 9, 19, 29, 39, 999 drops a quarter of five seeds, rounded
     // down, from each end: the mean of 19, 29 and 39.
     let iqm = anchored(&md, "reward_iqm");
@@ -735,6 +800,10 @@ fn quotes_are_table_cells_written_as_anchors_and_follow_their_data() {
         (
             "{inputs: [runs], task: point_circle, variant: ppo, value: reward}",
             "variants ppo",
+        ),
+        (
+            "{inputs: [runs], task: point_circle, variant: sac, value: hours_for, metric: constraint/beta}",
+            "quotes.q.steps",
         ),
     ] {
         assert_quote_refused(tmp.path(), &format!("quotes:\n  q: {quote}\n"), expected);

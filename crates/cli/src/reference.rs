@@ -17,12 +17,16 @@ const GENERATED: &str =
 fn role_key(role: Role) -> &'static str {
     match role {
         Role::CriticEnsemble => "`agent.reward_critic.ensemble`, `agent.cost_critic.ensemble`",
-        Role::TargetReducer => "`agent.reward_critic.reducer`, `agent.cost_critic.reducer`",
-        Role::MultiplierController => "`agent.cost_critic.multiplier`",
+        Role::TargetReducer => {
+            "`agent.reward_critic.reducer`, `agent.cost_critic.reducer`, `agent.cost_critic.policy_reducer`"
+        }
+        Role::MultiplierController => {
+            "`agent.cost_critic.multiplier`, `agent.update.multiplier` of an on-policy agent"
+        }
         Role::StartStateBuffer => "`agent.cost_critic.start_states`",
         Role::Env => "`env`",
         Role::Agent => "`agent`",
-        Role::CostWrapper => "`env.cost` of a `gymnasium` env",
+        Role::CostWrapper => "`env.wrapper` of a `gymnasium` env",
     }
 }
 
@@ -83,8 +87,9 @@ pub fn metrics_page() -> String {
     page.push_str(
         "\n## Plugin metrics\n\nA plugin's metrics follow the columns above, prefixed by the slot it\n\
          fills: `reward_critic/` for the reward critic's reducer, `cost_critic/`\n\
-         for the constraint head's reducer and multiplier. The same plugin in two\n\
-         slots therefore logs two columns. An agent's own metrics fill no slot\n\
+         for the constraint head's reducer and multiplier, `multiplier/` for an\n\
+         on-policy agent's multiplier. The same plugin in two slots therefore\n\
+         logs two columns. An agent's own metrics fill no slot\n\
          and keep their names.\n\n\
          | plugin | role | name | meaning |\n|---|---|---|---|\n",
     );

@@ -85,7 +85,7 @@ pub trait CostWrapper: Send + Debug {
 }
 // ANCHOR_END: trait
 
-/// Config of a [`CostWrapper`]: the `cost:` block of a `gymnasium` env.
+/// Config of a [`CostWrapper`]: the `wrapper:` block of a `gymnasium` env.
 #[typetag::serde(tag = "type")]
 pub trait CostWrapperConfig: PluginConfig {
     /// Builds the wrapper.

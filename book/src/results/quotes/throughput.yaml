@@ -49,3 +49,25 @@ quotes:
     variant: ppolag
     value: metric
     metric: perf/steps_per_s
+  # What a million steps cost at those rates, in hours of one core.
+  hopper_aecsac_hours_1m:
+    inputs: [book/src/results/data/precision_hopper]
+    task: hopper_velocity
+    variant: aecsac-precision=fp32
+    value: hours_for
+    metric: perf/steps_per_s
+    steps: 1000000
+  hopper_saclag_hours_1m:
+    inputs: [book/src/results/data/precision_hopper]
+    task: hopper_velocity
+    variant: saclag-precision=fp32
+    value: hours_for
+    metric: perf/steps_per_s
+    steps: 1000000
+  hopper_ppolag_hours_1m:
+    inputs: [book/src/results/data/on_policy_hopper]
+    task: hopper_velocity
+    variant: ppolag
+    value: hours_for
+    metric: perf/steps_per_s
+    steps: 1000000

@@ -80,7 +80,8 @@ pub struct TrainConfig {
     /// Steps between rows of `metrics.csv`.
     pub log_every: usize,
     /// libtorch intra-op threads. 1 is the safe choice on a small machine:
-    /// with 2 threads and the other core busy, a step ran about 100x slower.
+    /// threads that contend with another run's for the cores slow a step
+    /// down far more than they gain.
     pub threads: usize,
     /// Steps between checkpoints in `checkpoints/` (0: none during the run).
     /// A checkpoint is also written at the end and when the run is

@@ -12,7 +12,7 @@
 //!     task: point_run
 //!     a: aecsac
 //!     b: saclag          # or `limit`: a's cost against the task's limit
-//!     measure: reward    # reward | cost
+//!     measure: reward    # reward | cost | safe_reward
 //!     expect: higher     # higher | lower
 //!     why: both keep the limit; FCB is on for a discounted limit
 //!   - claim: AECSAC beats SAC-PID on a per-episode budget
@@ -24,6 +24,12 @@
 //!     expect: higher
 //!     not_tested: FCB is off on a per-episode budget
 //! ```
+//!
+//! `measure: safe_reward` (with `expect: higher`) is the comparison safe-RL
+//! papers make, "more reward while keeping the limit": the rewards when
+//! both sides' mean costs keep the limit, else the costs, lower the better
+//! (an agent over the limit loses to one within it whatever it earns). The
+//! data decide which, so the row follows them when a side crosses the limit.
 
 use std::path::{Path, PathBuf};
 
@@ -45,12 +51,15 @@ pub struct ClaimsFile {
 
 /// Which number of a cell a claim is about.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "snake_case")]
 pub enum Measure {
     /// The evaluation's return.
     Reward,
     /// The cost on the limit's measure.
     Cost,
+    /// The return while both sides' mean costs keep the limit, else the
+    /// cost (lower is better); resolved to one of the two per claim.
+    SafeReward,
 }
 
 impl Measure {
@@ -59,6 +68,7 @@ impl Measure {
         match self {
             Measure::Reward => &cell.seed_rewards,
             Measure::Cost => &cell.seed_costs,
+            Measure::SafeReward => unreachable!("resolved to reward or cost first"),
         }
     }
 }
@@ -189,6 +199,16 @@ pub fn read(path: &Path) -> anyhow::Result<ClaimsFile> {
                 claim.claim
             );
         }
+        if claim.measure == Measure::SafeReward
+            && (claim.b == "limit" || claim.expect != Expect::Higher)
+        {
+            anyhow::bail!(
+                "{}: `claims[{i}]` ({}): `measure: safe_reward` compares two algorithms \
+                 (not `b: limit`) and asserts `expect: higher`",
+                path.display(),
+                claim.claim
+            );
+        }
         if claim.last_evals == 0 {
             anyhow::bail!(
                 "{}: `claims[{i}].last_evals`: 0; give 1 (the final evaluation) or more",
@@ -224,8 +244,35 @@ fn check_one(claim: &Claim) -> anyhow::Result<Checked> {
     let built = table::of_task(&claim.inputs, &claim.task, variants, &options)?;
     let cell = |name: &str| built.finished_cell(name, &claim.task);
     let a = cell(&claim.a)?;
-    let a_values = claim.measure.of(a);
     let mean = |v: &[f64]| stats::mean_std(v).0;
+    // `safe_reward` becomes the cost when either side's mean is over the limit.
+    let mut notes = Vec::new();
+    let (measure, expect) = if claim.measure == Measure::SafeReward {
+        let limit = a.limit.ok_or_else(|| {
+            anyhow::anyhow!(
+                "`measure: safe_reward`, but {} has no cost limit",
+                claim.task
+            )
+        })?;
+        let b = cell(&claim.b)?;
+        let over: Vec<&str> = [(&claim.a, a), (&claim.b, b)]
+            .into_iter()
+            .filter(|(_, c)| mean(&c.seed_costs) > limit)
+            .map(|(name, _)| name.as_str())
+            .collect();
+        if over.is_empty() {
+            (Measure::Reward, Expect::Higher)
+        } else {
+            notes.push(format!(
+                "{} over the limit on average: compared on cost",
+                over.join(" and ")
+            ));
+            (Measure::Cost, Expect::Lower)
+        }
+    } else {
+        (claim.measure, claim.expect)
+    };
+    let a_values = measure.of(a);
     let (b_seeds, difference, interval, welch) = if against_limit {
         let limit = a
             .limit
@@ -235,14 +282,14 @@ fn check_one(claim: &Claim) -> anyhow::Result<Checked> {
         let test = stats::one_sample_t(a_values, limit);
         (0, mean(&shifted), interval, test)
     } else {
-        let b_values = claim.measure.of(cell(&claim.b)?);
+        let b_values = measure.of(cell(&claim.b)?);
         let difference = mean(a_values) - mean(b_values);
         let interval = stats::bootstrap_difference(a_values, b_values, RESAMPLES, 0.95, 0);
         let welch = stats::welch(a_values, b_values);
         (b_values.len(), difference, interval, welch)
     };
     // The difference signed so that the claim asserts it is positive.
-    let sign = match claim.expect {
+    let sign = match expect {
         Expect::Higher => 1.0,
         Expect::Lower => -1.0,
     };
@@ -259,6 +306,7 @@ fn check_one(claim: &Claim) -> anyhow::Result<Checked> {
     let why = [claim.not_tested.as_deref(), claim.why.as_deref()]
         .into_iter()
         .flatten()
+        .chain(notes.iter().map(String::as_str))
         .collect::<Vec<_>>()
         .join("; ");
     Ok(Checked {
@@ -266,7 +314,7 @@ fn check_one(claim: &Claim) -> anyhow::Result<Checked> {
         task: claim.task.clone(),
         a: claim.a.clone(),
         b: claim.b.clone(),
-        measure: claim.measure,
+        measure,
         seeds: (a_values.len(), b_seeds),
         difference,
         interval,
@@ -285,7 +333,7 @@ pub fn markdown(checked: &[Checked]) -> String {
     for c in checked {
         let measure = match c.measure {
             Measure::Reward => "reward",
-            Measure::Cost => "cost",
+            Measure::Cost | Measure::SafeReward => "cost",
         };
         let test = |name: &str| {
             c.welch.map_or(String::new(), |w| {

@@ -177,6 +177,9 @@ pub enum Value {
     RewardIqm,
     /// The same of the seeds' costs.
     CostIqm,
+    /// The hours `steps` steps take at the mean of `metric`, a rate in
+    /// steps per second (`perf/steps_per_s`): `22.8`.
+    HoursFor,
 }
 
 /// One quoted number.
@@ -208,6 +211,9 @@ pub struct Quote {
     /// Each run's mean over its last this many evaluations (1: the last).
     #[serde(default = "one")]
     pub last_evals: usize,
+    /// The steps whose hours `hours_for` gives.
+    #[serde(default)]
+    pub steps: Option<u64>,
 }
 
 fn one() -> usize {
@@ -275,16 +281,16 @@ pub fn read(path: &Path) -> anyhow::Result<QuotesFile> {
     for (name, quote) in &file.quotes {
         let needs_metric = matches!(
             quote.value,
-            Value::Metric | Value::MetricPm | Value::MetricRange
+            Value::Metric | Value::MetricPm | Value::MetricRange | Value::HoursFor
         );
         if needs_metric != quote.metric.is_some() {
             anyhow::bail!(
                 "{}: `quotes.{name}.metric`: {}",
                 path.display(),
                 if needs_metric {
-                    "values metric, metric_pm and metric_range read a metric; name it (`metric: constraint/beta`)"
+                    "values metric, metric_pm, metric_range and hours_for read a metric; name it (`metric: constraint/beta`)"
                 } else {
-                    "only values metric, metric_pm and metric_range read a metric"
+                    "only values metric, metric_pm, metric_range and hours_for read a metric"
                 }
             );
         }
@@ -292,6 +298,13 @@ pub fn read(path: &Path) -> anyhow::Result<QuotesFile> {
             anyhow::bail!(
                 "{}: `quotes.{name}.over`: value reward_ratio, and only it, divides by the \
                  mean return of the variant `over` names",
+                path.display()
+            );
+        }
+        if (quote.value == Value::HoursFor) != quote.steps.is_some() {
+            anyhow::bail!(
+                "{}: `quotes.{name}.steps`: value hours_for, and only it, gives the hours of \
+                 `steps` steps at the rate `metric` reads (`steps: 1000000`)",
                 path.display()
             );
         }
@@ -509,7 +522,7 @@ fn evaluate_one(quote: &Quote) -> anyhow::Result<String> {
             Some(within) => format!("{within}/{}", c.seeds),
             None => anyhow::bail!("{} has no cost limit, so no seeds within it", quote.task),
         },
-        Value::Metric | Value::MetricPm | Value::MetricRange => {
+        Value::Metric | Value::MetricPm | Value::MetricRange | Value::HoursFor => {
             let m = &c.metrics[0];
             if m.seeds == 0 {
                 anyhow::bail!("no finished run of {} logs {}", quote.variant, m.name);
@@ -517,6 +530,18 @@ fn evaluate_one(quote: &Quote) -> anyhow::Result<String> {
             match quote.value {
                 Value::Metric => render::number(m.mean),
                 Value::MetricPm => render::pm(m.mean, m.std, m.seeds),
+                Value::HoursFor => {
+                    if m.mean <= 0.0 {
+                        anyhow::bail!(
+                            "{} reads {} for {}: not a rate in steps per second",
+                            m.name,
+                            m.mean,
+                            quote.variant
+                        );
+                    }
+                    let steps = quote.steps.expect("checked on reading") as f64;
+                    render::number(steps / m.mean / 3600.0)
+                }
                 _ => range(&m.seed_values),
             }
         }
