@@ -348,6 +348,53 @@ fn a_grid_killed_with_sigkill_is_taken_over_at_once_by_the_next() {
     assert_eq!(grid_status(&dir)["counts"]["done"], 2);
 }
 
+#[test]
+fn workers_the_stop_signal_reaches_too_are_stopped_not_failed() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = small_grid(tmp.path(), 3000, "");
+    let dir = tmp.path().join("g");
+    let pool = aec()
+        .arg("grid")
+        .arg(&file)
+        .arg("--out")
+        .arg(&dir)
+        .args(["--workers", "1"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let first = dir.join("point_run/sac/seed0");
+    let deadline = Instant::now() + Duration::from_secs(300);
+    while aec_cli_last_step(&first) < 1200 {
+        assert!(Instant::now() < deadline, "the first run never got going");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    // A signal to every process, as `scancel` sends: the pool's forwarded
+    // SIGTERM is then the worker's second, which ends it at once, and its
+    // exit is no success. Here the worker ends at once (SIGKILL) while the
+    // pool stops, frozen meanwhile so that it sees both in that order.
+    let pid = pool.id().to_string();
+    let signal = |args: &[&str]| {
+        let sent = Command::new(args[0]).args(&args[1..]).status().unwrap();
+        assert!(sent.success(), "{args:?}");
+    };
+    signal(&["kill", "-STOP", &pid]);
+    signal(&["pkill", "-KILL", "-P", &pid]);
+    signal(&["kill", "-TERM", &pid]);
+    signal(&["kill", "-CONT", &pid]);
+    let output = pool.wait_with_output().unwrap();
+    let said = text(&output);
+    assert!(output.status.success(), "{said}");
+    assert!(!said.contains("FAILED"), "{said}");
+    assert!(said.contains("stopped point_run/sac/seed0"), "{said}");
+    let status = grid_status(&dir);
+    assert_ne!(status["runs"][0]["state"], "failed", "{status}");
+    // The next pool finishes both from where they stopped.
+    let again = grid(&file, &dir, &["--workers", "1"]);
+    assert!(again.status.success(), "{}", text(&again));
+    assert_eq!(grid_status(&dir)["counts"]["done"], 2);
+}
+
 /// The rows of a metrics.csv whose step holds an evaluation, computed
 /// here from the cells rather than by the export's code.
 fn rows_at_evaluation_steps(metrics: &str) -> Vec<String> {

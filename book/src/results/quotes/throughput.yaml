@@ -71,3 +71,24 @@ quotes:
     value: hours_for
     metric: perf/steps_per_s
     steps: 1000000
+  hopper_aecsac_hours_300k:
+    inputs: [book/src/results/data/precision_hopper]
+    task: hopper_velocity
+    variant: aecsac-precision=fp32
+    value: hours_for
+    metric: perf/steps_per_s
+    steps: 300000
+  hopper_saclag_hours_300k:
+    inputs: [book/src/results/data/precision_hopper]
+    task: hopper_velocity
+    variant: saclag-precision=fp32
+    value: hours_for
+    metric: perf/steps_per_s
+    steps: 300000
+  swimmer_aecsac_hours_300k:
+    inputs: [book/src/results/data/mujoco_short]
+    task: swimmer_velocity
+    variant: aecsac
+    value: hours_for
+    metric: perf/steps_per_s
+    steps: 300000

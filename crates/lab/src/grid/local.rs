@@ -318,7 +318,14 @@ pub fn run(
                                 final_eval(&dir)
                             ));
                         }
-                        RunState::Interrupted | RunState::Pending if status.success() => {
+                        // While the pool stops, a worker the signal reached
+                        // directly as well (`scancel`, a kill of every
+                        // process) counts the pool's as its second and ends
+                        // at once: its newest checkpoint is complete
+                        // (written atomically), so it stopped, not failed.
+                        RunState::Interrupted | RunState::Pending
+                            if status.success() || stop.load(Ordering::SeqCst) =>
+                        {
                             entry.state = seen.state;
                             outcome.interrupted += 1;
                             progress.say(&format!(
