@@ -37,6 +37,12 @@ aec plot book/src/results/data/precision_hopper --metrics probe/c_bias --out boo
 # The MuJoCo study cut short: the fp32 half of the Hopper precision grid
 aec table book/src/results/data/precision_hopper --variants saclag-precision=fp32,aecsac-precision=fp32 --policy stochastic --metric wall_s --out book/src/results/mujoco_hopper.md
 
+# The native Table 1 with the paper's full comparison set (examples/grids/table1_native.yaml): one table per task of each run's last 3 evaluations of 20 episodes, with IQMs and the training cost per step; the curves; the paper's claims on it, and the numbers the text quotes
+aec table book/src/results/data/table1_native --tasks point_run --policy stochastic --last-evals 3 --iqm --seeds-within --metric training_cost_per_step --out book/src/results/table1_native_point_run.md
+aec plot book/src/results/data/table1_native --tasks point_run --variants aecsac,aectqc,saclag,cal,cvpo,ppolag_20k,cpo_20k --out book/src/results/table1_native_point_run.png
+aec claims book/src/results/claims/table1_native.yaml --out book/src/results/table1_native_claims.md
+aec quote book/src/results/quotes/table1_native.yaml --out book/src/results/quotes/table1_native.md
+
 # The ablations on two native tasks, the paper's Figure 4 (examples/grids/ablation.yaml)
 aec table book/src/results/data/ablation --policy stochastic --metric constraint/jc_estimate --metric probe/c_bias --metric cost_critic/aec/k --metric wall_s --out book/src/results/ablation.md
 aec plot book/src/results/data/ablation --metrics constraint/jc_estimate,probe/c_bias --out book/src/results/ablation.png
