@@ -50,23 +50,8 @@ fn a_grid_stopped_by_a_signal_and_run_again_ends_as_one_never_stopped() {
     assert!(out.status.success(), "{}", text(&out));
 
     let stopped = tmp.path().join("stopped");
-    let mut child = aec()
-        .arg("grid")
-        .arg(&file)
-        .arg("--out")
-        .arg(&stopped)
-        .args(["--workers", "1"])
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
     // Stop it once the first run is past its first checkpoint.
-    let first = stopped.join("point_run/sac/seed0");
-    let deadline = Instant::now() + Duration::from_secs(300);
-    while aec_cli_last_step(&first) < 1200 {
-        assert!(Instant::now() < deadline, "the first run never got going");
-        std::thread::sleep(Duration::from_millis(20));
-    }
+    let (mut child, first) = pool_past_step(&file, &stopped, 1200, Stdio::piped);
     // A second pool on the same folder would run the same runs into it.
     let second = grid(&file, &stopped, &[]);
     assert_eq!(second.status.code(), Some(1), "{}", text(&second));
@@ -131,6 +116,34 @@ fn a_grid_stopped_by_a_signal_and_run_again_ends_as_one_never_stopped() {
         "{}",
         text(&third)
     );
+}
+
+/// A one-worker pool of `file` into `out`, returned once its first run has
+/// logged `step`, with that run's folder; `output` makes its stdout and
+/// stderr.
+fn pool_past_step(
+    file: &Path,
+    out: &Path,
+    step: u64,
+    output: fn() -> Stdio,
+) -> (std::process::Child, PathBuf) {
+    let pool = aec()
+        .arg("grid")
+        .arg(file)
+        .arg("--out")
+        .arg(out)
+        .args(["--workers", "1"])
+        .stdout(output())
+        .stderr(output())
+        .spawn()
+        .unwrap();
+    let first = out.join("point_run/sac/seed0");
+    let deadline = Instant::now() + Duration::from_secs(300);
+    while aec_cli_last_step(&first) < step {
+        assert!(Instant::now() < deadline, "the first run never got going");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    (pool, first)
 }
 
 /// The last step in a run's metrics.csv (0 before any).
@@ -317,22 +330,7 @@ fn a_grid_killed_with_sigkill_is_taken_over_at_once_by_the_next() {
     let tmp = tempfile::tempdir().unwrap();
     let file = small_grid(tmp.path(), 3000, "");
     let dir = tmp.path().join("g");
-    let mut pool = aec()
-        .arg("grid")
-        .arg(&file)
-        .arg("--out")
-        .arg(&dir)
-        .args(["--workers", "1"])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
-    let first = dir.join("point_run/sac/seed0");
-    let deadline = Instant::now() + Duration::from_secs(300);
-    while aec_cli_last_step(&first) < 600 {
-        assert!(Instant::now() < deadline, "the first run never got going");
-        std::thread::sleep(Duration::from_millis(20));
-    }
+    let (mut pool, _) = pool_past_step(&file, &dir, 600, Stdio::null);
     // The pool and its worker die at once, without a word.
     let killed = Command::new("pkill")
         .args(["-KILL", "-P", &pool.id().to_string()])
@@ -353,22 +351,7 @@ fn workers_the_stop_signal_reaches_too_are_stopped_not_failed() {
     let tmp = tempfile::tempdir().unwrap();
     let file = small_grid(tmp.path(), 3000, "");
     let dir = tmp.path().join("g");
-    let pool = aec()
-        .arg("grid")
-        .arg(&file)
-        .arg("--out")
-        .arg(&dir)
-        .args(["--workers", "1"])
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let first = dir.join("point_run/sac/seed0");
-    let deadline = Instant::now() + Duration::from_secs(300);
-    while aec_cli_last_step(&first) < 1200 {
-        assert!(Instant::now() < deadline, "the first run never got going");
-        std::thread::sleep(Duration::from_millis(20));
-    }
+    let (pool, _) = pool_past_step(&file, &dir, 1200, Stdio::piped);
     // A signal to every process, as `scancel` sends: the pool's forwarded
     // SIGTERM is then the worker's second, which ends it at once, and its
     // exit is no success. Here the worker ends at once (SIGKILL) while the
