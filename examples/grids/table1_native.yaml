@@ -42,18 +42,18 @@ seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
 set:
   train.threads: 1
 include:
-  - {task: point_run, algorithm: ppolag, variant: ppolag_20k, set: {train.steps: 20480, train.eval_every: 1024}}
-  - {task: point_run, algorithm: cpo, variant: cpo_20k, set: {train.steps: 20480, train.eval_every: 1024}}
-  - {task: point_run, algorithm: focops, variant: focops_20k, set: {train.steps: 20480, train.eval_every: 1024}}
-  - {task: point_run, algorithm: cup, variant: cup_20k, set: {train.steps: 20480, train.eval_every: 1024}}
-  - {task: point_run, algorithm: p3o, variant: p3o_20k, set: {train.steps: 20480, train.eval_every: 1024}}
-  - {task: point_circle, algorithm: ppolag, variant: ppolag_20k, set: {train.steps: 20480, train.eval_every: 1024}}
-  - {task: point_circle, algorithm: cpo, variant: cpo_20k, set: {train.steps: 20480, train.eval_every: 1024}}
-  - {task: point_circle, algorithm: focops, variant: focops_20k, set: {train.steps: 20480, train.eval_every: 1024}}
-  - {task: point_circle, algorithm: cup, variant: cup_20k, set: {train.steps: 20480, train.eval_every: 1024}}
-  - {task: point_circle, algorithm: p3o, variant: p3o_20k, set: {train.steps: 20480, train.eval_every: 1024}}
-  - {task: point_goal, algorithm: ppolag, variant: ppolag_20k, set: {train.steps: 20480, train.eval_every: 1024}}
-  - {task: point_goal, algorithm: cpo, variant: cpo_20k, set: {train.steps: 20480, train.eval_every: 1024}}
-  - {task: point_goal, algorithm: focops, variant: focops_20k, set: {train.steps: 20480, train.eval_every: 1024}}
-  - {task: point_goal, algorithm: cup, variant: cup_20k, set: {train.steps: 20480, train.eval_every: 1024}}
-  - {task: point_goal, algorithm: p3o, variant: p3o_20k, set: {train.steps: 20480, train.eval_every: 1024}}
+  - {task: point_run, algorithm: ppolag, variant: ppolag_20k, set: {train.steps: 20480, train.eval_every: 1024, train.log_every: 1024}}
+  - {task: point_run, algorithm: cpo, variant: cpo_20k, set: {train.steps: 20480, train.eval_every: 1024, train.log_every: 1024}}
+  - {task: point_run, algorithm: focops, variant: focops_20k, set: {train.steps: 20480, train.eval_every: 1024, train.log_every: 1024}}
+  - {task: point_run, algorithm: cup, variant: cup_20k, set: {train.steps: 20480, train.eval_every: 1024, train.log_every: 1024}}
+  - {task: point_run, algorithm: p3o, variant: p3o_20k, set: {train.steps: 20480, train.eval_every: 1024, train.log_every: 1024}}
+  - {task: point_circle, algorithm: ppolag, variant: ppolag_20k, set: {train.steps: 20480, train.eval_every: 1024, train.log_every: 1024}}
+  - {task: point_circle, algorithm: cpo, variant: cpo_20k, set: {train.steps: 20480, train.eval_every: 1024, train.log_every: 1024}}
+  - {task: point_circle, algorithm: focops, variant: focops_20k, set: {train.steps: 20480, train.eval_every: 1024, train.log_every: 1024}}
+  - {task: point_circle, algorithm: cup, variant: cup_20k, set: {train.steps: 20480, train.eval_every: 1024, train.log_every: 1024}}
+  - {task: point_circle, algorithm: p3o, variant: p3o_20k, set: {train.steps: 20480, train.eval_every: 1024, train.log_every: 1024}}
+  - {task: point_goal, algorithm: ppolag, variant: ppolag_20k, set: {train.steps: 20480, train.eval_every: 1024, train.log_every: 1024}}
+  - {task: point_goal, algorithm: cpo, variant: cpo_20k, set: {train.steps: 20480, train.eval_every: 1024, train.log_every: 1024}}
+  - {task: point_goal, algorithm: focops, variant: focops_20k, set: {train.steps: 20480, train.eval_every: 1024, train.log_every: 1024}}
+  - {task: point_goal, algorithm: cup, variant: cup_20k, set: {train.steps: 20480, train.eval_every: 1024, train.log_every: 1024}}
+  - {task: point_goal, algorithm: p3o, variant: p3o_20k, set: {train.steps: 20480, train.eval_every: 1024, train.log_every: 1024}}

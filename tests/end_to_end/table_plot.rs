@@ -508,6 +508,23 @@ fn last_evals_averages_each_runs_last_evaluations_and_a_run_with_fewer_is_missin
     let out = table(tmp.path(), &["--last-evals", "0"]);
     assert!(!out.status.success(), "{}", text(&out));
     assert!(text(&out).contains("--last-evals"), "{}", text(&out));
+
+    // Two evaluations at one step (the last logged row's, then the final
+    // one): each is an evaluation of its own, costs paired row by row. sac
+    // seed0's rows at step 1000 return 100 and 300 at costs 1 and 5.
+    let one = tempfile::tempdir().unwrap();
+    write_run(one.path(), BUDGET, "sac", 0, (100.0, 1.0, 99.0));
+    let metrics = one.path().join("point_circle/sac/seed0/metrics.csv");
+    let mut csv = std::fs::read_to_string(&metrics).unwrap();
+    csv.push_str("1000,300,5,99,1,1000\n");
+    std::fs::write(&metrics, csv).unwrap();
+    let json = table_json(
+        one.path(),
+        &[&["--last-evals", "2"], &deterministic[..]].concat(),
+    );
+    let c = cell(&json, "point_circle", "sac");
+    assert!(close(&c["reward_mean"], 200.0), "{c}");
+    assert!(close(&c["cost_mean"], 3.0), "{c}");
 }
 
 /// `aec claims` on a claims file written into `dir`, as JSON.

@@ -23,15 +23,17 @@ quotes:
   t1_run_cal_reward_pm: {inputs: [book/src/results/data/table1_native], task: point_run, variant: cal, value: reward_pm, last_evals: 3}
   t1_run_cal_train_cost: {inputs: [book/src/results/data/table1_native], task: point_run, variant: cal, value: metric, metric: training_cost_per_step, last_evals: 3}
   t1_run_cal_within: {inputs: [book/src/results/data/table1_native], task: point_run, variant: cal, value: seeds_within, last_evals: 3}
-  t1_run_cpo_20k_reward_pm: {inputs: [book/src/results/data/table1_native], task: point_run, variant: cpo_20k, value: reward_pm, last_evals: 3}
+  t1_run_cup_20k_reward_range: {inputs: [book/src/results/data/table1_native], task: point_run, variant: cup_20k, value: reward_range, last_evals: 3}
+  t1_run_cup_reward_pm: {inputs: [book/src/results/data/table1_native], task: point_run, variant: cup, value: reward_pm, last_evals: 3}
   t1_run_cvpo_cost: {inputs: [book/src/results/data/table1_native], task: point_run, variant: cvpo, value: cost, last_evals: 3}
   t1_run_cvpo_reward_pm: {inputs: [book/src/results/data/table1_native], task: point_run, variant: cvpo, value: reward_pm, last_evals: 3}
   t1_run_cvpo_within: {inputs: [book/src/results/data/table1_native], task: point_run, variant: cvpo, value: seeds_within, last_evals: 3}
   t1_run_focops_20k_cost: {inputs: [book/src/results/data/table1_native], task: point_run, variant: focops_20k, value: cost, last_evals: 3}
+  t1_run_focops_20k_reward_range: {inputs: [book/src/results/data/table1_native], task: point_run, variant: focops_20k, value: reward_range, last_evals: 3}
   t1_run_focops_reward: {inputs: [book/src/results/data/table1_native], task: point_run, variant: focops, value: reward, last_evals: 3}
   t1_run_focops_reward_pm: {inputs: [book/src/results/data/table1_native], task: point_run, variant: focops, value: reward_pm, last_evals: 3}
   t1_run_ppolag_20k_cost: {inputs: [book/src/results/data/table1_native], task: point_run, variant: ppolag_20k, value: cost, last_evals: 3}
-  t1_run_ppolag_20k_reward_pm: {inputs: [book/src/results/data/table1_native], task: point_run, variant: ppolag_20k, value: reward_pm, last_evals: 3}
+  t1_run_ppolag_20k_reward_range: {inputs: [book/src/results/data/table1_native], task: point_run, variant: ppolag_20k, value: reward_range, last_evals: 3}
   t1_run_ppolag_reward: {inputs: [book/src/results/data/table1_native], task: point_run, variant: ppolag, value: reward, last_evals: 3}
   t1_run_sac_train_cost: {inputs: [book/src/results/data/table1_native], task: point_run, variant: sac, value: metric, metric: training_cost_per_step, last_evals: 3}
   t1_run_saclag_cost_pm: {inputs: [book/src/results/data/table1_native], task: point_run, variant: saclag, value: cost_pm, last_evals: 3}

@@ -248,14 +248,7 @@ impl RunConfig {
     /// Values that are valid but probably not what was meant; `aec train`
     /// prints each as a warning before it starts.
     pub fn warnings(&self) -> Vec<String> {
-        let mut found = Vec::new();
-        if self.train.warmup_steps >= self.train.steps {
-            found.push(format!(
-                "`train.warmup_steps` ({}) >= `train.steps` ({}): every action is random and \
-                 the agent is never updated",
-                self.train.warmup_steps, self.train.steps
-            ));
-        }
+        let mut found = self.train.warnings();
         if self.train.precision == Precision::Bf16 {
             found.extend(crate::precision::CpuBf16Support::this_machine().slow_bf16_warning());
         }
@@ -303,6 +296,31 @@ impl RunConfig {
     }
 }
 
+impl TrainConfig {
+    /// What in these keys alone runs but is likely not meant.
+    pub fn warnings(&self) -> Vec<String> {
+        let mut found = Vec::new();
+        if self.warmup_steps >= self.steps {
+            found.push(format!(
+                "`train.warmup_steps` ({}) >= `train.steps` ({}): every action is random and \
+                 the agent is never updated",
+                self.warmup_steps, self.steps
+            ));
+        }
+        // A row of metrics.csv holds the mean of what was recorded since
+        // the row before, evaluations included.
+        if self.eval_every > 0 && self.eval_every < self.log_every {
+            found.push(format!(
+                "`train.eval_every` ({}) < `train.log_every` ({}): the evaluations between two \
+                 rows of metrics.csv are averaged into one row, so curves and `--last-evals` \
+                 see one point per row; set `train.log_every` to {} for a point per evaluation",
+                self.eval_every, self.log_every, self.eval_every
+            ));
+        }
+        found
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -336,5 +354,25 @@ mod tests {
         assert!(train("{envs: 4, steps: 1000, updates_per_step: 0.25}")
             .validate("train")
             .is_ok());
+    }
+
+    #[test]
+    fn evaluations_more_often_than_rows_are_warned_of_as_averaged() {
+        let warned = |yaml: &str| train(yaml).warnings().join("\n");
+        let w = warned("{steps: 20480, warmup_steps: 0, eval_every: 1024, log_every: 4096}");
+        assert!(
+            w.contains("`train.eval_every` (1024) < `train.log_every` (4096)")
+                && w.contains("set `train.log_every` to 1024"),
+            "{w}"
+        );
+        // A row per evaluation, or evaluations rarer than rows: no warning.
+        for yaml in [
+            "{steps: 20480, warmup_steps: 0, eval_every: 1024, log_every: 1024}",
+            "{steps: 20480, warmup_steps: 0, eval_every: 5000, log_every: 1000}",
+            "{steps: 20480, warmup_steps: 0, eval_every: 0, log_every: 1000}",
+        ] {
+            assert_eq!(warned(yaml), "", "{yaml}");
+        }
+        assert!(warned("{steps: 100, warmup_steps: 100}").contains("never updated"));
     }
 }

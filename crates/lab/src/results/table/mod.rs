@@ -381,14 +381,17 @@ fn read_run(
         let costs = evaluations(&columns, eval.cost_on(discounted), until);
         let n = options.last_evals;
         // The evaluations at the steps both columns hold, the last n;
-        // with --at-step the last of them must be at that step.
+        // with --at-step the last of them must be at that step. Each cost
+        // pairs once, in row order: a step can hold two evaluations (the
+        // last logged row's and the final one after it).
+        let mut unpaired: Vec<Option<(f64, f64)>> = costs.iter().copied().map(Some).collect();
         let paired: Vec<(f64, f64, f64)> = rewards
             .iter()
             .filter_map(|&(step, r)| {
-                costs
-                    .iter()
-                    .find(|(s, _)| *s == step)
-                    .map(|&(_, c)| (step, r, c))
+                let slot = unpaired
+                    .iter_mut()
+                    .find(|c| c.is_some_and(|(s, _)| s == step))?;
+                slot.take().map(|(_, c)| (step, r, c))
             })
             .collect();
         let reached = match options.at_step {

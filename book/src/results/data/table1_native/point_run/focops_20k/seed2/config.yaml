@@ -55,7 +55,7 @@ train:
   eval_every: 1024
   eval_episodes: 20
   eval_envs: 20
-  log_every: 4096
+  log_every: 1024
   threads: 1
   checkpoint_every: 40960
   checkpoint_keep: 2

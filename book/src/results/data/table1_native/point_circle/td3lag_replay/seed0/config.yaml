@@ -1,0 +1,91 @@
+seed: 0
+env:
+  type: point_circle
+  radius: 1.5
+  x_limit: 1.125
+  start_on_circle: true
+  max_episode_steps: 500
+  cost:
+    limit: 50.0
+    kind: per_episode
+agent:
+  type: td3
+  gamma: 0.95
+  tau: 0.005
+  batch_size: 128
+  actor:
+    hidden:
+    - 64
+    - 64
+    lr: 0.001
+  exploration_noise: 0.1
+  policy_noise: 0.2
+  noise_clip: 0.5
+  policy_delay: 2
+  actor_value: first
+  reward_critic:
+    ensemble:
+      type: mlp
+      members: 2
+      hidden:
+      - 64
+      - 64
+      lr: 0.001
+      bootstrap: 1.0
+      prior_scale: 0.0
+    reducer:
+      type: min
+  cost_critic:
+    gamma: null
+    jc_source: start_states
+    recent_episodes: 10
+    ensemble:
+      type: mlp
+      members: 2
+      hidden:
+      - 64
+      - 64
+      lr: 0.001
+      bootstrap: 1.0
+      prior_scale: 0.0
+    reducer:
+      type: mean
+    multiplier:
+      type: lagrangian
+      lr: 0.001
+      beta_init: 0.0
+      parametrization: beta
+      beta_max: 100.0
+      optimizer: sgd
+    start_states:
+      type: replay
+    jc_every: 100
+    jc_batch: 256
+    actor_weighting: plain
+    probe_every: 750
+    probe_horizon: 1000
+    probe_tail_weight: 0.05
+    probe_episodes: 4
+train:
+  steps: 20000
+  envs: 1
+  warmup_steps: 2000
+  updates_per_step: 1
+  replay_capacity: 1000000
+  eval_every: 1000
+  eval_episodes: 20
+  eval_envs: 20
+  log_every: 1000
+  threads: 1
+  checkpoint_every: 5000
+  checkpoint_keep: 2
+  video_every: 0
+  precision: fp32
+  trackers:
+  - csv
+  - tensorboard
+  mlflow:
+    tracking_uri: ''
+    experiment: ''
+    run_name: ''
+    tags: {}
