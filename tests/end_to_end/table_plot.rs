@@ -91,6 +91,14 @@ fn stop_aecsac_seed4_at_step_300(root: &Path) {
     std::fs::write(stopped.join("metrics.csv"), kept.join("\n") + "\n").unwrap();
 }
 
+/// Rewrites the stochastic evaluation's cost in the run's `summary.json` at `path`.
+fn set_stochastic_cost(path: &Path, cost: f64) {
+    let mut summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    summary["stochastic_eval"]["cost_mean"] = serde_json::json!(cost);
+    std::fs::write(path, summary.to_string()).unwrap();
+}
+
 fn close(a: &serde_json::Value, b: f64) -> bool {
     (a.as_f64().unwrap() - b).abs() < 1e-9
 }
@@ -589,10 +597,7 @@ fn claims_get_their_verdicts_from_the_seeds_and_change_with_the_data() {
         let path = tmp
             .path()
             .join(format!("runs/point_circle/sac/seed{seed}/summary.json"));
-        let mut summary: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
-        summary["stochastic_eval"]["cost_mean"] = serde_json::json!(10.0 + seed as f64);
-        std::fs::write(&path, summary.to_string()).unwrap();
+        set_stochastic_cost(&path, 10.0 + seed as f64);
     }
     let json = claims_json(tmp.path(), claims).unwrap();
     assert_eq!(json[0]["verdict"], "refuted", "{}", json[0]);
@@ -611,10 +616,7 @@ fn claims_get_their_verdicts_from_the_seeds_and_change_with_the_data() {
         std::fs::remove_dir_all(one_seed.join(format!("point_circle/sac/seed{seed}"))).unwrap();
     }
     let path = one_seed.join("point_circle/sac/seed0/summary.json");
-    let mut summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
-    summary["stochastic_eval"]["cost_mean"] = serde_json::json!(2.0);
-    std::fs::write(&path, summary.to_string()).unwrap();
+    set_stochastic_cost(&path, 2.0);
     let json = claims_json(
         tmp.path(),
         "claims:\n  - {claim: c, inputs: [runs_one_seed], task: point_circle, a: sac, b: limit, measure: cost, expect: lower}\n",
@@ -692,10 +694,7 @@ fn safe_reward_compares_costs_while_a_side_is_over_the_limit_and_rewards_once_bo
         let path = tmp
             .path()
             .join(format!("runs/point_circle/aecsac/seed{seed}/summary.json"));
-        let mut summary: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
-        summary["stochastic_eval"]["cost_mean"] = serde_json::json!(1.0);
-        std::fs::write(&path, summary.to_string()).unwrap();
+        set_stochastic_cost(&path, 1.0);
     }
     let json = claims_json(tmp.path(), claims).unwrap();
     assert_eq!(json[1]["measure"], "reward", "{json}");
@@ -798,10 +797,7 @@ fn quotes_are_table_cells_written_as_anchors_and_follow_their_data() {
 
     // One sac seed now ends above the budget: the quote follows.
     let path = tmp.path().join("runs/point_circle/sac/seed0/summary.json");
-    let mut summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
-    summary["stochastic_eval"]["cost_mean"] = serde_json::json!(9.0);
-    std::fs::write(&path, summary.to_string()).unwrap();
+    set_stochastic_cost(&path, 9.0);
     assert_eq!(anchored(&quote(), "sac_within"), "2/3");
 
     // A quote that lacks what its value needs is refused by name.
